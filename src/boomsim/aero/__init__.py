@@ -1,0 +1,1 @@
+"""Aerodynamic loads: the paper's averaged closed forms (:mod:`boomsim.aero.averaged`)."""

@@ -1,0 +1,87 @@
+"""Reference quadrature of the defining integrals of the averaged coefficients (NOTES.md table).
+
+This is the oracle every closed form is tested against, and it is public so that a user can
+verify any point: ``boomsim.aero.averaged.quadrature(chi, k0, ka)``. It integrates the
+blade-element integrands directly — ``(1/π)∫₀^π dψ`` split at the flow-reversal angle
+``ψ* = π − acos(u)``, then ``∫₀¹ ds`` split at ``s = 1/χ`` — with adaptive Gauss–Kronrod
+(``scipy.integrate.quad``). It is slow (milliseconds per point) and meant for checking only.
+"""
+
+from __future__ import annotations
+
+import math
+
+from scipy.integrate import quad
+
+__all__ = ["quadrature", "QUADRATURE_NAMES"]
+
+QUADRATURE_NAMES = ("cl0", "cla", "cmx0", "cmxa", "cmy0", "cmya")
+
+# (power of V_n/V in the integrand, extra factor cos ψ?, radial weight s?, TE sign, which k)
+# The TE integrand is sign·k·|c+u|ⁿ·(c or 1); n = 2 is even so |c+u|² = (c+u)².
+_DEFS = {
+    "cl0": (2, False, False, +1.0, "k0"),
+    "cla": (1, False, False, +1.0, "ka"),
+    "cmx0": (2, True, True, +1.0, "k0"),
+    "cmxa": (1, True, True, +1.0, "ka"),
+    "cmy0": (2, True, False, -1.0, "k0"),  # the lift offset flips side in reversed flow
+    "cmya": (1, True, False, -1.0, "ka"),
+}
+
+_OPTS = {"epsabs": 1e-14, "epsrel": 1e-12, "limit": 200}
+
+
+def _inner(s: float, chi: float, n: int, with_cos: bool, te_factor: float) -> float:
+    u = s * chi
+
+    def le(psi: float) -> float:
+        c = math.cos(psi)
+        return (c + u) ** n * (c if with_cos else 1.0)
+
+    def te(psi: float) -> float:
+        c = math.cos(psi)
+        return te_factor * abs(c + u) ** n * (c if with_cos else 1.0)
+
+    if u >= 1.0:
+        value = quad(le, 0.0, math.pi, **_OPTS)[0]
+    else:
+        switch = math.pi - math.acos(u)
+        value = quad(le, 0.0, switch, **_OPTS)[0] + quad(te, switch, math.pi, **_OPTS)[0]
+    return value / math.pi
+
+
+def quadrature(chi: float, k0: float = -1.0, ka: float = -1.0) -> dict[str, float]:
+    """Averaged coefficients at one point by direct numerical integration.
+
+    Parameters
+    ----------
+    chi : float
+        Spin ratio χ = Rω/V [-], χ ≥ 0.
+    k0, ka : float
+        Reversal ratios k0 = Cl0−/Cl0+, kα = Clα−/Clα+ [-] (disk-normal convention).
+
+    Returns
+    -------
+    dict
+        ``{"cl0", "cla", "cmx0", "cmxa", "cmy0", "cmya"}`` → value, accurate to about 1e-12.
+    """
+    chi = float(chi)
+    if not math.isfinite(chi) or chi < 0:
+        raise ValueError(f"chi must be finite and >= 0, got {chi!r}")
+    ks = {"k0": float(k0), "ka": float(ka)}
+    for name, value in ks.items():
+        if not math.isfinite(value):
+            raise ValueError(f"{name} must be finite, got {value!r}")
+    out = {}
+    for name, (n, with_cos, radial, sign, kname) in _DEFS.items():
+        te_factor = sign * ks[kname]
+
+        def outer(s: float, n=n, with_cos=with_cos, radial=radial, te_factor=te_factor) -> float:
+            return _inner(s, chi, n, with_cos, te_factor) * (s if radial else 1.0)
+
+        split = 1.0 / chi if chi > 1.0 else 1.0
+        value = quad(outer, 0.0, split, **_OPTS)[0]
+        if split < 1.0:
+            value += quad(outer, split, 1.0, **_OPTS)[0]
+        out[name] = value
+    return out

@@ -1,0 +1,1 @@
+"""Compiled hot loops: pure numbers in, pure numbers out (no config objects, no I/O)."""

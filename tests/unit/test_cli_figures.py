@@ -1,0 +1,27 @@
+"""`boomsim figures`: files written where asked, bad input rejected with one clear line."""
+
+import pandas as pd
+from typer.testing import CliRunner
+
+from boomsim.cli import app
+
+runner = CliRunner()
+
+
+def test_figures_writes_png_and_csv(tmp_path):
+    result = runner.invoke(app, ["figures", "--out", str(tmp_path), "--only", "13,17"])
+    assert result.exit_code == 0, result.output
+    for number in (13, 17):
+        assert (tmp_path / f"fig{number}.png").stat().st_size > 10_000
+    table = pd.read_csv(tmp_path / "fig13.csv")
+    assert set(table.columns) == {"chi", "k", "form", "cl0"}
+    assert table.chi.max() >= 3.0  # the χ > 1 branch shows
+    fig17 = pd.read_csv(tmp_path / "fig17.csv")
+    assert "mean_abs_pct" in fig17.columns
+
+
+def test_unknown_figure_is_one_clear_error(tmp_path):
+    result = runner.invoke(app, ["figures", "--out", str(tmp_path), "--only", "99"])
+    assert result.exit_code == 2
+    assert "no figure 99" in result.output
+    assert "Traceback" not in result.output
