@@ -1,0 +1,226 @@
+"""One interface to every polar source: :func:`compute_polar`, and :func:`section_polar_360`."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from boomsim.airfoil._cache import cache_key, load_cached, store_cached
+from boomsim.airfoil._errors import AirfoilInputError
+from boomsim.airfoil.extend import DEFAULT_CD_MAX, extend_360
+from boomsim.airfoil.polar import FLOWS, Polar
+from boomsim.airfoil.section import DEFAULT_BASE_FRACTION, Section, get_section, reversed_section
+from boomsim.airfoil.table import load_standard_polar, read_polar_csv, select_polar
+from boomsim.airfoil.thin import thin_polar
+
+__all__ = ["RE_RANGE", "SOURCES", "compute_polar", "section_polar_360"]
+
+SOURCES = ("thin", "neuralfoil", "xfoil")
+#: Allowed chord Reynolds numbers [-] for the viscous sources.
+RE_RANGE = (1.0e3, 1.0e8)
+
+
+def _check_re(re: float | None, source: str) -> float | None:
+    if re is None:
+        if source in ("neuralfoil", "xfoil"):
+            raise AirfoilInputError(f"re: required for source {source!r} (allowed 1e3 to 1e8)")
+        return None
+    if not (np.isfinite(re) and RE_RANGE[0] <= re <= RE_RANGE[1]):
+        raise AirfoilInputError(f"re: {re!r} is outside [{RE_RANGE[0]:g}, {RE_RANGE[1]:g}]")
+    return float(re)
+
+
+def _alpha(alpha_deg: ArrayLike) -> np.ndarray:
+    a = np.atleast_1d(np.asarray(alpha_deg, dtype=float))
+    if a.ndim != 1 or a.size == 0 or not np.all(np.isfinite(a)):
+        raise AirfoilInputError("alpha_deg: must be a non-empty 1-D array of finite angles")
+    if np.any(np.abs(a) > 180.0):
+        raise AirfoilInputError(f"alpha_deg: {a[np.argmax(np.abs(a))]:g} is outside [-180, 180]")
+    if np.any(np.diff(a) <= 0.0):
+        raise AirfoilInputError("alpha_deg: must be strictly increasing")
+    return a
+
+
+def compute_polar(
+    section: Section | str | Path,
+    source: str | Path = "thin",
+    re: float | None = None,
+    alpha_deg: ArrayLike = (-10.0, -5.0, 0.0, 5.0, 10.0),
+    flow: str = "forward",
+    *,
+    cache: bool = True,
+    base_fraction: float | None = DEFAULT_BASE_FRACTION,
+    **options: Any,
+) -> Polar:
+    """Polar of a section from one of the sources, for forward or reversed flow.
+
+    Parameters
+    ----------
+    section : Section, str or Path
+        A section, a preset name (``standard``, ``flat-plate``, ``naca0012``, ``nacaMPTT``) or a
+        Selig ``.dat`` file. Ignored by a CSV source.
+    source : str or Path
+        ``"thin"`` (thin-airfoil theory, always available), ``"neuralfoil"`` (optional extra),
+        ``"xfoil"`` (``xfoil`` on PATH), or a polar CSV file (see :mod:`boomsim.airfoil.table`).
+    re : float, optional
+        Chord Reynolds number [-], in [1e3, 1e8]; required for NeuralFoil and XFOIL, unused by
+        thin theory, and for a CSV the table of nearest Re is taken.
+    alpha_deg : array_like
+        Angles of attack [deg], strictly increasing, in the frame of the section as the flow
+        meets it (mirrored for reversed flow).
+    flow : {"forward", "reversed"}
+        Which edge meets the flow. Reversed flow analyses
+        :func:`~boomsim.airfoil.section.reversed_section` (mirrored, round end cut).
+    cache : bool
+        Read and write the on-disk polar cache (NeuralFoil, XFOIL).
+    base_fraction : float or None
+        Blunt base of the reversed section, as a fraction of the maximum thickness.
+    **options
+        Source options: ``model_size`` (NeuralFoil); ``viscous`` (bool, default True),
+        ``timeout_s``, ``n_crit`` (XFOIL).
+
+    Returns
+    -------
+    Polar
+
+    Warns
+    -----
+    LowConfidenceWarning
+        NeuralFoil's confidence is below 0.5 somewhere in the requested range.
+
+    Raises
+    ------
+    AirfoilInputError
+        A bad argument (the message names it and the allowed range).
+    NeuralFoilUnavailable, XfoilUnavailable
+        The source is not installed.
+    XfoilError
+        XFOIL crashed, timed out or converged nowhere.
+    """
+    if flow not in FLOWS:
+        raise AirfoilInputError(f"flow: {flow!r}, allowed: {', '.join(FLOWS)}")
+    a = _alpha(alpha_deg)
+    src = str(source)
+    if src.lower().endswith(".csv"):
+        re_ok = None if re is None else _check_re(re, "table")
+        table = select_polar(read_polar_csv(src), flow, re_ok, src)
+        cl, cd, cm = table.at(a)
+        conf = None
+        if table.confidence is not None:
+            conf = np.interp(a, table.alpha_deg, table.confidence)
+        return Polar(a, cl, cd, cm, table.source, table.re, conf, flow)
+    if src not in SOURCES:
+        raise AirfoilInputError(
+            f"source: {src!r}, allowed: {', '.join(SOURCES)} or a polar .csv file"
+        )
+    sec = section if isinstance(section, Section) else get_section(section)
+    if src == "thin":
+        return thin_polar(sec, a, flow, base_fraction=base_fraction)
+    re_ok = _check_re(re, src)
+    geom = sec if flow == "forward" else reversed_section(sec, base_fraction)
+    if src == "neuralfoil":
+        from boomsim.airfoil._neuralfoil import neuralfoil_polar, warn_if_low_confidence
+
+        opts = {"model_size": options.pop("model_size", "xlarge")}
+        _no_extra(options)
+        polar = _cached(
+            geom,
+            flow,
+            re_ok,
+            src,
+            a,
+            opts,
+            cache,
+            lambda: neuralfoil_polar(
+                geom,
+                a,
+                re_ok,
+                flow,
+                **opts,  # type: ignore[arg-type]
+            ),
+        )
+        warn_if_low_confidence(polar, sec.name)
+        return polar
+    from boomsim.airfoil._xfoil import xfoil_polar
+
+    viscous = bool(options.pop("viscous", True))
+    xopts = {k: options.pop(k) for k in ("timeout_s", "n_crit", "n_iter") if k in options}
+    _no_extra(options)
+    re_x = re_ok if viscous else None
+    return _cached(
+        geom,
+        flow,
+        re_x,
+        src,
+        a,
+        {"viscous": viscous, **xopts},
+        cache,
+        lambda: xfoil_polar(geom, a, re_x, flow, **xopts),
+    )
+
+
+def _no_extra(options: dict[str, Any]) -> None:
+    if options:
+        raise AirfoilInputError(f"options: unknown {', '.join(sorted(options))}")
+
+
+def _cached(geom, flow, re, source, a, opts, use_cache, compute):  # type: ignore[no-untyped-def]
+    key = cache_key(geom.coordinates, flow, re, source, a, opts)
+    if use_cache:
+        hit = load_cached(key)
+        if hit is not None:
+            return hit
+    polar = compute()
+    if use_cache:
+        store_cached(key, polar)
+    return polar
+
+
+def section_polar_360(
+    name: str = "standard",
+    re: float = 5e4,
+    *,
+    source: str | None = None,
+    cd_max: float = DEFAULT_CD_MAX,
+) -> tuple[Polar, Polar]:
+    """Forward and reversed 360° polars of a section, for the blade-element model.
+
+    For ``name="standard"`` (and no ``source``) this reads the table shipped in
+    ``boomsim/data/standard_polar.csv`` (NeuralFoil at Re = 3e4, 5e4, 1e5, extended with
+    :func:`~boomsim.airfoil.extend_360`); the table of nearest Re (log scale) is returned and its
+    ``re`` attribute says which. NeuralFoil is not needed. Other sections are computed with
+    ``source`` (default ``"thin"``, over ±8°) and extended.
+
+    Parameters
+    ----------
+    name : str
+        Preset section name or ``.dat`` path.
+    re : float
+        Chord Reynolds number [-].
+    source : str, optional
+        Force a source (``"thin"``, ``"neuralfoil"``, ``"xfoil"``) instead of the shipped table.
+    cd_max : float
+        Flat-plate drag at 90° for computed tables.
+
+    Returns
+    -------
+    (Polar, Polar)
+        ``(forward, reversed)``, each over α = −180…180° in its own frame (forward: the section;
+        reversed: the mirrored section), up-positive lift, ``cm`` about the frame's quarter
+        chord. The two are the same physics seen from either edge:
+        ``forward(180° − a) = reversed(a)`` for the lift and drag, up to the windows' data.
+    """
+    _check_re(re, "table")
+    if name == "standard" and source is None:
+        tables = load_standard_polar()
+        return select_polar(tables, "forward", re), select_polar(tables, "reversed", re)
+    src = source or "thin"
+    span = 8.0 if src == "thin" else 12.0
+    a = np.arange(-span, span + 0.5, 1.0)
+    sec = get_section(name)
+    fwd = compute_polar(sec, src, re, a, "forward")
+    rev = compute_polar(sec, src, re, a, "reversed")
+    return extend_360(fwd, cd_max, back=rev), extend_360(rev, cd_max, back=fwd)
