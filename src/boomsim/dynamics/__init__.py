@@ -1,0 +1,51 @@
+"""Equations of motion: planforms and the 6-DOF blade-element (BET) flight model."""
+
+from boomsim.dynamics.bet import (
+    Air,
+    BetOptions,
+    BetSolution,
+    DiscLoads,
+    LinearSection,
+    TabulatedSection,
+    Wind,
+    initial_state,
+    instantaneous_disc_loads,
+    integrate_bet,
+    mirror_state,
+    pack_params,
+    revolution_average,
+)
+from boomsim.dynamics.planform import (
+    PRESET_DESCRIPTIONS,
+    PRESETS,
+    Arm,
+    ElementGeometry,
+    MassProperties,
+    Planform,
+    discretize,
+    mass_properties,
+)
+
+__all__ = [
+    "PRESETS",
+    "PRESET_DESCRIPTIONS",
+    "Air",
+    "Arm",
+    "BetOptions",
+    "BetSolution",
+    "DiscLoads",
+    "ElementGeometry",
+    "LinearSection",
+    "MassProperties",
+    "Planform",
+    "TabulatedSection",
+    "Wind",
+    "discretize",
+    "initial_state",
+    "instantaneous_disc_loads",
+    "integrate_bet",
+    "mass_properties",
+    "mirror_state",
+    "pack_params",
+    "revolution_average",
+]
