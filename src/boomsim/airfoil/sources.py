@@ -118,6 +118,7 @@ def compute_polar(
         )
     sec = section if isinstance(section, Section) else get_section(section)
     if src == "thin":
+        _check_re(re, src)  # unused by the theory, but a bad value is still a bad input
         return thin_polar(sec, a, flow, base_fraction=base_fraction)
     re_ok = _check_re(re, src)
     geom = sec if flow == "forward" else reversed_section(sec, base_fraction)

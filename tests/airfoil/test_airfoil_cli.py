@@ -1,0 +1,98 @@
+"""The ``boomsim airfoil`` command body, registered on a throw-away Typer app."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+
+import pytest
+import typer
+from typer.testing import CliRunner
+
+from boomsim.cli_airfoil import JSON_KEYS, airfoil_command
+
+KEYS = {
+    "cl0_plus",
+    "cl0_minus",
+    "cla_plus_per_rad",
+    "cla_minus_per_rad",
+    "cd0_plus",
+    "cd0_minus",
+    "k0",
+    "k_alpha",
+    "re",
+    "source",
+}
+
+
+@pytest.fixture
+def app() -> typer.Typer:
+    a = typer.Typer()
+    a.command("airfoil")(airfoil_command)
+
+    @a.command("other")
+    def _other() -> None:  # a second command so that "airfoil" is a sub-command
+        pass
+
+    return a
+
+
+def run(app, *args):
+    return CliRunner().invoke(app, ["airfoil", *args])
+
+
+def test_json_has_exactly_the_keys(app):
+    r = run(app, "--json")
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.stdout)
+    assert set(d) == KEYS and tuple(d) == JSON_KEYS
+    assert d["source"] == "thin"
+    assert d["re"] == pytest.approx(0.04 * 20 / 1.5e-5)
+    assert d["k_alpha"] == 1.0
+    assert d["cl0_plus"] > d["cl0_minus"]  # pitch 5°: the reversal lowers Cl0−
+
+
+def test_json_k0_null_for_flat_plate_at_zero_pitch(app):
+    r = run(app, "--section", "flat-plate", "--pitch-deg", "0", "--json")
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.stdout)
+    assert d["k0"] is None and d["cl0_plus"] == 0.0
+
+
+def test_table_output(app):
+    r = run(app, "--section", "naca0012", "--pitch-deg", "3")
+    assert r.exit_code == 0, r.output
+    assert "k0" in r.stdout and "Clα+" in r.stdout
+
+
+@pytest.mark.parametrize(
+    ("args", "needle"),
+    [
+        (["--pitch-deg", "40"], "pitch_deg: 40.0 is outside [-15, 15]"),
+        (["--re", "5"], "re: 5.0 is outside [1000, 1e+08]"),
+        (["--section", "bogus"], "section: 'bogus'"),
+        (["--source", "magic"], "source: 'magic', allowed: thin, neuralfoil, xfoil"),
+    ],
+)
+def test_bad_input_is_one_line_on_stderr(app, args, needle):
+    r = run(app, *args, "--json")
+    assert r.exit_code == 2
+    assert r.stdout == ""
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and needle in lines[0] and "Traceback" not in r.stderr
+
+
+def test_bad_csv_names_the_line(app, tmp_path):
+    p = tmp_path / "p.csv"
+    p.write_text("alpha_deg,cl,cd\n-2,0.1,0.02\n-1,zz,0.02\n")
+    r = run(app, "--source", str(p))
+    assert r.exit_code == 2
+    assert "line 3: cl = 'zz' is not a number" in r.stderr
+
+
+@pytest.mark.skipif(importlib.util.find_spec("neuralfoil") is None, reason="no neuralfoil")
+def test_neuralfoil_warnings_go_to_stderr(app):
+    r = run(app, "--source", "neuralfoil", "--json")
+    assert r.exit_code == 0, r.output
+    assert set(json.loads(r.stdout)) == KEYS  # stdout stays pure JSON
+    assert "warning: NeuralFoil confidence" in r.stderr
