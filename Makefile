@@ -19,7 +19,7 @@ install: $(STAMP)
 
 demo: install
 	$(BIN)/boomsim fly --out out
-	@echo "Plots and the flight table are in out/ ; the paper's figures: make figures"
+	@echo "Plots, flight.csv and flight.json are in out/ ; the paper's figures: make figures"
 
 test: install
 	$(BIN)/python -m pytest -q

@@ -10,11 +10,31 @@ from boomsim.aero.averaged import (
     averaged_coefficients,
     averaged_loads,
 )
+from boomsim.config import (
+    Config,
+    ConfigError,
+    default_config,
+    dump_toml,
+    load_config,
+    override,
+)
+from boomsim.flight import SUMMARY_KEYS, Flight, load_flight
+from boomsim.simulate import simulate
 
 __all__ = [
+    "SUMMARY_KEYS",
     "AveragedCoefficients",
     "AveragedLoads",
+    "Config",
+    "ConfigError",
+    "Flight",
     "__version__",
     "averaged_coefficients",
     "averaged_loads",
+    "default_config",
+    "dump_toml",
+    "load_config",
+    "load_flight",
+    "override",
+    "simulate",
 ]

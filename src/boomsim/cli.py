@@ -99,6 +99,95 @@ def figures(
         out.print(str(png), highlight=False)
 
 
+def build_config(
+    config_path: Path | None,
+    model: str | None = None,
+    sets: list[str] | None = None,
+    preset: str | None = None,
+):
+    """Config from an optional TOML file, ``--model``, ``--preset`` and ``--set key=value``."""
+    from boomsim.config import ConfigError, default_config, load_config, override, parse_value
+
+    config = load_config(config_path) if config_path is not None else default_config()
+    changes: dict = {}
+    if model is not None:
+        changes["model.name"] = model
+    if preset is not None:
+        changes["boomerang.preset"] = preset
+    for item in sets or []:
+        if "=" not in item:
+            raise ConfigError(f"--set {item!r}: expected dotted.key=value, e.g. model.drag=false")
+        key, value = item.split("=", 1)
+        changes[key.strip()] = parse_value(value.strip())
+    return override(config, changes) if changes else config
+
+
+ConfigArg = Annotated[
+    Path | None, typer.Argument(help="TOML config file (default: the built-in default throw).")
+]
+ModelOpt = Annotated[
+    str | None, typer.Option("--model", help="paper | bet (shorthand for --set model.name=X).")
+]
+SetOpt = Annotated[
+    list[str] | None,
+    typer.Option("--set", help="Override a config key: --set throw.speed_mps=22 (repeatable)."),
+]
+PresetOpt = Annotated[
+    str | None, typer.Option("--preset", help="Boomerang preset (see boomsim presets).")
+]
+
+
+def summary_table(summary: dict, title: str):
+    from rich.table import Table
+
+    table = Table(title=title, show_header=True, header_style="bold")
+    table.add_column("key")
+    table.add_column("value", justify="right")
+    for key, value in summary.items():
+        text = f"{value:.4g}" if isinstance(value, float) else str(value)
+        table.add_row(key, text)
+    return table
+
+
+@app.command()
+@user_errors
+def fly(
+    config_path: ConfigArg = None,
+    model: ModelOpt = None,
+    sets: SetOpt = None,
+    preset: PresetOpt = None,
+    out_dir: Annotated[
+        Path, typer.Option("--out", help="Folder for plots and the flight table.")
+    ] = (Path("out")),
+    json_out: Annotated[
+        bool, typer.Option("--json", help="Print only the summary as JSON.")
+    ] = False,
+    no_plots: Annotated[bool, typer.Option("--no-plots", help="Do not draw the plots.")] = False,
+) -> None:
+    """Fly one throw: summary table, plots and the flight table (CSV + JSON metadata) in --out."""
+    from boomsim.simulate import simulate
+
+    config = build_config(config_path, model, sets, preset)
+    if not json_out:
+        err.print(f"flying ({config.model.name} model) …", highlight=False)
+    flight = simulate(config)
+    summary = flight.summary()
+    out_dir.mkdir(parents=True, exist_ok=True)
+    flight.save(out_dir / "flight.csv")
+    if not no_plots:
+        from boomsim.plotting.flight import save_flight_plots
+
+        written = save_flight_plots(flight, out_dir)
+        if not json_out:
+            err.print(f"plots: {', '.join(str(p) for p in written)}", highlight=False)
+    if json_out:
+        _print_json(summary)
+        return
+    out.print(summary_table(summary, f"boomsim fly: {flight.status}"))
+    err.print(flight.message, highlight=False)
+    err.print(f"flight table: {out_dir / 'flight.csv'} (+ flight.json)", highlight=False)
+
+
 @app.command()
 def version() -> None:
     """Print the boomsim version."""

@@ -13,7 +13,7 @@ import math
 
 from scipy.integrate import quad
 
-__all__ = ["quadrature", "QUADRATURE_NAMES"]
+__all__ = ["QUADRATURE_NAMES", "drag_quadrature", "quadrature"]
 
 QUADRATURE_NAMES = ("cl0", "cla", "cmx0", "cmxa", "cmy0", "cmya")
 
@@ -26,6 +26,12 @@ _DEFS = {
     "cmxa": (1, True, True, +1.0, "ka"),
     "cmy0": (2, True, False, -1.0, "k0"),  # the lift offset flips side in reversed flow
     "cmya": (1, True, False, -1.0, "ka"),
+}
+# Profile drag, averaged: the chordwise element force ∝ −|V_n|·V_n; its component along the flight
+# direction (cos ψ) and its spin torque (lever arm s). TE integrand −(c+u)², so k is fixed at +1.
+_DRAG_DEFS = {
+    "cdrag": (2, True, False, -1.0, "one"),
+    "cspin": (2, False, True, -1.0, "one"),
 }
 
 _OPTS = {"epsabs": 1e-14, "epsrel": 1e-12, "limit": 200}
@@ -72,8 +78,23 @@ def quadrature(chi: float, k0: float = -1.0, ka: float = -1.0) -> dict[str, floa
     for name, value in ks.items():
         if not math.isfinite(value):
             raise ValueError(f"{name} must be finite, got {value!r}")
+    return _integrate_all(chi, _DEFS, ks)
+
+
+def drag_quadrature(chi: float) -> dict[str, float]:
+    """Averaged profile-drag coefficients ``cdrag`` (force) and ``cspin`` (spin torque) by quadrature.
+
+    See :func:`boomsim.aero.averaged.drag_scalar` for their definitions.
+    """
+    chi = float(chi)
+    if not math.isfinite(chi) or chi < 0:
+        raise ValueError(f"chi must be finite and >= 0, got {chi!r}")
+    return _integrate_all(chi, _DRAG_DEFS, {"one": 1.0})
+
+
+def _integrate_all(chi: float, defs: dict, ks: dict[str, float]) -> dict[str, float]:
     out = {}
-    for name, (n, with_cos, radial, sign, kname) in _DEFS.items():
+    for name, (n, with_cos, radial, sign, kname) in defs.items():
         te_factor = sign * ks[kname]
 
         def outer(s: float, n=n, with_cos=with_cos, radial=radial, te_factor=te_factor) -> float:

@@ -41,12 +41,13 @@ from boomsim.aero._quadrature import quadrature
 from boomsim.kernels._jit import jit
 
 __all__ = [
+    "SERIES_SWITCH_CHI",
     "AveragedCoefficients",
     "AveragedLoads",
-    "SERIES_SWITCH_CHI",
     "averaged_coefficients",
     "averaged_loads",
     "coefficients_scalar",
+    "drag_scalar",
     "quadrature",
     "simplified_scalar",
 ]
@@ -147,6 +148,40 @@ def coefficients_scalar(chi, k0, ka):
         0.5 * chi + (1.0 + k0) * p_my0,  # Eq. 13
         0.5 + (1.0 - ka) * p_mya,  # Eq. 14
     )
+
+
+@jit
+def drag_scalar(chi):
+    """Revolution-averaged profile-drag coefficients (boomsim's addition to the paper).
+
+    Each element carries a chordwise drag ``−½ρC·Cd0·|V_n|·V_n`` (spanwise flow ignored). Averaged
+    over a revolution and the span (per blade) it gives
+
+    * a force against the flight direction ``D = ½ρV²RC·Cd0·C_D(χ)``, with
+      ``C_D = ∫ds (1/π)∫|c+u|(c+u)·c dψ`` — which is ``C_MY0`` at ``k0 = +1``;
+    * a spin-down torque ``Q = ½ρV²R²C·Cd0·C_Q(χ)``, with
+      ``C_Q = ∫s ds (1/π)∫|c+u|(c+u) dψ = ¼ + χ²/4 − 2·Q(χ)``,
+      ``Q(χ) = χ⁻²∫₀^min(χ,1) u·I0(u) du`` and ``I0`` the TE inner integral of ``C_L0``.
+
+    Returns ``(c_drag, c_spin)``; both checked against quadrature in the tests.
+    """
+    c_drag = coefficients_scalar(chi, 1.0, 1.0)[4]
+    c2 = chi * chi
+    if chi < SERIES_SWITCH_CHI:
+        q = _horner(_series.Q_SPIN, chi)
+    elif chi < 1.0:
+        sq = math.sqrt(1.0 - c2)
+        ac = math.acos(chi)
+        q = (
+            16.0 * c2 * c2 * ac
+            + 16.0 * c2 * ac
+            - 28.0 * c2 * chi * sq
+            - 2.0 * chi * sq
+            + 2.0 * math.asin(chi)
+        ) / (64.0 * _PI * c2)
+    else:
+        q = 1.0 / (64.0 * c2)
+    return c_drag, 0.25 + 0.25 * c2 - 2.0 * q
 
 
 @jit

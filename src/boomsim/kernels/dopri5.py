@@ -43,26 +43,24 @@ _E1, _E3, _E4, _E5, _E6, _E7 = (
     1 / 40,
 )
 # Dense output (Shampine), as scipy's RK45.P: y(t+θh) = y + h·Σ_i k_i·Σ_j P[i, j]·θ^(j+1).
-_P = np.array(
-    [
-        [1.0, -8048581381 / 2820520608, 8663915743 / 2820520608, -12715105075 / 11282082432],
-        [0.0, 0.0, 0.0, 0.0],
-        [
-            0.0,
-            131558114200 / 32700410799,
-            -68118460800 / 10900136933,
-            87487479700 / 32700410799,
-        ],
-        [0.0, -1754552775 / 470086768, 14199869525 / 1410260304, -10690763975 / 1880347072],
-        [
-            0.0,
-            127303824393 / 49829197408,
-            -318862633887 / 49829197408,
-            701980252875 / 199316789632,
-        ],
-        [0.0, -282668133 / 205662961, 2019193451 / 616988883, -1453857185 / 822651844],
-        [0.0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423],
-    ]
+_P = (
+    (1.0, -8048581381 / 2820520608, 8663915743 / 2820520608, -12715105075 / 11282082432),
+    (0.0, 0.0, 0.0, 0.0),
+    (
+        0.0,
+        131558114200 / 32700410799,
+        -68118460800 / 10900136933,
+        87487479700 / 32700410799,
+    ),
+    (0.0, -1754552775 / 470086768, 14199869525 / 1410260304, -10690763975 / 1880347072),
+    (
+        0.0,
+        127303824393 / 49829197408,
+        -318862633887 / 49829197408,
+        701980252875 / 199316789632,
+    ),
+    (0.0, -282668133 / 205662961, 2019193451 / 616988883, -1453857185 / 822651844),
+    (0.0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423),
 )
 
 _SAFETY = 0.9
@@ -88,7 +86,8 @@ def _dense(y, h, k, theta):
     t3 = t2 * theta
     t4 = t3 * theta
     for i in range(7):
-        w = h * (_P[i, 0] * t1 + _P[i, 1] * t2 + _P[i, 2] * t3 + _P[i, 3] * t4)
+        row = _P[i]
+        w = h * (row[0] * t1 + row[1] * t2 + row[2] * t3 + row[3] * t4)
         if w != 0.0:
             out += w * k[i]
     return out
@@ -142,13 +141,16 @@ def _locate(events, params, i_event, t, y, h, k, g_old):
 
 
 @jit
-def dopri5(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max):
+def dopri5(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_out=0.0):
     """Integrate ``y' = rhs(t, y, params)`` from ``t0`` to ``t_end`` or the first event.
+
+    With ``dt_out > 0`` the solution is returned at ``t0 + j·dt_out`` (from the dense output,
+    like ``solve_ivp``'s ``t_eval``) plus the final time; otherwise at every accepted step.
 
     Returns
     -------
     t : ndarray (n,)
-        Accepted step times, the last one at ``t_end`` or at the event.
+        Output times, the last one at ``t_end`` or at the event.
     y : ndarray (n, m)
         States at those times.
     status : int
@@ -160,10 +162,16 @@ def dopri5(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max):
         Number of right-hand-side evaluations.
     """
     n = y0.size
-    ts = np.empty(max_steps + 1)
-    ys = np.empty((max_steps + 1, n))
+    if dt_out > 0.0:
+        n_out = int((t_end - t0) / dt_out) + 3
+    else:
+        n_out = max_steps + 2
+    ts = np.empty(n_out)
+    ys = np.empty((n_out, n))
     ts[0] = t0
     ys[0] = y0
+    stored = 1
+    j_out = 1
     y = y0.copy()
     t = t0
     f = rhs(t, y, params)
@@ -202,9 +210,7 @@ def dopri5(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max):
         y_new = y + h * (_B1 * k[0] + _B3 * k[2] + _B4 * k[3] + _B5 * k[4] + _B6 * k[5])
         k[6] = rhs(t + h, y_new, params)
         nfev += 6
-        err = h * (
-            _E1 * k[0] + _E3 * k[2] + _E4 * k[3] + _E5 * k[4] + _E6 * k[5] + _E7 * k[6]
-        )
+        err = h * (_E1 * k[0] + _E3 * k[2] + _E4 * k[3] + _E5 * k[4] + _E6 * k[5] + _E7 * k[6])
         err_norm = _rms_norm(err, y, y_new, rtol, atol)
         if not np.isfinite(err_norm):
             h *= _MIN_FACTOR
@@ -215,19 +221,30 @@ def dopri5(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max):
             rejected = True
             continue
         # Step accepted: look for event crossings in it.
+        step += 1
         g_new = events(t + h, y_new, params)
         fired = -1
-        theta_fire = 2.0
+        theta_stop = 1.0
         for i in range(g.size):
             if g[i] > 0.0 and g_new[i] <= 0.0:
                 theta_i = _locate(events, params, i, t, y, h, k, g[i])
-                if theta_i < theta_fire:
-                    theta_fire = theta_i
+                if fired < 0 or theta_i < theta_stop:
+                    theta_stop = theta_i
                     fired = i
-        step += 1
+        t_stop = t + theta_stop * h
+        if dt_out > 0.0:
+            while stored < n_out - 1:
+                t_next = t0 + j_out * dt_out
+                if t_next >= t_stop:
+                    break
+                ts[stored] = t_next
+                ys[stored] = _dense(y, h, k, (t_next - t) / h)
+                stored += 1
+                j_out += 1
         if fired >= 0:
-            ts[step] = t + theta_fire * h
-            ys[step] = _dense(y, h, k, theta_fire)
+            ts[stored] = t_stop
+            ys[stored] = _dense(y, h, k, theta_stop)
+            stored += 1
             status = STATUS_EVENT
             event = fired
             break
@@ -239,10 +256,16 @@ def dopri5(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max):
         y = y_new
         f = k[6].copy()
         g = g_new
-        ts[step] = t
-        ys[step] = y
+        if dt_out <= 0.0 or t >= t_end:
+            ts[stored] = t
+            ys[stored] = y
+            stored += 1
         if not np.all(np.isfinite(y)):
             status = STATUS_FAILED
             break
         h = min(h * min(_MAX_FACTOR, max(_MIN_FACTOR, factor)), h_max)
-    return ts[: step + 1].copy(), ys[: step + 1].copy(), status, event, nfev
+    if status != STATUS_EVENT and dt_out > 0.0 and ts[stored - 1] < t:
+        ts[stored] = t
+        ys[stored] = y
+        stored += 1
+    return ts[:stored].copy(), ys[:stored].copy(), status, event, nfev

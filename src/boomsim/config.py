@@ -1,0 +1,329 @@
+"""The validated, frozen input tree of a flight: TOML in, dict out.
+
+SI inside; a non-SI number carries its unit in its name (``_deg``, ``_hz``) and is converted by
+the accessors (``Throw.spin_radps`` …). Unknown keys, wrong types and out-of-range values raise
+:class:`ConfigError`, whose message names the dotted key, the value and the allowed range.
+
+The public contract (issue 4) is the set of keys below; ``default_config()`` is the paper's
+typical boomerang and throw with the paper's own assumptions (REFERENCE_CASES.md §1, k0 = kα = −1,
+lift at the quarter chord, trimmed) — the *paper-reproduction setting*.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from pathlib import Path
+from typing import Any, Literal
+
+import tomli_w
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+__all__ = [
+    "Air",
+    "Boomerang",
+    "Config",
+    "ConfigError",
+    "Model",
+    "Section",
+    "Solver",
+    "Throw",
+    "config_from_dict",
+    "default_config",
+    "dump_toml",
+    "load_config",
+    "override",
+    "parse_value",
+]
+
+
+class ConfigError(ValueError):
+    """An invalid configuration; the message names the key, the value and the allowed range."""
+
+
+class _Node(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, validate_default=True)
+
+
+Finite = {"allow_inf_nan": False}
+
+
+class Boomerang(_Node):
+    """Geometry and mass of the boomerang (paper's model: N identical radial blades)."""
+
+    blades: int = Field(2, ge=1, le=8, description="number of blades N")
+    radius_m: float = Field(0.15, gt=0.0, le=1.0, description="blade radius R [m]", **Finite)
+    chord_m: float = Field(0.04, gt=0.0, le=0.3, description="blade chord C [m]", **Finite)
+    thickness_m: float = Field(0.002, gt=0.0, le=0.03, description="blade thickness [m]", **Finite)
+    mass_kg: float = Field(0.05, gt=0.0, le=1.0, description="mass m [kg]", **Finite)
+    lift_offset_m: float | None = Field(
+        None,
+        ge=0.0,
+        le=0.15,
+        description="R_offset: lift from the mid-chord line [m]; default chord/4",
+        **Finite,
+    )
+    inertia_z_kgm2: float | None = Field(
+        None, gt=0.0, le=1.0, description="I_z about the disc normal [kg m²]", **Finite
+    )
+    inertia_x_kgm2: float | None = Field(
+        None, gt=0.0, le=1.0, description="I_x = I_y in-plane [kg m²]", **Finite
+    )
+    pitch_deg: float = Field(
+        5.0, ge=-20.0, le=20.0, description="blade pitch, leading edge up [deg]", **Finite
+    )
+    preset: str | None = Field(
+        None, description="planform preset for the blade-element model (boomsim presets)"
+    )
+
+    @property
+    def offset_m(self) -> float:
+        """R_offset [m]: the given value or the quarter chord (the paper's choice)."""
+        return self.chord_m / 4.0 if self.lift_offset_m is None else self.lift_offset_m
+
+    @property
+    def iz_kgm2(self) -> float:
+        """I_z [kg m²]: given, or N thin radial rods of length R: m·R²/3 (NOTES.md)."""
+        if self.inertia_z_kgm2 is not None:
+            return self.inertia_z_kgm2
+        return self.mass_kg * self.radius_m**2 / 3.0
+
+    @property
+    def ix_kgm2(self) -> float:
+        """I_x = I_y [kg m²]: given, or the spin average of a thin planar body, I_z/2."""
+        return self.iz_kgm2 / 2.0 if self.inertia_x_kgm2 is None else self.inertia_x_kgm2
+
+
+class Section(_Node):
+    """The blade section: constants directly (any finite k), or a named section and polar source."""
+
+    name: str | None = Field(None, description="section preset or .dat file (boomsim airfoil)")
+    source: str | None = Field(None, description="polar source: thin, neuralfoil, xfoil, FILE.csv")
+    cl0_plus: float = Field(
+        0.4, ge=-3.0, le=3.0, description="Cl0+ at zero disc incidence (forward flow)", **Finite
+    )
+    cla_plus_per_rad: float = Field(
+        5.5, ge=0.0, le=10.0, description="Clα+ forward lift slope [1/rad]", **Finite
+    )
+    k0: float = Field(-1.0, ge=-10.0, le=10.0, description="k0 = Cl0−/Cl0+", **Finite)
+    k_alpha: float = Field(-1.0, ge=-10.0, le=10.0, description="kα = Clα−/Clα+", **Finite)
+    cd0: float = Field(0.03, ge=0.0, le=2.0, description="profile drag coefficient Cd0", **Finite)
+
+    @model_validator(mode="after")
+    def _source_needs_name(self) -> Section:
+        if self.source is not None and self.name is None:
+            raise ValueError("section.source needs section.name (a section to compute polars of)")
+        return self
+
+
+class Air(_Node):
+    """The atmosphere."""
+
+    density_kgpm3: float = Field(1.225, gt=0.0, le=2.0, description="ρ [kg/m³]", **Finite)
+    viscosity_pas: float = Field(1.81e-5, gt=0.0, le=1e-3, description="μ [Pa s]", **Finite)
+    gravity_mps2: float = Field(9.81, gt=0.0, le=30.0, description="g [m/s²]", **Finite)
+    wind_mps: tuple[float, float, float] = Field(
+        (0.0, 0.0, 0.0), description="constant wind (x, y, z) in the earth frame [m/s]"
+    )
+    wind_profile_mps: tuple[float, float, float] = Field(
+        (0.0, 0.0, 0.0), description="power-law wind at the reference height [m/s]"
+    )
+    wind_reference_height_m: float = Field(10.0, gt=0.0, le=100.0, **Finite)
+    wind_profile_exponent: float = Field(1.0 / 7.0, ge=0.0, le=1.0, **Finite)
+
+    @model_validator(mode="after")
+    def _finite_wind(self) -> Air:
+        for key in ("wind_mps", "wind_profile_mps"):
+            values = getattr(self, key)
+            if not all(math.isfinite(v) and abs(v) <= 40.0 for v in values):
+                raise ValueError(f"air.{key} = {list(values)}: each component in [-40, 40] m/s")
+        return self
+
+
+class Throw(_Node):
+    """Launch conditions (right-handed unless ``handedness = "left"``)."""
+
+    speed_mps: float = Field(20.0, gt=0.0, le=60.0, description="launch speed V [m/s]", **Finite)
+    spin_hz: float = Field(10.0, gt=0.0, le=60.0, description="spin [rev/s]", **Finite)
+    launch_angle_deg: float = Field(
+        75.0, gt=0.0, lt=180.0, description="θ at release: spin axis from vertical [deg]", **Finite
+    )
+    heading_deg: float = Field(
+        0.0, ge=-360.0, le=360.0, description="initial heading from x [deg]", **Finite
+    )
+    elevation_deg: float = Field(
+        0.0, ge=-45.0, le=60.0, description="velocity above the horizon [deg] (6-DOF)", **Finite
+    )
+    handedness: Literal["right", "left"] = "right"
+    release_height_m: float = Field(1.5, ge=0.0, le=20.0, **Finite)
+
+    @property
+    def spin_radps(self) -> float:
+        return 2.0 * math.pi * self.spin_hz
+
+    @property
+    def theta_rad(self) -> float:
+        return math.radians(self.launch_angle_deg)
+
+    @property
+    def heading_rad(self) -> float:
+        return math.radians(self.heading_deg)
+
+
+class Model(_Node):
+    """Which flight model, and its switches."""
+
+    name: Literal["paper", "bet"] = "paper"
+    pitching_moment_scale: float = Field(
+        1.0, ge=0.0, le=10.0, description="factor on M_Y (0 and 2 give Figs 22–23)", **Finite
+    )
+    drag: bool = Field(True, description="profile drag and spin-down (false: paper's equations)")
+    trim: bool = Field(True, description="set Cl0+ at launch by the trim condition")
+    misalignment_warn_deg: float = Field(
+        30.0, gt=0.0, le=180.0, description="warn when heading and φ drift apart [deg]", **Finite
+    )
+    elements_per_blade: int = Field(20, ge=2, le=200, description="6-DOF blade elements")
+    induced_inflow: bool = Field(False, description="6-DOF uniform momentum-theory inflow")
+
+
+class Solver(_Node):
+    """Integrator tolerances and limits."""
+
+    rtol: float = Field(1e-8, gt=0.0, le=1e-2, **Finite)
+    atol: float = Field(1e-10, gt=0.0, le=1e-2, **Finite)
+    max_time_s: float = Field(20.0, gt=0.0, le=600.0, description="time limit [s]", **Finite)
+    max_steps: int = Field(200_000, ge=100, le=10_000_000)
+    output_step_s: float = Field(
+        0.01, gt=0.0, le=1.0, description="time between output samples [s]", **Finite
+    )
+
+
+class Config(_Node):
+    """A whole flight: boomerang, section, air, throw, model, solver."""
+
+    boomerang: Boomerang = Boomerang()
+    section: Section = Section()
+    air: Air = Air()
+    throw: Throw = Throw()
+    model: Model = Model()
+    solver: Solver = Solver()
+
+    def to_dict(self) -> dict[str, Any]:
+        """Nested plain dict with the TOML's structure (None values left out)."""
+        return self.model_dump(mode="json", exclude_none=True)
+
+
+# ---------------------------------------------------------------------------------------------
+# Construction, errors, overrides
+
+
+def _field_range(loc: tuple) -> str | None:
+    """The allowed range of the field at ``loc``, from its pydantic constraints."""
+    model: Any = Config
+    info = None
+    for part in loc:
+        if not (isinstance(model, type) and issubclass(model, BaseModel)):
+            return None
+        info = model.model_fields.get(str(part))
+        if info is None:
+            return None
+        model = info.annotation
+    if info is None:
+        return None
+    lo = hi = None
+    lo_open = hi_open = False
+    for meta in info.metadata:
+        for attr, is_lo, is_open in (("gt", 1, 1), ("ge", 1, 0), ("lt", 0, 1), ("le", 0, 0)):
+            value = getattr(meta, attr, None)
+            if value is None:
+                continue
+            if is_lo:
+                lo, lo_open = value, bool(is_open)
+            else:
+                hi, hi_open = value, bool(is_open)
+    if lo is None and hi is None:
+        return None
+    left = ("(" if lo_open else "[") + ("-inf" if lo is None else f"{lo:g}")
+    right = ("inf" if hi is None else f"{hi:g}") + (")" if hi_open else "]")
+    return f"{left}, {right}"
+
+
+def _format_errors(exc: ValidationError) -> str:
+    lines = []
+    for error in exc.errors():
+        loc = tuple(p for p in error["loc"] if not isinstance(p, int))
+        key = ".".join(str(p) for p in loc) or "config"
+        if error["type"] == "extra_forbidden":
+            parent = loc[:-1]
+            allowed = _allowed_keys(parent)
+            lines.append(f"{key}: unknown key (allowed: {', '.join(allowed)})")
+            continue
+        message = error["msg"].removeprefix("Value error, ")
+        got = error.get("input")
+        self_contained = message.startswith(key + ".") or not loc
+        text = message if self_contained else f"{key} = {got!r}: {message}"
+        allowed_range = _field_range(loc)
+        if allowed_range and "allowed range" not in text:
+            text += f" (allowed range {allowed_range})"
+        lines.append(text)
+    return "; ".join(lines)
+
+
+def _allowed_keys(parent: tuple) -> list[str]:
+    model: Any = Config
+    for part in parent:
+        model = model.model_fields[str(part)].annotation
+    return list(model.model_fields)
+
+
+def config_from_dict(data: dict[str, Any] | None = None) -> Config:
+    """Validate a nested dict (the TOML's structure; missing keys take the defaults)."""
+    try:
+        return Config.model_validate(data or {})
+    except ValidationError as exc:
+        raise ConfigError(_format_errors(exc)) from None
+
+
+def default_config() -> Config:
+    """The paper's typical boomerang and throw, in the paper-reproduction setting."""
+    return Config()
+
+
+def load_config(path: str | Path) -> Config:
+    """Read and validate a TOML config file."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise ConfigError(f"config file not found: {path}") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{path}: not valid TOML ({exc})") from None
+    return config_from_dict(data)
+
+
+def dump_toml(config: Config) -> str:
+    """The config as TOML text (round-trips through :func:`load_config`)."""
+    return tomli_w.dumps(config.to_dict())
+
+
+def parse_value(text: str) -> Any:
+    """A ``--set`` value: a TOML literal if it parses (``false``, ``2.5``, ``[1, 0, 0]``), else text."""
+    try:
+        return tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        return text
+
+
+def override(config: Config, changes: dict[str, Any]) -> Config:
+    """A new validated config with ``{"dotted.key": value}`` changes applied."""
+    data = config.to_dict()
+    for dotted, value in changes.items():
+        parts = dotted.split(".")
+        if len(parts) != 2 or parts[0] not in Config.model_fields:
+            tables = ", ".join(Config.model_fields)
+            raise ConfigError(f"{dotted}: keys are <table>.<key> with table one of {tables}")
+        table, key = parts
+        data.setdefault(table, {})[key] = value
+    return config_from_dict(data)

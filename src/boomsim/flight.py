@@ -1,0 +1,201 @@
+"""The immutable result of one flight, shared by both flight models."""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from boomsim._version import __version__
+from boomsim.config import Config, config_from_dict
+
+__all__ = ["SUMMARY_KEYS", "Flight", "load_flight"]
+
+#: The keys of ``Flight.summary()`` (and of ``boomsim fly --json``), in order.
+SUMMARY_KEYS = (
+    "returned",
+    "flight_time_s",
+    "end_reason",
+    "miss_distance_m",
+    "theta_return_deg",
+    "speed_return_mps",
+    "spin_return_hz",
+    "theta_launch_deg",
+    "max_range_m",
+    "x_max_m",
+    "x_min_m",
+    "y_max_m",
+    "y_min_m",
+    "cl0_plus_used",
+    "max_misalignment_deg",
+    "model",
+)
+
+#: Series of ``Flight.series`` (and columns of ``to_dataframe()``), with units in their names.
+SERIES_KEYS = (
+    "t_s",
+    "x_m",
+    "y_m",
+    "z_m",
+    "speed_mps",
+    "spin_hz",
+    "chi",
+    "theta_deg",
+    "phi_deg",
+    "heading_deg",
+    "misalignment_deg",
+)
+
+
+def _frozen(array: np.ndarray) -> np.ndarray:
+    array = np.array(array, dtype=float)
+    array.setflags(write=False)
+    return array
+
+
+@dataclass(frozen=True)
+class Flight:
+    """One simulated flight.
+
+    Attributes
+    ----------
+    series : dict of ndarray
+        Time series (read-only arrays) keyed by :data:`SERIES_KEYS`, positions in the *throw
+        frame*: x along the initial heading, y to the thrower's left, z up, origin on the ground
+        below the release point.
+    state : ndarray (n, m)
+        The model's raw state vector at each time (layout in the model's kernel module).
+    status : str
+        ``"returned"`` or the reason the flight ended (``end_reason``).
+    message : str
+        A readable sentence about how the flight ended.
+    events : tuple of (str, float)
+        Named events with their times [s].
+    config : Config
+        The validated input, as simulated.
+    cl0_plus_used : float
+        Cl0+ used (the trimmed value when ``model.trim``).
+    returned_index : int or None
+        Index of the closest approach when the flight returned.
+    nfev : int
+        Right-hand-side evaluations.
+    warnings : tuple of str
+        Model warnings raised during the flight (also emitted with ``warnings.warn``).
+    version : str
+        boomsim version that made it.
+    """
+
+    series: dict[str, np.ndarray]
+    state: np.ndarray
+    status: str
+    message: str
+    events: tuple[tuple[str, float], ...]
+    config: Config
+    cl0_plus_used: float
+    returned_index: int | None = None
+    nfev: int = 0
+    warnings: tuple[str, ...] = ()
+    version: str = __version__
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "series", {k: _frozen(v) for k, v in self.series.items()})
+        object.__setattr__(self, "state", _frozen(self.state))
+
+    # -- convenience accessors
+    @property
+    def t(self) -> np.ndarray:
+        """Time [s]."""
+        return self.series["t_s"]
+
+    @property
+    def returned(self) -> bool:
+        return self.returned_index is not None
+
+    def summary(self) -> dict[str, Any]:
+        """The flight in numbers: the keys of :data:`SUMMARY_KEYS` (JSON-serialisable)."""
+        s = self.series
+        i = self.returned_index if self.returned_index is not None else len(s["t_s"]) - 1
+        dist = np.hypot(s["x_m"], s["y_m"])
+        out: dict[str, Any] = {
+            "returned": self.returned,
+            "flight_time_s": float(s["t_s"][i]),
+            "end_reason": self.status,
+            "miss_distance_m": float(dist[i]),
+            "theta_return_deg": float(s["theta_deg"][i]),
+            "speed_return_mps": float(s["speed_mps"][i]),
+            "spin_return_hz": float(s["spin_hz"][i]),
+            "theta_launch_deg": float(s["theta_deg"][0]),
+            "max_range_m": float(dist.max()),
+            "x_max_m": float(s["x_m"].max()),
+            "x_min_m": float(s["x_m"].min()),
+            "y_max_m": float(s["y_m"].max()),
+            "y_min_m": float(s["y_m"].min()),
+            "cl0_plus_used": float(self.cl0_plus_used),
+            "max_misalignment_deg": float(np.nanmax(np.abs(s["misalignment_deg"])))
+            if np.any(np.isfinite(s["misalignment_deg"]))
+            else None,
+            "model": self.config.model.name,
+        }
+        return {
+            k: (None if isinstance(v, float) and not math.isfinite(v) else v)
+            for k, v in out.items()
+        }
+
+    def to_dataframe(self) -> pd.DataFrame:
+        """The time series as a table, one row per output time."""
+        return pd.DataFrame({k: np.asarray(v) for k, v in self.series.items()})
+
+    def metadata(self) -> dict[str, Any]:
+        """Everything but the series: summary, events, status, config, version."""
+        return {
+            "summary": self.summary(),
+            "status": self.status,
+            "message": self.message,
+            "events": [list(e) for e in self.events],
+            "warnings": list(self.warnings),
+            "returned_index": self.returned_index,
+            "cl0_plus_used": self.cl0_plus_used,
+            "nfev": self.nfev,
+            "version": self.version,
+            "config": self.config.to_dict(),
+            "state_columns": self.extra.get("state_columns", []),
+        }
+
+    def save(self, path: str | Path) -> Path:
+        """Write the series as CSV (``.csv``) or Parquet (``.parquet``) plus ``<name>.json``."""
+        path = Path(path)
+        table = self.to_dataframe()
+        if path.suffix == ".parquet":
+            table.to_parquet(path, index=False)
+        elif path.suffix == ".csv":
+            table.to_csv(path, index=False)
+        else:
+            raise ValueError(f"save: path must end in .csv or .parquet, got {path.name!r}")
+        path.with_suffix(".json").write_text(json.dumps(self.metadata(), indent=2))
+        return path
+
+
+def load_flight(path: str | Path) -> Flight:
+    """Read a flight written by :meth:`Flight.save` (the raw state is not stored: empty)."""
+    path = Path(path)
+    table = pd.read_parquet(path) if path.suffix == ".parquet" else pd.read_csv(path)
+    meta = json.loads(path.with_suffix(".json").read_text())
+    return Flight(
+        series={k: table[k].to_numpy() for k in table.columns},
+        state=np.empty((len(table), 0)),
+        status=meta["status"],
+        message=meta["message"],
+        events=tuple((str(n), float(t)) for n, t in meta["events"]),
+        config=config_from_dict(meta["config"]),
+        cl0_plus_used=meta["cl0_plus_used"],
+        returned_index=meta["returned_index"],
+        nfev=meta["nfev"],
+        warnings=tuple(meta["warnings"]),
+        version=meta["version"],
+    )

@@ -1,0 +1,71 @@
+"""Driver of the paper's level-flight model: the whole flight in two integration phases.
+
+Phase 0 runs until the heading has turned by π (event 0), phase 1 until the horizontal distance
+to the release point reaches a minimum (event 0 again, now "returned"), so that the far point of
+the path — a maximum of the distance — can never be mistaken for the return.
+
+The right-hand side and events live in :mod:`boomsim.kernels.paper_rhs` and are passed to the
+integrator as *module attributes* (``paper_rhs.rhs``): a jitted function passed by its bare
+global name makes numba refuse to cache the caller ("dynamic globals").
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from boomsim.kernels import paper_rhs
+from boomsim.kernels._jit import jit
+from boomsim.kernels.dopri5 import STATUS_EVENT, dopri5
+from boomsim.kernels.paper_rhs import EV_TURN_OR_RETURN, N_STATE, P_PHASE
+
+_NO_STEP_LIMIT = 1e300  # h_max
+
+
+@jit
+def fly(y0, p, t_end, rtol, atol, max_steps, dt_out):
+    """Integrate a whole flight in its two phases, output every ``dt_out`` seconds.
+
+    Returns ``(t, y, status, event, returned, nfev)``: ``event`` is the index of the event that
+    ended the flight (-1 for none), ``returned`` is True when it ended on the return event.
+    """
+    p0 = p.copy()
+    p0[P_PHASE] = 0.0
+    t1, y1, status, event, nfev = dopri5(
+        paper_rhs.rhs,
+        paper_rhs.events,
+        0.0,
+        y0,
+        p0,
+        t_end,
+        rtol,
+        atol,
+        max_steps,
+        _NO_STEP_LIMIT,
+        dt_out,
+    )
+    if not (status == STATUS_EVENT and event == EV_TURN_OR_RETURN):
+        return t1, y1, status, event, False, nfev
+    p1 = p.copy()
+    p1[P_PHASE] = 1.0
+    t2, y2, status, event, nfev2 = dopri5(
+        paper_rhs.rhs,
+        paper_rhs.events,
+        t1[-1],
+        y1[-1],
+        p1,
+        t_end,
+        rtol,
+        atol,
+        max_steps,
+        _NO_STEP_LIMIT,
+        dt_out,
+    )
+    n1 = t1.size
+    t = np.empty(n1 + t2.size - 1)
+    y = np.empty((n1 + t2.size - 1, N_STATE))
+    t[:n1] = t1
+    y[:n1] = y1
+    t[n1:] = t2[1:]
+    y[n1:] = y2[1:]
+    returned = status == STATUS_EVENT and event == EV_TURN_OR_RETURN
+    return t, y, status, event, returned, nfev + nfev2

@@ -1,0 +1,122 @@
+"""The paper's level-flight model (Eqs 21–27): what it must show (issue 4).
+
+Oracles: the analytic circle of radius V²/(g·tanθ) (Eqs 22–24 with constant θ), the trim values
+of NOTES.md, mirror symmetry, the paper's reported layover (75° → ~55°), tolerance refinement.
+"""
+
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+from boomsim import default_config, override, simulate
+from boomsim._paper_model import MisalignmentWarning, trim_cl0
+
+CIRCLE = {"model.pitching_moment_scale": 0.0, "model.drag": False}
+
+
+def fly(changes=None):
+    return simulate(override(default_config(), changes or {}))
+
+
+def test_trim_values_of_the_notes():
+    """NOTES.md: Cl0+ ≈ 0.38 for the typical boomerang with k0 = −1, ≈ 0.60 with k0 = +1."""
+    assert trim_cl0(default_config()) == pytest.approx(0.38, abs=0.005)
+    plus = override(default_config(), {"section.k0": 1.0, "section.k_alpha": 1.0})
+    assert trim_cl0(plus) == pytest.approx(0.60, abs=0.01)
+
+
+def test_trimmed_flight_without_pitching_moment_is_the_analytic_circle():
+    flight = fly(CIRCLE)
+    s = flight.series
+    cfg = flight.config
+    radius = cfg.throw.speed_mps**2 / (cfg.air.gravity_mps2 * math.tan(cfg.throw.theta_rad))
+    assert flight.returned
+    np.testing.assert_allclose(s["theta_deg"], 75.0, rtol=0, atol=1e-7)
+    np.testing.assert_allclose(s["speed_mps"], 20.0, rtol=1e-12)
+    dist_from_centre = np.hypot(s["x_m"], s["y_m"] - radius)
+    np.testing.assert_allclose(dist_from_centre, radius, rtol=1e-7)
+    summary = flight.summary()
+    assert summary["miss_distance_m"] < 1e-5
+    assert summary["flight_time_s"] == pytest.approx(2 * math.pi * radius / 20.0, rel=1e-6)
+    assert summary["max_misalignment_deg"] < 1e-6
+    assert summary["y_max_m"] == pytest.approx(2 * radius, rel=1e-6)
+
+
+def test_untrimmed_launch_reports_and_warns_about_misalignment():
+    changes = {**CIRCLE, "model.trim": False, "section.cl0_plus": 0.6}
+    with pytest.warns(MisalignmentWarning, match="misalignment_warn_deg"):
+        flight = fly({**changes, "model.misalignment_warn_deg": 5.0})
+    assert flight.summary()["max_misalignment_deg"] > 5.0
+    assert flight.warnings
+    assert flight.summary()["cl0_plus_used"] == 0.6
+
+
+def test_pitching_moment_lays_the_disc_over_about_twenty_degrees():
+    """Paper Fig. 22: 75° at launch to about 55° at the return with M_Y (×1)."""
+    literal = fly({"model.drag": False}).summary()
+    assert literal["returned"]
+    assert 48.0 < literal["theta_return_deg"] < 58.0
+    default = fly().summary()
+    assert default["returned"]
+    assert 48.0 < default["theta_return_deg"] < 58.0
+
+
+def test_double_pitching_moment_lays_over_more():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", MisalignmentWarning)
+        double = fly({"model.drag": False, "model.pitching_moment_scale": 2.0}).summary()
+    single = fly({"model.drag": False}).summary()
+    assert double["theta_return_deg"] < single["theta_return_deg"] - 10.0
+
+
+def test_pitching_moment_makes_the_tear_drop_reach_farther_out():
+    """Paper Fig. 23: with M_Y the path is shifted toward +x (farther out, shorter behind)."""
+    circle = fly(CIRCLE).summary()
+    tear = fly({"model.drag": False}).summary()
+    assert tear["x_max_m"] > circle["x_max_m"] + 0.5
+    assert tear["x_min_m"] > circle["x_min_m"] + 0.5
+
+
+@pytest.mark.parametrize("heading", [0.0, 30.0])
+def test_left_handed_throw_is_the_mirror_image(heading):
+    right = fly({"throw.heading_deg": heading})
+    left = fly({"throw.heading_deg": -heading, "throw.handedness": "left"})
+    np.testing.assert_allclose(left.series["x_m"], right.series["x_m"], atol=1e-12)
+    np.testing.assert_allclose(left.series["y_m"], -right.series["y_m"], atol=1e-12)
+    np.testing.assert_allclose(left.series["theta_deg"], right.series["theta_deg"], atol=1e-12)
+    assert left.summary()["y_min_m"] == pytest.approx(-right.summary()["y_max_m"])
+
+
+def test_heading_rotates_the_throw_but_not_the_throw_frame_summary():
+    a = fly().summary()
+    b = fly({"throw.heading_deg": 40.0}).summary()
+    for key in ("flight_time_s", "miss_distance_m", "x_max_m", "y_max_m", "theta_return_deg"):
+        assert b[key] == pytest.approx(a[key], rel=1e-6, abs=1e-6)
+
+
+def test_tolerance_refinement_converges():
+    """Errors of the return point against a tight reference shrink with rtol."""
+    ref = fly({"solver.rtol": 1e-12, "solver.atol": 1e-13}).summary()
+    errors = []
+    for rtol in (1e-5, 1e-7, 1e-9):
+        s = fly({"solver.rtol": rtol, "solver.atol": rtol * 1e-2}).summary()
+        errors.append(abs(s["flight_time_s"] - ref["flight_time_s"]) + abs(
+            s["theta_return_deg"] - ref["theta_return_deg"]
+        ))
+    assert errors[2] < errors[1] < errors[0]
+    assert errors[2] < 1e-6
+
+
+def test_drag_slows_the_boomerang_and_its_spin():
+    s = fly().summary()
+    assert s["speed_return_mps"] < 20.0
+    assert s["spin_return_hz"] < 10.0
+    literal = fly({"model.drag": False})
+    assert literal.series["spin_hz"][-1] == pytest.approx(10.0, rel=1e-12)
+
+
+def test_paper_model_needs_a_tilted_disc():
+    with pytest.raises(ValueError, match="launch_angle_deg"):
+        fly({"throw.launch_angle_deg": 90.0})

@@ -1,0 +1,38 @@
+"""`boomsim fly`: JSON on stdout only, plots and table written, bad input is one clear line."""
+
+import json
+
+from typer.testing import CliRunner
+
+from boomsim.cli import app
+from boomsim.flight import SUMMARY_KEYS, load_flight
+
+runner = CliRunner()
+
+
+def test_fly_json_parses_and_has_the_summary_keys(tmp_path):
+    result = runner.invoke(app, ["fly", "--json", "--no-plots", "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    summary = json.loads(result.stdout)
+    assert tuple(summary) == SUMMARY_KEYS
+    assert summary["returned"] is True
+
+
+def test_fly_writes_plots_and_a_loadable_table(tmp_path):
+    result = runner.invoke(app, ["fly", "--out", str(tmp_path), "--set", "model.drag=false"])
+    assert result.exit_code == 0, result.output
+    for name in ("ground_track.png", "theta.png", "speed_spin.png", "chi.png", "flight.csv"):
+        assert (tmp_path / name).stat().st_size > 1000
+    flight = load_flight(tmp_path / "flight.csv")
+    assert flight.config.model.drag is False
+    assert flight.summary()["returned"] is True
+
+
+def test_fly_config_file_and_bad_values(tmp_path):
+    path = tmp_path / "c.toml"
+    path.write_text("[throw]\nspeed_mps = 400\n")
+    result = runner.invoke(app, ["fly", str(path), "--json"])
+    assert result.exit_code == 2
+    assert "throw.speed_mps" in result.output and "Traceback" not in result.output
+    result = runner.invoke(app, ["fly", "--set", "throw.spin_hz"])
+    assert result.exit_code == 2 and "dotted.key=value" in result.output

@@ -1,0 +1,72 @@
+"""The validated config tree: defaults, TOML round trip, overrides, errors naming the field."""
+
+import pytest
+
+from boomsim import ConfigError, default_config, dump_toml, load_config, override
+from boomsim.config import config_from_dict, parse_value
+
+
+def test_default_is_the_paper_typical_throw():
+    c = default_config()
+    assert (c.boomerang.blades, c.boomerang.radius_m, c.boomerang.chord_m) == (2, 0.15, 0.04)
+    assert c.boomerang.mass_kg == 0.05 and c.boomerang.offset_m == pytest.approx(0.01)
+    assert (c.throw.speed_mps, c.throw.spin_hz, c.throw.launch_angle_deg) == (20.0, 10.0, 75.0)
+    assert (c.section.k0, c.section.k_alpha) == (-1.0, -1.0)
+    assert c.model.name == "paper" and c.model.trim
+    assert c.boomerang.iz_kgm2 == pytest.approx(0.05 * 0.15**2 / 3)
+
+
+def test_toml_round_trip(tmp_path):
+    c = override(default_config(), {"throw.speed_mps": 22.5, "model.drag": False})
+    path = tmp_path / "throw.toml"
+    path.write_text(dump_toml(c))
+    assert load_config(path) == c
+
+
+def test_config_is_frozen():
+    c = default_config()
+    with pytest.raises(Exception):  # noqa: B017 - pydantic's frozen error
+        c.throw.speed_mps = 3.0
+
+
+def test_set_values_parse_as_toml_literals():
+    assert parse_value("false") is False
+    assert parse_value("2.5") == 2.5
+    assert parse_value("[1, 0, 0]") == [1, 0, 0]
+    assert parse_value("left") == "left"
+    c = override(default_config(), {"throw.handedness": parse_value("left")})
+    assert c.throw.handedness == "left"
+
+
+@pytest.mark.parametrize(
+    "data,needles",
+    [
+        ({"throw": {"speed_mps": -3}}, ["throw.speed_mps", "-3", "(0, 60]"]),
+        ({"throw": {"speedo": 3}}, ["throw.speedo", "unknown key", "speed_mps"]),
+        ({"boomerang": {"blades": 0}}, ["boomerang.blades", "[1, 8]"]),
+        ({"model": {"name": "xx"}}, ["model.name", "'paper' or 'bet'"]),
+        ({"section": {"k0": float("nan")}}, ["section.k0"]),
+        ({"solver": {"rtol": "tight"}}, ["solver.rtol", "tight"]),
+        ({"air": {"wind_mps": [0, 0, 99]}}, ["air.wind_mps", "[-40, 40]"]),
+        ({"weather": {}}, ["weather", "unknown key"]),
+    ],
+)
+def test_errors_name_key_value_and_range(data, needles):
+    with pytest.raises(ConfigError) as info:
+        config_from_dict(data)
+    for needle in needles:
+        assert needle in str(info.value)
+
+
+def test_override_rejects_bad_dotted_keys():
+    with pytest.raises(ConfigError, match="table"):
+        override(default_config(), {"speed_mps": 3})
+
+
+def test_missing_file_is_a_clear_error(tmp_path):
+    with pytest.raises(ConfigError, match="not found"):
+        load_config(tmp_path / "nope.toml")
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[throw\nspeed_mps = 3")
+    with pytest.raises(ConfigError, match="not valid TOML"):
+        load_config(bad)
