@@ -129,7 +129,7 @@ def params_and_state(config: Config) -> tuple[np.ndarray, np.ndarray, float]:
     omega = throw.spin_radps
     phi_dot = air.gravity_mps2 * math.tan(theta) / speed
     q_r = b.blades * 0.5 * air.density_kgpm3 * speed**2 * b.radius_m * b.chord_m
-    _, m_y, _ = kp.moments(b.radius_m * omega / speed, q_r, p)
+    _, m_y, _, _ = kp.loads(b.radius_m * omega / speed, q_r, p)
     # Eq. 26 with φ̈ = 0: θ̇·(2·I·φ̇·cosθ − I_z·ω) = M_Y
     theta_dot = m_y / (2.0 * b.ix_kgm2 * phi_dot * math.cos(theta) - b.iz_kgm2 * omega)
     y0 = np.zeros(kp.N_STATE)

@@ -165,7 +165,12 @@ def drag_scalar(chi):
 
     Returns ``(c_drag, c_spin)``; both checked against quadrature in the tests.
     """
-    c_drag = coefficients_scalar(chi, 1.0, 1.0)[4]
+    return _drag_from_bracket(chi, _brackets(chi)[4])
+
+
+@jit
+def _drag_from_bracket(chi, p_my0):
+    c_drag = 0.5 * chi + 2.0 * p_my0  # C_MY0 at k0 = +1
     c2 = chi * chi
     if chi < SERIES_SWITCH_CHI:
         q = _horner(_series.Q_SPIN, chi)
@@ -182,6 +187,17 @@ def drag_scalar(chi):
     else:
         q = 1.0 / (64.0 * c2)
     return c_drag, 0.25 + 0.25 * c2 - 2.0 * q
+
+
+@jit
+def roll_pitch_drag_scalar(chi, k0):
+    """``(C_MX0, C_MY0, C_D, C_Q)`` from one evaluation of the brackets (flight kernels' hot path).
+
+    Equal to ``coefficients_scalar(chi, k0, ·)[2]``, ``[4]`` and ``drag_scalar(chi)``.
+    """
+    b = _brackets(chi)
+    c_drag, c_spin = _drag_from_bracket(chi, b[4])
+    return chi / 3.0 + (1.0 - k0) * b[2], 0.5 * chi + (1.0 + k0) * b[4], c_drag, c_spin
 
 
 @jit

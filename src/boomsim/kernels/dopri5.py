@@ -78,18 +78,27 @@ def _rms_norm(err, y, y_new, rtol, atol):
 
 
 @jit
-def _dense(y, h, k, theta):
-    """The 4th-order continuous extension at fraction ``theta`` of the last step."""
-    out = y.copy()
+def _dense_into(out, y, h, k, theta):
+    """Write the 4th-order continuous extension at fraction ``theta`` of the step into ``out``."""
     t1 = theta
     t2 = t1 * theta
     t3 = t2 * theta
     t4 = t3 * theta
+    for j in range(y.size):
+        out[j] = y[j]
     for i in range(7):
         row = _P[i]
         w = h * (row[0] * t1 + row[1] * t2 + row[2] * t3 + row[3] * t4)
         if w != 0.0:
-            out += w * k[i]
+            for j in range(y.size):
+                out[j] += w * k[i, j]
+
+
+@jit
+def _dense(y, h, k, theta):
+    """The 4th-order continuous extension at fraction ``theta`` of the last step."""
+    out = np.empty(y.size)
+    _dense_into(out, y, h, k, theta)
     return out
 
 
@@ -181,6 +190,8 @@ def dopri5(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_
     h = min(_initial_step(rhs, t0, y0, f, params, span, rtol, atol), h_max)
     nfev += 1
     k = np.empty((7, n))
+    ytmp = np.empty(n)
+    err = np.empty(n)
     step = 0
     status = STATUS_T_END
     event = -1
@@ -194,23 +205,39 @@ def dopri5(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_
             status = STATUS_FAILED
             break
         k[0] = f
-        k[1] = rhs(t + _C2 * h, y + h * (_A21 * k[0]), params)
-        k[2] = rhs(t + _C3 * h, y + h * (_A31 * k[0] + _A32 * k[1]), params)
-        k[3] = rhs(t + _C4 * h, y + h * (_A41 * k[0] + _A42 * k[1] + _A43 * k[2]), params)
-        k[4] = rhs(
-            t + _C5 * h,
-            y + h * (_A51 * k[0] + _A52 * k[1] + _A53 * k[2] + _A54 * k[3]),
-            params,
-        )
-        k[5] = rhs(
-            t + h,
-            y + h * (_A61 * k[0] + _A62 * k[1] + _A63 * k[2] + _A64 * k[3] + _A65 * k[4]),
-            params,
-        )
-        y_new = y + h * (_B1 * k[0] + _B3 * k[2] + _B4 * k[3] + _B5 * k[4] + _B6 * k[5])
+        for i in range(n):
+            ytmp[i] = y[i] + h * (_A21 * k[0, i])
+        k[1] = rhs(t + _C2 * h, ytmp, params)
+        for i in range(n):
+            ytmp[i] = y[i] + h * (_A31 * k[0, i] + _A32 * k[1, i])
+        k[2] = rhs(t + _C3 * h, ytmp, params)
+        for i in range(n):
+            ytmp[i] = y[i] + h * (_A41 * k[0, i] + _A42 * k[1, i] + _A43 * k[2, i])
+        k[3] = rhs(t + _C4 * h, ytmp, params)
+        for i in range(n):
+            ytmp[i] = y[i] + h * (_A51 * k[0, i] + _A52 * k[1, i] + _A53 * k[2, i] + _A54 * k[3, i])
+        k[4] = rhs(t + _C5 * h, ytmp, params)
+        for i in range(n):
+            ytmp[i] = y[i] + h * (
+                _A61 * k[0, i] + _A62 * k[1, i] + _A63 * k[2, i] + _A64 * k[3, i] + _A65 * k[4, i]
+            )
+        k[5] = rhs(t + h, ytmp, params)
+        y_new = np.empty(n)
+        for i in range(n):
+            y_new[i] = y[i] + h * (
+                _B1 * k[0, i] + _B3 * k[2, i] + _B4 * k[3, i] + _B5 * k[4, i] + _B6 * k[5, i]
+            )
         k[6] = rhs(t + h, y_new, params)
         nfev += 6
-        err = h * (_E1 * k[0] + _E3 * k[2] + _E4 * k[3] + _E5 * k[4] + _E6 * k[5] + _E7 * k[6])
+        for i in range(n):
+            err[i] = h * (
+                _E1 * k[0, i]
+                + _E3 * k[2, i]
+                + _E4 * k[3, i]
+                + _E5 * k[4, i]
+                + _E6 * k[5, i]
+                + _E7 * k[6, i]
+            )
         err_norm = _rms_norm(err, y, y_new, rtol, atol)
         if not np.isfinite(err_norm):
             h *= _MIN_FACTOR
@@ -238,7 +265,7 @@ def dopri5(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_
                 if t_next >= t_stop:
                     break
                 ts[stored] = t_next
-                ys[stored] = _dense(y, h, k, (t_next - t) / h)
+                _dense_into(ys[stored], y, h, k, (t_next - t) / h)
                 stored += 1
                 j_out += 1
         if fired >= 0:
@@ -254,7 +281,7 @@ def dopri5(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_
         rejected = False
         t = t + h
         y = y_new
-        f = k[6].copy()
+        f = k[6].copy()  # the rows of k are overwritten by the next step
         g = g_new
         if dt_out <= 0.0 or t >= t_end:
             ts[stored] = t

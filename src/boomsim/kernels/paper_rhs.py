@@ -29,7 +29,7 @@ import math
 
 import numpy as np
 
-from boomsim.aero.averaged import coefficients_scalar, drag_scalar
+from boomsim.aero.averaged import roll_pitch_drag_scalar
 from boomsim.kernels._jit import jit
 
 # State layout
@@ -67,15 +67,16 @@ EV_TURN_OR_RETURN, EV_DISC_FLAT, EV_UPSIDE_DOWN, EV_SPEED_LOW, EV_SPIN_LOW = ran
 
 
 @jit
-def moments(chi, q_r, p):
-    """Averaged ``(M_X, M_Y, M_Z)`` [N·m] at spin ratio ``chi``; ``q_r = N·½ρV²RC`` [N]."""
-    c = coefficients_scalar(chi, p[P_K0], p[P_KA])
-    m_x = q_r * p[P_RADIUS] * p[P_CL0] * c[2]
-    m_y = p[P_MY_SCALE] * q_r * p[P_OFFSET] * p[P_CL0] * c[4]
-    m_z = 0.0
-    if p[P_CD0] > 0.0:
-        m_z = -q_r * p[P_RADIUS] * p[P_CD0] * drag_scalar(chi)[1]
-    return m_x, m_y, m_z
+def loads(chi, q_r, p):
+    """Averaged ``(M_X, M_Y, M_Z, D)`` [N·m, N] at spin ratio ``chi``; ``q_r = N·½ρV²RC`` [N].
+
+    With α = 0 only the basic (Cl0+) parts enter; kα has no effect in this model.
+    """
+    c_mx0, c_my0, c_drag, c_spin = roll_pitch_drag_scalar(chi, p[P_K0])
+    m_x = q_r * p[P_RADIUS] * p[P_CL0] * c_mx0
+    m_y = p[P_MY_SCALE] * q_r * p[P_OFFSET] * p[P_CL0] * c_my0
+    m_z = -q_r * p[P_RADIUS] * p[P_CD0] * c_spin
+    return m_x, m_y, m_z, q_r * p[P_CD0] * c_drag
 
 
 @jit
@@ -96,10 +97,7 @@ def rhs(t, y, p):
     tan_t = sin_t / cos_t
     q_r = p[P_BLADES] * 0.5 * p[P_RHO] * speed * speed * p[P_RADIUS] * p[P_CHORD]
     chi = p[P_RADIUS] * max(omega, 0.0) / speed
-    m_x, m_y, m_z = moments(chi, q_r, p)
-    drag = 0.0
-    if p[P_CD0] > 0.0:
-        drag = q_r * p[P_CD0] * drag_scalar(chi)[0]
+    m_x, m_y, m_z, drag = loads(chi, q_r, p)
     out = np.empty(N_STATE)
     out[S_X] = speed * math.cos(beta)
     out[S_Y] = speed * math.sin(beta)

@@ -1,0 +1,88 @@
+"""The paper model's default flight: compiled DOPRI5 vs scipy solve_ivp (RK45) with a plain
+Python right-hand side of the same equations, same rtol/atol (1e-8/1e-10), same events."""
+
+import math
+
+import numpy as np
+from run import best_of
+from scipy.integrate import solve_ivp
+
+from boomsim import default_config, simulate
+from boomsim._paper_model import params_and_state
+from boomsim.aero.averaged import coefficients_scalar, drag_scalar
+from boomsim.kernels import paper_flight
+from boomsim.kernels import paper_rhs as kp
+
+
+def python_rhs(t, y, p):
+    """Eqs 23–27 plus drag, in plain Python (the coefficient calls are the package's)."""
+    speed, beta, theta, theta_dot, phi, phi_dot, omega = y[2:9]
+    g, iz, ix = p[kp.P_G], p[kp.P_IZ], p[kp.P_IX]
+    sin_t, cos_t = math.sin(theta), math.cos(theta)
+    q_r = p[kp.P_BLADES] * 0.5 * p[kp.P_RHO] * speed**2 * p[kp.P_RADIUS] * p[kp.P_CHORD]
+    chi = p[kp.P_RADIUS] * omega / speed
+    c = coefficients_scalar.py_func(chi, p[kp.P_K0], p[kp.P_KA])
+    c_drag, c_spin = drag_scalar.py_func(chi)
+    m_x = q_r * p[kp.P_RADIUS] * p[kp.P_CL0] * c[2]
+    m_y = p[kp.P_MY_SCALE] * q_r * p[kp.P_OFFSET] * p[kp.P_CL0] * c[4]
+    m_z = -q_r * p[kp.P_RADIUS] * p[kp.P_CD0] * c_spin
+    drag = q_r * p[kp.P_CD0] * c_drag
+    return [
+        speed * math.cos(beta),
+        speed * math.sin(beta),
+        g * sin_t / cos_t * math.sin(beta - phi) - drag / p[kp.P_MASS],
+        g * sin_t / cos_t * math.cos(beta - phi) / speed,
+        theta_dot,
+        (m_x + ix * phi_dot**2 * sin_t * cos_t - iz * phi_dot * sin_t * omega) / ix,
+        phi_dot,
+        (m_y + iz * theta_dot * omega - 2 * ix * theta_dot * phi_dot * cos_t) / (ix * sin_t),
+        m_z / iz,
+    ]
+
+
+def scipy_flight(y0, p, t_end):
+    def turned(t, y, *_):
+        return math.pi - (y[kp.S_BETA] - p[kp.P_BETA0])
+
+    turned.terminal = True
+    first = solve_ivp(python_rhs, (0, t_end), y0, args=(p,), rtol=1e-8, atol=1e-10, events=turned)
+
+    def closest(t, y, *_):
+        return -(y[0] * math.cos(y[kp.S_BETA]) + y[1] * math.sin(y[kp.S_BETA]))
+
+    closest.terminal = True
+    closest.direction = -1.0
+    return solve_ivp(
+        python_rhs,
+        (first.t[-1], t_end),
+        first.y[:, -1],
+        args=(p,),
+        rtol=1e-8,
+        atol=1e-10,
+        events=closest,
+    )
+
+
+def run():
+    config = default_config()
+    p, y0, _ = params_and_state(config)
+    t_end = config.solver.max_time_s
+    ours_fly = lambda: paper_flight.fly(y0, p, t_end, 1e-8, 1e-10, 200_000, 0.0)  # noqa: E731
+    ours_fly()
+    simulate(config)
+    kernel = best_of(ours_fly, repeat=7, number=5)
+    full = best_of(lambda: simulate(config), repeat=5, number=3)
+    base = best_of(lambda: scipy_flight(y0, p, t_end), repeat=2)
+    ref = scipy_flight(y0, p, t_end)
+    mine = paper_flight.fly(y0, p, t_end, 1e-8, 1e-10, 200_000, 0.0)
+    assert abs(ref.t[-1] - mine[0][-1]) < 1e-5, (ref.t[-1], mine[0][-1])
+    return [
+        ("paper model default flight: kernel vs solve_ivp RK45", kernel, base),
+        ("paper model default flight: simulate() vs solve_ivp", full, base),
+    ]
+
+
+if __name__ == "__main__":
+    for label, ours, base in run():
+        print(f"{label}: {ours * 1e3:.3f} ms vs {base * 1e3:.1f} ms = {base / ours:.0f}x")
+    _ = np
