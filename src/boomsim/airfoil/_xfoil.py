@@ -48,16 +48,28 @@ def find_xfoil() -> str:
     return exe
 
 
+def _sweeps(alpha_deg: np.ndarray) -> tuple[list[float], list[float]]:
+    """Angles to run, up from 0° and down from 0°, with 1° warm-up steps from 0° so that the
+    viscous solution is continued from attached flow rather than started cold."""
+    pos = sorted(float(a) for a in alpha_deg if a >= 0.0)
+    neg = sorted((float(a) for a in alpha_deg if a < 0.0), reverse=True)
+    if pos and pos[0] > 1.0:
+        pos = [float(a) for a in np.arange(0.0, pos[0], 1.0)] + pos
+    if neg and neg[0] < -1.0:
+        start = -1.0 if pos else 0.0
+        neg = [float(a) for a in np.arange(start, neg[0], -1.0)] + neg
+    return pos, neg
+
+
 def _commands(alpha_deg: np.ndarray, re: float | None, n_iter: int, n_crit: float) -> str:
-    pos = sorted(a for a in alpha_deg if a >= 0.0)
-    neg = sorted((a for a in alpha_deg if a < 0.0), reverse=True)
+    pos, neg = _sweeps(alpha_deg)
     lines = ["PLOP", "G F", "", "LOAD foil.dat", "PANE", "OPER"]
     if re is not None:
         lines += [f"VISC {re:.6g}", "VPAR", f"N {n_crit:g}", "", f"ITER {n_iter}"]
     lines += ["PACC", "polar.txt", ""]
     lines += [f"ALFA {a:.4f}" for a in pos]
     if neg:
-        lines += ["INIT"] if re is not None else []
+        lines += ["INIT"] if (re is not None and pos) else []
         lines += [f"ALFA {a:.4f}" for a in neg]
     lines += ["PACC", "", "QUIT", ""]
     return "\n".join(lines)
@@ -131,6 +143,10 @@ def xfoil_polar(
     rows = parse_xfoil_polar(text)
     if proc_rc != 0 and rows.size == 0:
         raise XfoilError(f"xfoil exited with status {proc_rc} and wrote no polar")
+    if rows.size == 0:
+        raise XfoilError("xfoil converged at none of the requested angles")
+    wanted = np.min(np.abs(rows[:, 0][:, None] - a[None, :]), axis=1) < 2e-3
+    rows = rows[wanted]  # drop the warm-up angles
     if rows.size == 0:
         raise XfoilError("xfoil converged at none of the requested angles")
     rows = rows[np.argsort(rows[:, 0])]

@@ -6,8 +6,9 @@ the blade pitch ``p`` (leading edge up):
 ``Cl0+ = Cl_f(p)``, ``Clα+ = Cl_f'(p)``, ``Cl0− = Cl_m(−p)``, ``Clα− = Cl_m'(−p)``,
 ``Cd0+ = Cd_f(p)``, ``Cd0− = Cd_m(−p)``, ``k0 = Cl0−/Cl0+``, ``kα = Clα−/Clα+``.
 
-Slopes are the least-squares line through the polar at ``p + (−2, −1, 0, 1, 2)°`` (for
-thin-airfoil theory this is exact: 2π).
+Slopes and values are the least-squares line through the polar at ``±p + (−2, −1, 0, 1, 2)°``
+(for thin-airfoil theory this is exact: 2π); XFOIL may drop unconverged angles, and at least three
+of the five are needed.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from boomsim.airfoil._errors import AirfoilInputError
+from boomsim.airfoil._errors import AirfoilInputError, XfoilError
 from boomsim.airfoil.section import Section, get_section
 from boomsim.airfoil.sources import compute_polar
 
@@ -166,6 +167,12 @@ def section_constants(
     p = float(pitch_deg)
     fwd = compute_polar(sec, source, re, p + _FIT_OFFSETS_DEG, "forward", **options)
     rev = compute_polar(sec, source, re, -p + _FIT_OFFSETS_DEG, "reversed", **options)
+    for pol in (fwd, rev):
+        if pol.alpha_deg.size < 3:
+            raise XfoilError(
+                f"{pol.source}: only {pol.alpha_deg.size} of 5 angles converged in {pol.flow} "
+                f"flow around {p if pol.flow == 'forward' else -p:g} deg; cannot fit a slope"
+            )
     cl0p, clap = _line(fwd.alpha_deg, fwd.cl, p)
     cl0m, clam = _line(rev.alpha_deg, rev.cl, -p)
     cd0p = float(np.interp(p, fwd.alpha_deg, fwd.cd))
