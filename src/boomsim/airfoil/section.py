@@ -15,6 +15,7 @@ that viscous tools handle badly; :func:`trim_trailing_edge` cuts it to a small b
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -387,7 +388,7 @@ def reversed_section(
     return trim_trailing_edge(m, base_fraction * section.max_thickness)
 
 
-PRESETS = {
+PRESETS: dict[str, Callable[[], Section]] = {
     "standard": standard_section,
     "flat-plate": flat_plate,
     "naca0012": lambda: naca4("0012"),

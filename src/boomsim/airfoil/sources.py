@@ -121,6 +121,7 @@ def compute_polar(
         _check_re(re, src)  # unused by the theory, but a bad value is still a bad input
         return thin_polar(sec, a, flow, base_fraction=base_fraction)
     re_ok = _check_re(re, src)
+    assert re_ok is not None  # _check_re demands it for the viscous sources
     geom = sec if flow == "forward" else reversed_section(sec, base_fraction)
     if src == "neuralfoil":
         from boomsim.airfoil._neuralfoil import neuralfoil_polar, warn_if_low_confidence
@@ -140,7 +141,7 @@ def compute_polar(
                 a,
                 re_ok,
                 flow,
-                **opts,  # type: ignore[arg-type]
+                **opts,
             ),
         )
         warn_if_low_confidence(polar, sec.name)

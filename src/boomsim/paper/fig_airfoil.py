@@ -15,6 +15,7 @@ from __future__ import annotations
 import warnings
 from functools import lru_cache
 from pathlib import Path
+from typing import Any
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -44,7 +45,7 @@ RE = 5.0e4
 ALPHA_DEG = np.arange(-10.0, 15.01, 0.5)
 #: Shaded "region of interest" [deg] per flow.
 ROI_DEG = {"forward": (0.0, 10.0), "reversed": (-10.0, 0.0)}
-_STYLE = {
+_STYLE: dict[str, dict[str, Any]] = {
     "thin": {"color": "tab:blue", "ls": "--"},
     "neuralfoil": {"color": "tab:orange", "ls": "-"},
     "xfoil": {"color": "tab:green", "ls": "-."},
@@ -58,7 +59,11 @@ def _polars(flow: str) -> tuple[dict[str, Polar], tuple[str, ...]]:
     sec = standard_section()
     polars: dict[str, Polar] = {"thin": compute_polar(sec, "thin", RE, ALPHA_DEG, flow)}
     notes: list[str] = []
-    for source, opts in (("neuralfoil", {}), ("xfoil", {"timeout_s": 20.0})):
+    sources: tuple[tuple[str, dict[str, Any]], ...] = (
+        ("neuralfoil", {}),
+        ("xfoil", {"timeout_s": 20.0}),
+    )
+    for source, opts in sources:
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", LowConfidenceWarning)
