@@ -1,0 +1,82 @@
+"""Errors of the JSON API, all in one shape: ``{"detail": [{"loc": KEY, "msg": TEXT}, ...]}``.
+
+``loc`` is the dotted config key the message is about (``"throw.speed_mps"``), a table
+(``"section"``), or one of ``"body"`` (the request itself), ``"toml"``, ``"free"`` and
+``"server"`` (busy, timed out, not available). ``msg`` is the library's own message, unchanged, so
+the page shows the same text as the CLI.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+from fastapi import Request
+from fastapi.responses import JSONResponse
+
+from boomsim.config import Config
+
+__all__ = ["ApiError", "config_error_details", "handle_api_error"]
+
+_TABLES = tuple(Config.model_fields)
+# ConfigError joins several messages with "; ", each starting with its dotted key and then
+# " = value: ..." or ": ...", or (a table's own check) with "table.key ...".
+_KEY_TEXT = r"[A-Za-z_]\w*(?:\.[A-Za-z_]\w*)*"
+_SPLIT = re.compile(
+    r";\s+(?=(?:{t})\.\w|{k}(?: = |: ))".format(t="|".join((*_TABLES, "config")), k=_KEY_TEXT)
+)
+_KEY = re.compile(rf"^({_KEY_TEXT})(?P<after> = |: | |$)")
+
+
+class ApiError(Exception):
+    """An error answered as JSON with a status code and ``detail`` entries."""
+
+    def __init__(
+        self,
+        status_code: int,
+        details: list[dict[str, str]],
+        headers: dict[str, str] | None = None,
+    ) -> None:
+        super().__init__("; ".join(d["msg"] for d in details))
+        self.status_code = status_code
+        self.details = details
+        self.headers = headers
+
+    @classmethod
+    def one(cls, status_code: int, loc: str, msg: str, **kwargs: Any) -> ApiError:
+        """An error with a single ``detail`` entry."""
+        return cls(status_code, [{"loc": loc, "msg": msg}], **kwargs)
+
+
+def config_error_details(message: str) -> list[dict[str, str]]:
+    """Split a :class:`boomsim.ConfigError` message into ``{"loc", "msg"}`` entries.
+
+    Parameters
+    ----------
+    message : str
+        The error's text, e.g. ``"throw.speed_mps = -3: Input should be greater than 0 (allowed
+        range (0, 60])"``.
+
+    Returns
+    -------
+    list of dict
+        One entry per message; ``loc`` is the dotted key the message starts with, or
+        ``"config"`` when it names none.
+    """
+    details = []
+    for part in _SPLIT.split(message.strip()):
+        if not part:
+            continue
+        match = _KEY.match(part)
+        key = match.group(1) if match else ""
+        known = key.split(".")[0] in (*_TABLES, "config")
+        # "thro: unknown key (...)" names a key that is not a table: still that key.
+        loc = key if key and (known or match.group("after") in (" = ", ": ")) else "config"
+        details.append({"loc": loc, "msg": part})
+    return details or [{"loc": "config", "msg": message}]
+
+
+async def handle_api_error(request: Request, exc: Exception) -> JSONResponse:
+    """FastAPI exception handler for :class:`ApiError`."""
+    assert isinstance(exc, ApiError)
+    return JSONResponse({"detail": exc.details}, status_code=exc.status_code, headers=exc.headers)

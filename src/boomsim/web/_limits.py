@@ -1,0 +1,136 @@
+"""What one request may ask of the server: caps on a flight, and on the server's work.
+
+A config over a cap is *rejected* with a 422 naming the field, never silently changed, so that the
+flight a script gets is the flight it asked for.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from boomsim.config import Config
+
+__all__ = ["Limits", "limit_errors"]
+
+_NACA4 = re.compile(r"^naca\d{4}$", re.IGNORECASE)
+
+
+@dataclass(frozen=True)
+class Limits:
+    """The bounds of one server.
+
+    Attributes
+    ----------
+    max_concurrent : int
+        Simulations (flights or tunes) running at once; one more gets HTTP 429.
+    flight_timeout_s : float
+        Wall-clock limit of one flight [s]; past it the request gets HTTP 504.
+    tune_timeout_s : float
+        Wall-clock limit of one tune [s].
+    max_tune_flights : int
+        The tuner's budget of flights (its ``max_flights``).
+    max_flight_time_s : float
+        Cap on ``solver.max_time_s``, the simulated duration of a flight [s].
+    max_elements_per_blade : int
+        Cap on ``model.elements_per_blade`` (the 6-DOF model's cost grows with it).
+    max_steps : int
+        Cap on ``solver.max_steps``.
+    max_samples : int
+        Cap on the output samples of one flight, ``solver.max_time_s / solver.output_step_s``.
+    max_body_bytes : int
+        Largest request body [bytes]; a larger one gets HTTP 413.
+    section_sources : tuple of str
+        Polar sources a request may name in ``section.source``. Sources that read files or run
+        external programs (``FILE.csv``, ``xfoil``) are left out: a web request must not make the
+        server read its disk or start processes.
+    """
+
+    max_concurrent: int = 2
+    flight_timeout_s: float = 30.0
+    tune_timeout_s: float = 120.0
+    max_tune_flights: int = 1000
+    max_flight_time_s: float = 60.0
+    max_elements_per_blade: int = 40
+    max_steps: int = 1_000_000
+    max_samples: int = 20_000
+    max_body_bytes: int = 64 * 1024
+    section_sources: tuple[str, ...] = ("thin",)
+
+    def __post_init__(self) -> None:
+        counts = ("max_concurrent", "max_elements_per_blade", "max_steps", "max_samples")
+        for name in (*counts, "max_tune_flights"):
+            if int(getattr(self, name)) < 1:
+                raise ValueError(f"Limits.{name} must be >= 1, got {getattr(self, name)!r}")
+        for name in ("flight_timeout_s", "tune_timeout_s", "max_flight_time_s"):
+            if not float(getattr(self, name)) > 0:
+                raise ValueError(f"Limits.{name} must be > 0, got {getattr(self, name)!r}")
+
+
+def _section_names() -> tuple[str, ...]:
+    try:
+        from boomsim.airfoil.section import PRESETS
+    except ImportError:  # pragma: no cover - the airfoil package is part of boomsim
+        return ()
+    return tuple(PRESETS)
+
+
+def limit_errors(config: Config, limits: Limits) -> list[tuple[str, str]]:
+    """The ``(dotted key, message)`` of every field of a validated config over a server cap."""
+    errors: list[tuple[str, str]] = []
+    solver, model, section = config.solver, config.model, config.section
+    if solver.max_time_s > limits.max_flight_time_s:
+        errors.append(
+            (
+                "solver.max_time_s",
+                f"solver.max_time_s = {solver.max_time_s:g}: over this server's cap on the flight "
+                f"duration (at most {limits.max_flight_time_s:g} s)",
+            )
+        )
+    if model.elements_per_blade > limits.max_elements_per_blade:
+        errors.append(
+            (
+                "model.elements_per_blade",
+                f"model.elements_per_blade = {model.elements_per_blade}: over this server's cap "
+                f"(at most {limits.max_elements_per_blade})",
+            )
+        )
+    if solver.max_steps > limits.max_steps:
+        errors.append(
+            (
+                "solver.max_steps",
+                f"solver.max_steps = {solver.max_steps}: over this server's cap "
+                f"(at most {limits.max_steps})",
+            )
+        )
+    samples = solver.max_time_s / solver.output_step_s
+    if samples > limits.max_samples:
+        errors.append(
+            (
+                "solver.output_step_s",
+                f"solver.output_step_s = {solver.output_step_s:g}: {samples:.0f} output samples "
+                f"over solver.max_time_s = {solver.max_time_s:g} s, over this server's cap of "
+                f"{limits.max_samples} (use a step of at least "
+                f"{solver.max_time_s / limits.max_samples:.3g} s)",
+            )
+        )
+    if section.source is not None and section.source not in limits.section_sources:
+        allowed = ", ".join(limits.section_sources) or "none"
+        errors.append(
+            (
+                "section.source",
+                f"section.source = {section.source!r}: not allowed on this server "
+                f"(allowed: {allowed})",
+            )
+        )
+    names = _section_names()
+    if section.name is not None and section.name not in names and not _NACA4.match(section.name):
+        allowed = ", ".join((*names, "nacaMPTT"))
+        errors.append(
+            (
+                "section.name",
+                f"section.name = {section.name!r}: this server takes a named section only, "
+                f"no file (allowed: {allowed})",
+            )
+        )
+    return errors

@@ -1,0 +1,461 @@
+"""The FastAPI app of ``boomsim serve``: one page and a JSON API over ``simulate``.
+
+Every request is bounded (see :class:`~boomsim.web.Limits`): the config is validated by the same
+:func:`boomsim.config.config_from_dict` as the CLI's, then checked against the server's caps;
+flights run in a small pool of worker threads behind a non-blocking semaphore (a request over the
+limit gets HTTP 429 at once) and with a wall-clock timeout (HTTP 504). No user text is evaluated
+as code, and only the files of the static folder (and plotly.js from the plotly package) are
+served.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import inspect
+import json
+import math
+import threading
+import tomllib
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+from fastapi import FastAPI, Request
+from fastapi.responses import FileResponse, Response
+
+from boomsim._version import __version__
+from boomsim.config import Config, ConfigError, config_from_dict, default_config, dump_toml
+from boomsim.simulate import simulate
+from boomsim.web._errors import ApiError, config_error_details, handle_api_error
+from boomsim.web._limits import Limits, limit_errors
+
+__all__ = ["DEFAULT_TUNE_FREE", "create_app"]
+
+STATIC_DIR = Path(__file__).parent / "static"
+
+#: The launch conditions the tuner changes when a request names none (the tuner's own default
+#: when it has one).
+DEFAULT_TUNE_FREE = (
+    "throw.speed_mps",
+    "throw.spin_hz",
+    "throw.launch_angle_deg",
+    "throw.heading_deg",
+)
+
+_SECURITY_HEADERS = {
+    "X-Content-Type-Options": "nosniff",
+    "Referrer-Policy": "no-referrer",
+    "Content-Security-Policy": (
+        "default-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; "
+        "script-src 'self'; connect-src 'self'; object-src 'none'; frame-ancestors 'none'"
+    ),
+}
+
+
+def _static_files() -> dict[str, Path]:
+    """The only files the server sends: the static folder's, and plotly.js (offline)."""
+    files = {p.name: p for p in STATIC_DIR.iterdir() if p.is_file()}
+    try:
+        import plotly
+    except ImportError:  # the page then says that plotly is missing
+        return files
+    plotly_js = Path(plotly.__file__).parent / "package_data" / "plotly.min.js"
+    if plotly_js.is_file():
+        files["plotly.min.js"] = plotly_js
+    return files
+
+
+# ---------------------------------------------------------------------------------------------
+# The worker pool
+
+
+class _Runner:
+    """At most ``max_concurrent`` simulations at once, each with a wall-clock timeout.
+
+    A slot is taken before a job starts and given back when the job's thread finishes — not when
+    its request times out — so a slow flight keeps its slot and the server never runs more than
+    the limit. (A compiled flight cannot be interrupted; the caps on ``solver.max_time_s``,
+    ``solver.max_steps`` and the elements bound how long it can keep the slot.)
+    """
+
+    def __init__(self, max_concurrent: int) -> None:
+        self.max_concurrent = max_concurrent
+        self._slots = threading.BoundedSemaphore(max_concurrent)
+        self._pool = ThreadPoolExecutor(max_concurrent, thread_name_prefix="boomsim-web")
+
+    async def run(self, func: Callable[..., Any], *args: Any, timeout_s: float, what: str) -> Any:
+        if not self._slots.acquire(blocking=False):
+            raise ApiError.one(
+                429,
+                "server",
+                f"busy: {self.max_concurrent} simulation(s) already running, this server's "
+                "limit; try again in a moment",
+                headers={"Retry-After": "2"},
+            )
+
+        def job() -> Any:
+            try:
+                return func(*args)
+            finally:
+                self._slots.release()
+
+        try:
+            future = self._pool.submit(job)
+        except RuntimeError:  # pool shut down
+            self._slots.release()
+            raise ApiError.one(503, "server", "the server is shutting down") from None
+        try:
+            return await asyncio.wait_for(asyncio.wrap_future(future), timeout_s)
+        except TimeoutError:
+            raise ApiError.one(
+                504,
+                "server",
+                f"the {what} did not finish within {timeout_s:g} s, this server's limit "
+                "(try a shorter solver.max_time_s, fewer elements or the paper model)",
+            ) from None
+        except ConfigError as exc:
+            raise ApiError(422, config_error_details(str(exc))) from None
+        except ApiError:
+            raise
+        except Exception as exc:
+            raise ApiError.one(
+                500, "server", f"the {what} failed: {type(exc).__name__}: {exc}"
+            ) from None
+
+    def shutdown(self) -> None:
+        self._pool.shutdown(wait=False, cancel_futures=True)
+
+
+# ---------------------------------------------------------------------------------------------
+# Request parsing
+
+
+async def _body(request: Request, limits: Limits) -> bytes:
+    size = request.headers.get("content-length")
+    if size is not None and size.isdigit() and int(size) > limits.max_body_bytes:
+        raise ApiError.one(
+            413, "body", f"request body over {limits.max_body_bytes} bytes, this server's limit"
+        )
+    body = await request.body()
+    if len(body) > limits.max_body_bytes:
+        raise ApiError.one(
+            413, "body", f"request body over {limits.max_body_bytes} bytes, this server's limit"
+        )
+    return body
+
+
+async def _json_object(request: Request, limits: Limits) -> dict[str, Any]:
+    body = await _body(request, limits)
+    if not body.strip():
+        return {}
+    try:
+        data = json.loads(body)
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise ApiError.one(422, "body", f"not valid JSON: {exc}") from None
+    if not isinstance(data, dict):
+        raise ApiError.one(
+            422,
+            "body",
+            f"expected a JSON object with the config's tables ({', '.join(Config.model_fields)})"
+            f", got {type(data).__name__}",
+        )
+    return data
+
+
+def _validated(data: Any, limits: Limits | None) -> Config:
+    """A validated config, checked against the server's caps (``limits``) when given."""
+    if not isinstance(data, dict):
+        raise ApiError.one(422, "config", f"config must be a JSON object, got {data!r}")
+    try:
+        config = config_from_dict(data)
+    except ConfigError as exc:
+        raise ApiError(422, config_error_details(str(exc))) from None
+    if limits is not None:
+        over = limit_errors(config, limits)
+        if over:
+            raise ApiError(422, [{"loc": loc, "msg": msg} for loc, msg in over])
+    return config
+
+
+def _free_keys(free: Any) -> list[str]:
+    if free is None:
+        try:
+            from boomsim.studies import DEFAULT_FREE
+        except ImportError:
+            return list(DEFAULT_TUNE_FREE)
+        return list(DEFAULT_FREE)
+    if not isinstance(free, list) or not free or not all(isinstance(k, str) for k in free):
+        raise ApiError.one(
+            422, "free", f"free must be a non-empty list of dotted keys, got {free!r}"
+        )
+    for key in free:
+        table, _, name = key.partition(".")
+        node = Config.model_fields.get(table)
+        fields = getattr(node.annotation, "model_fields", {}) if node else {}
+        if name not in fields:
+            raise ApiError.one(422, "free", f"free: {key!r} is not a config key (table.key)")
+    return free
+
+
+# ---------------------------------------------------------------------------------------------
+# Results
+
+
+def _finite_list(values: Any) -> list[float | None]:
+    return [v if math.isfinite(v) else None for v in map(float, values)]
+
+
+def _flight_json(flight: Any) -> dict[str, Any]:
+    return {
+        "summary": flight.summary(),
+        "trajectory": {k: _finite_list(v) for k, v in flight.series.items()},
+        "status": flight.status,
+        "message": flight.message,
+        "warnings": list(flight.warnings),
+        "config": flight.config.to_dict(),
+    }
+
+
+def _fly(config: Config) -> Any:
+    return simulate(config)
+
+
+def _tune(config: Config, free: list[str], max_flights: int) -> Any:
+    from boomsim.studies import tune
+
+    options = {}
+    if "max_flights" in inspect.signature(tune).parameters:
+        options["max_flights"] = max_flights
+    return tune(config, free=free, **options)
+
+
+def _tune_available() -> bool:
+    try:
+        from boomsim.studies import tune  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def _json_value(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {str(k): _json_value(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_json_value(v) for v in value]
+    if hasattr(value, "item"):  # numpy scalar
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def _presets() -> list[dict[str, Any]]:
+    """Preset boomerangs: ``boomsim.presets()`` when the package has it, else the planforms."""
+    import boomsim
+
+    descriptions: dict[str, str] = {}
+    planforms: dict[str, Any] = {}
+    try:
+        from boomsim.dynamics import planform
+
+        planforms = dict(getattr(planform, "PRESETS", {}))
+        descriptions = dict(getattr(planform, "PRESET_DESCRIPTIONS", {}))
+    except ImportError:
+        pass
+    if callable(getattr(boomsim, "presets", None)):
+        descriptions = dict(boomsim.presets())
+    out = []
+    for name, description in descriptions.items():
+        entry: dict[str, Any] = {"name": name, "description": description}
+        shape = planforms.get(name)
+        arms = getattr(shape, "arms", None)
+        if arms:
+            geometry = {
+                "blades": len(arms),
+                "radius_m": max(arm.length_m for arm in arms),
+                "chord_m": arms[0].root_chord_m,
+                "thickness_m": shape.thickness_m,
+            }
+            if shape.mass_kg is not None:
+                geometry["mass_kg"] = shape.mass_kg
+            entry["boomerang"] = geometry
+        out.append(entry)
+    return out
+
+
+def _download(text: str, media_type: str, filename: str) -> Response:
+    return Response(
+        text,
+        media_type=media_type,
+        headers={"Content-Disposition": f'attachment; filename="{filename}"'},
+    )
+
+
+# ---------------------------------------------------------------------------------------------
+# The app
+
+
+def create_app(limits: Limits | None = None, warm_up: bool = False) -> FastAPI:
+    """The web app: the page at ``/`` and the JSON API under ``/api``.
+
+    Parameters
+    ----------
+    limits : Limits, optional
+        The server's bounds; default ``Limits()``.
+    warm_up : bool
+        Fly the default throw once at start-up, so that the compiled kernels are loaded (or
+        compiled, after a source change: seconds) before the first visitor throws.
+
+    Returns
+    -------
+    FastAPI
+        The app, for ``uvicorn`` or FastAPI's ``TestClient``.
+    """
+    limits = limits or Limits()
+    runner = _Runner(limits.max_concurrent)
+    files = _static_files()
+
+    async def _warm_up() -> None:
+        with contextlib.suppress(ApiError):
+            await runner.run(_fly, default_config(), timeout_s=600.0, what="warm-up flight")
+
+    @contextlib.asynccontextmanager
+    async def lifespan(app: FastAPI):
+        task = asyncio.create_task(_warm_up()) if warm_up else None
+        yield
+        if task is not None:
+            task.cancel()
+        runner.shutdown()
+
+    app = FastAPI(
+        title="boomsim",
+        version=__version__,
+        summary="Boomerang flight simulation: the page and its JSON API.",
+        lifespan=lifespan,
+        docs_url="/api/docs",
+        redoc_url=None,
+        openapi_url="/api/openapi.json",
+    )
+    app.state.limits = limits
+    app.add_exception_handler(ApiError, handle_api_error)
+
+    @app.middleware("http")
+    async def security_headers(request: Request, call_next):
+        response = await call_next(request)
+        for key, value in _SECURITY_HEADERS.items():
+            response.headers.setdefault(key, value)
+        return response
+
+    @app.get("/", include_in_schema=False)
+    def index() -> FileResponse:
+        return FileResponse(STATIC_DIR / "index.html", media_type="text/html")
+
+    @app.get("/static/{name}", include_in_schema=False)
+    def static(name: str) -> FileResponse:
+        path = files.get(name)  # a fixed table of names: nothing else, no path is ever joined
+        if path is None:
+            raise ApiError.one(404, "path", f"no such file: {name!r}")
+        return FileResponse(path)
+
+    @app.get("/api/schema")
+    def schema() -> dict[str, Any]:
+        """The config's JSON schema (the same pydantic model the CLI validates with)."""
+        return Config.model_json_schema()
+
+    @app.get("/api/defaults")
+    def defaults() -> dict[str, Any]:
+        """The default config as nested JSON (the TOML's structure)."""
+        return default_config().to_dict()
+
+    @app.get("/api/limits")
+    def get_limits() -> dict[str, Any]:
+        """This server's caps and the tuner's availability."""
+        return {**asdict(limits), "tune_available": _tune_available()}
+
+    @app.get("/api/presets")
+    def presets() -> dict[str, Any]:
+        """Preset boomerangs (name, description and, where known, their geometry)."""
+        names = []
+        with contextlib.suppress(ImportError):
+            from boomsim.airfoil.section import PRESETS as SECTIONS
+
+            names = list(SECTIONS)
+        return {"presets": _presets(), "sections": names}
+
+    @app.post("/api/fly")
+    async def fly(request: Request) -> dict[str, Any]:
+        """Fly a config (nested JSON, missing keys take the defaults; ``{}`` is the default)."""
+        config = _validated(await _json_object(request, limits), limits)
+        flight = await runner.run(_fly, config, timeout_s=limits.flight_timeout_s, what="flight")
+        return _flight_json(flight)
+
+    @app.post("/api/flight.csv")
+    async def flight_csv(request: Request) -> Response:
+        """Fly a config and answer the flight table as CSV (the CLI's ``flight.csv``)."""
+        config = _validated(await _json_object(request, limits), limits)
+        flight = await runner.run(_fly, config, timeout_s=limits.flight_timeout_s, what="flight")
+        return _download(flight.to_dataframe().to_csv(index=False), "text/csv", "flight.csv")
+
+    @app.post("/api/config.toml")
+    async def config_toml(request: Request) -> Response:
+        """The validated config (nested JSON in) as TOML text."""
+        config = _validated(await _json_object(request, limits), None)
+        return _download(dump_toml(config), "application/toml", "boomsim.toml")
+
+    @app.post("/api/toml")
+    async def from_toml(request: Request) -> dict[str, Any]:
+        """TOML text in (the body), the validated config out as nested JSON."""
+        body = await _body(request, limits)
+        try:
+            data = tomllib.loads(body.decode("utf-8"))
+        except UnicodeDecodeError as exc:
+            raise ApiError.one(422, "toml", f"not UTF-8 text: {exc}") from None
+        except tomllib.TOMLDecodeError as exc:
+            raise ApiError.one(422, "toml", f"not valid TOML: {exc}") from None
+        return {"config": _validated(data, None).to_dict()}
+
+    @app.post("/api/tune")
+    async def tune(request: Request) -> dict[str, Any]:
+        """Tune the launch: ``{"config": {...}, "free": ["throw.speed_mps", ...]}``."""
+        if not _tune_available():
+            raise ApiError.one(
+                501,
+                "server",
+                "throw tuning is not available in this boomsim (boomsim.studies.tune is missing)",
+            )
+        data = await _json_object(request, limits)
+        unknown = sorted(set(data) - {"config", "free"})
+        if unknown:
+            raise ApiError.one(
+                422, f"body.{unknown[0]}", f"{unknown[0]}: unknown key (allowed: config, free)"
+            )
+        config = _validated(data.get("config", {}), limits)
+        free = _free_keys(data.get("free"))
+        result = await runner.run(
+            _tune,
+            config,
+            free,
+            limits.max_tune_flights,
+            timeout_s=limits.tune_timeout_s,
+            what="tune",
+        )
+        answer: dict[str, Any] = {
+            "values": _json_value(dict(getattr(result, "values", {}) or {})),
+            "success": bool(getattr(result, "success", False)),
+            "message": str(getattr(result, "message", "")),
+            "free": free,
+        }
+        tuned = getattr(result, "config", None)
+        if isinstance(tuned, Config):
+            answer["config"] = tuned.to_dict()
+        flight = getattr(result, "flight", None)
+        if flight is not None:
+            answer.update(
+                {k: v for k, v in _flight_json(flight).items() if k in ("summary", "trajectory")}
+            )
+        return answer
+
+    return app

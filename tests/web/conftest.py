@@ -1,0 +1,59 @@
+"""Fixtures of the web app's tests: a TestClient, and a real server on a free loopback port."""
+
+from __future__ import annotations
+
+import socket
+import threading
+import time
+import warnings
+
+import pytest
+
+pytest.importorskip("fastapi", reason="the web extra (fastapi) is not installed")
+pytest.importorskip("uvicorn", reason="the web extra (uvicorn) is not installed")
+
+with warnings.catch_warnings():  # starlette's TestClient warns about httpx; it works
+    warnings.simplefilter("ignore")
+    from fastapi.testclient import TestClient
+
+from boomsim.web import Limits, create_app
+
+
+@pytest.fixture(scope="module")
+def client() -> TestClient:
+    """A client of an app with the default limits."""
+    return TestClient(create_app())
+
+
+@pytest.fixture
+def make_client():
+    """A factory: ``make_client(max_concurrent=1)`` is a client of an app with those limits."""
+
+    def make(**limits) -> TestClient:
+        return TestClient(create_app(Limits(**limits)))
+
+    return make
+
+
+@pytest.fixture(scope="session")
+def live_server():
+    """The app under uvicorn in a thread, on a free loopback port; yields its base URL."""
+    import uvicorn
+
+    sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    sock.bind(("127.0.0.1", 0))
+    port = sock.getsockname()[1]
+    config = uvicorn.Config(create_app(), log_level="warning", lifespan="on")
+    server = uvicorn.Server(config)
+    thread = threading.Thread(target=server.run, kwargs={"sockets": [sock]}, daemon=True)
+    thread.start()
+    deadline = time.monotonic() + 30
+    while not server.started:
+        if not thread.is_alive() or time.monotonic() > deadline:
+            pytest.fail("the uvicorn test server did not start")
+        time.sleep(0.05)
+    yield f"http://127.0.0.1:{port}"
+    server.should_exit = True
+    thread.join(timeout=10)
+    sock.close()

@@ -1,0 +1,103 @@
+"""The page in a real browser: Debian's chromium driven by Playwright (never a downloaded one).
+
+``scripts/install-browser.sh`` installs chromium with apt-get; without it this test skips. Set
+``BOOMSIM_WEB_SCREENSHOT=docs/img/web.png`` to also write the documentation's screenshot.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from pathlib import Path
+
+import pytest
+
+CHROMIUM = Path("/usr/bin/chromium")
+ARGS = [
+    "--headless=new",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    # WebGL (the 3-D plot) in software, since the GPU is off.
+    "--enable-unsafe-swiftshader",
+]
+
+
+@pytest.fixture(scope="module")
+def browser():
+    if not CHROMIUM.exists():
+        pytest.skip(f"{CHROMIUM} is missing: run scripts/install-browser.sh (apt-get chromium)")
+    sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed")
+    with sync_api.sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=str(CHROMIUM), args=ARGS)
+        yield browser
+        browser.close()
+
+
+def test_page_throws_and_shows_the_flight(browser, live_server, tmp_path):
+    page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    problems: list[str] = []
+    page.on("pageerror", lambda exc: problems.append(f"page error: {exc}"))
+    page.on(
+        "console",
+        lambda msg: (
+            problems.append(f"console: {msg.text}")
+            if msg.type == "error" and not msg.text.startswith("Failed to load resource")
+            else None
+        ),
+    )
+    # The one error response expected is the 422 of the out-of-range value below.
+    page.on(
+        "response",
+        lambda r: (
+            problems.append(f"HTTP {r.status} {r.url}") if r.status not in (200, 422) else None
+        ),
+    )
+    page.goto(live_server + "/")
+    page.wait_for_selector("body[data-ready='1']", timeout=30_000)
+
+    speed = page.locator('[data-key="throw.speed_mps"]')
+    # An out-of-range value: the server's message appears next to its field, nothing is flown.
+    speed.fill("-3")
+    page.click("#throw")
+    error = page.locator('[data-error-for="throw.speed_mps"]')
+    error.filter(has_text="greater than 0").wait_for(timeout=30_000)
+    assert "allowed range" in error.inner_text()
+    assert page.locator("#plot-3d .main-svg").count() == 0
+
+    speed.fill("22")
+    page.click("#throw")
+    page.wait_for_selector("#plot-top .main-svg", timeout=60_000)
+    page.wait_for_selector("#summary tr[data-key='returned']", timeout=30_000)
+    assert error.inner_text() == ""
+    assert page.locator("#plot-3d .main-svg").count() >= 1
+    assert page.locator("#plot-theta .main-svg").count() >= 1
+    returned = page.locator("#summary tr[data-key='returned'] td").nth(1).inner_text()
+    assert returned in ("true", "false")
+    model = page.locator("#summary tr[data-key='model'] td").nth(1).inner_text()
+    assert model == "paper"
+
+    # Keep it and throw again with another spin: the table compares the two.
+    page.check("#compare")
+    page.locator('[data-key="throw.spin_hz"]').fill("11")
+    page.click("#throw")
+    page.wait_for_selector("#summary th:nth-child(3)", timeout=30_000)
+    assert page.locator("#summary thead th").all_inner_texts() == [
+        "key",
+        "this throw",
+        "previous",
+    ]
+
+    page.locator("#summary").scroll_into_view_if_needed()
+    shot = tmp_path / "web.png"
+    page.screenshot(path=str(shot), full_page=True)
+    assert shot.stat().st_size > 10_000
+    target = os.environ.get("BOOMSIM_WEB_SCREENSHOT")
+    if target:
+        shutil.copyfile(shot, target)
+    assert not problems, problems
+    page.close()
