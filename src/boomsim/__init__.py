@@ -19,7 +19,23 @@ from boomsim.config import (
     override,
 )
 from boomsim.flight import SUMMARY_KEYS, Flight, load_flight
+from boomsim.presets import preset_boomerang, presets
 from boomsim.simulate import simulate
+
+
+def blade_element_loads(config, speed_mps, spin_hz, azimuth_deg, disk_aoa_deg=0.0):
+    """Instantaneous blade-element loads in the disc frame (see ``boomsim._bet_model``)."""
+    from boomsim._bet_model import blade_element_loads as _loads
+
+    return _loads(config, speed_mps, spin_hz, azimuth_deg, disk_aoa_deg)
+
+
+def compare_averaging(config, speed_mps, spin_hz, disk_aoa_deg=0.0):
+    """Revolution average of the blade-element loads vs the paper's closed forms."""
+    from boomsim._bet_model import compare_averaging as _compare
+
+    return _compare(config, speed_mps, spin_hz, disk_aoa_deg)
+
 
 __all__ = [
     "SUMMARY_KEYS",
@@ -31,10 +47,14 @@ __all__ = [
     "__version__",
     "averaged_coefficients",
     "averaged_loads",
+    "blade_element_loads",
+    "compare_averaging",
     "default_config",
     "dump_toml",
     "load_config",
     "load_flight",
     "override",
+    "preset_boomerang",
+    "presets",
     "simulate",
 ]

@@ -151,8 +151,9 @@ def simulate_paper(config: Config) -> Flight:
     """Fly ``config`` with the paper's level-flight model."""
     p, y0, cl0 = params_and_state(config)
     solver = config.solver
+    rtol, atol = solver.tolerances("paper")
     t, y, status, event, returned, nfev = paper_flight.fly(
-        y0, p, solver.max_time_s, solver.rtol, solver.atol, solver.max_steps, solver.output_step_s
+        y0, p, solver.max_time_s, rtol, atol, solver.max_steps, solver.output_step_s
     )
     if returned:
         reason = "returned"

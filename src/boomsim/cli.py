@@ -113,7 +113,9 @@ def build_config(
     if model is not None:
         changes["model.name"] = model
     if preset is not None:
-        changes["boomerang.preset"] = preset
+        from boomsim.presets import preset_boomerang
+
+        changes.update({f"boomerang.{k}": v for k, v in preset_boomerang(preset).items()})
     for item in sets or []:
         if "=" not in item:
             raise ConfigError(f"--set {item!r}: expected dotted.key=value, e.g. model.drag=false")
@@ -200,3 +202,26 @@ def main() -> None:  # pragma: no cover - entry point
 
 def _print_json(data: dict) -> None:
     sys.stdout.write(json.dumps(data, indent=2, allow_nan=False) + "\n")
+
+
+def _register_commands() -> None:
+    """Commands whose bodies live in their own modules (``register(app)`` each)."""
+    import importlib
+
+    try:
+        from boomsim.cli_airfoil import airfoil_command
+    except ImportError:  # pragma: no cover - the airfoil package is part of boomsim
+        pass
+    else:
+        app.command("airfoil")(user_errors(airfoil_command))
+    for name in ("boomsim.cli_bet", "boomsim.cli_studies", "boomsim.cli_serve"):
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            if exc.name != name:
+                raise
+            continue
+        module.register(app)
+
+
+_register_commands()

@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 import tomllib
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, ClassVar, Literal
 
 import tomli_w
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
@@ -73,8 +73,22 @@ class Boomerang(_Node):
         5.0, ge=-20.0, le=20.0, description="blade pitch, leading edge up [deg]", **Finite
     )
     preset: str | None = Field(
-        None, description="planform preset for the blade-element model (boomsim presets)"
+        None,
+        description="planform preset of the 6-DOF model (boomsim presets); default: N straight "
+        "radial blades from the keys above",
     )
+
+    @model_validator(mode="after")
+    def _known_preset(self) -> Boomerang:
+        if self.preset is not None:
+            from boomsim.dynamics.planform import PRESETS
+
+            if self.preset not in PRESETS:
+                raise ValueError(
+                    f"boomerang.preset = {self.preset!r}: unknown preset "
+                    f"(allowed: {', '.join(PRESETS)})"
+                )
+        return self
 
     @property
     def offset_m(self) -> float:
@@ -83,20 +97,35 @@ class Boomerang(_Node):
 
     @property
     def iz_kgm2(self) -> float:
-        """I_z [kg m²]: given, or N thin radial rods of length R: m·R²/3 (NOTES.md)."""
+        """I_z [kg m²]: given, else the preset's planform, else N thin radial rods: m·R²/3."""
         if self.inertia_z_kgm2 is not None:
             return self.inertia_z_kgm2
+        if self.preset is not None:
+            from boomsim.presets import preset_inertia
+
+            return preset_inertia(self.preset)[0]
         return self.mass_kg * self.radius_m**2 / 3.0
 
     @property
     def ix_kgm2(self) -> float:
-        """I_x = I_y [kg m²]: given, or the spin average of a thin planar body, I_z/2."""
-        return self.iz_kgm2 / 2.0 if self.inertia_x_kgm2 is None else self.inertia_x_kgm2
+        """I_x = I_y [kg m²]: given, else the preset's spin average, else I_z/2 (thin plate)."""
+        if self.inertia_x_kgm2 is not None:
+            return self.inertia_x_kgm2
+        if self.preset is not None and self.inertia_z_kgm2 is None:
+            from boomsim.presets import preset_inertia
+
+            return preset_inertia(self.preset)[1]
+        return self.iz_kgm2 / 2.0
 
 
 class Section(_Node):
     """The blade section: constants directly (any finite k), or a named section and polar source."""
 
+    mode: Literal["auto", "constants", "polars"] = Field(
+        "auto",
+        description="auto: the paper model uses the constants, the 6-DOF model the polars of "
+        "`name` (default: the standard section)",
+    )
     name: str | None = Field(None, description="section preset or .dat file (boomsim airfoil)")
     source: str | None = Field(None, description="polar source: thin, neuralfoil, xfoil, FILE.csv")
     cl0_plus: float = Field(
@@ -154,6 +183,13 @@ class Throw(_Node):
     elevation_deg: float = Field(
         0.0, ge=-45.0, le=60.0, description="velocity above the horizon [deg] (6-DOF)", **Finite
     )
+    disc_aoa_deg: float = Field(
+        0.0,
+        ge=-30.0,
+        le=30.0,
+        description="disc angle of attack at release [deg] (6-DOF)",
+        **Finite,
+    )
     handedness: Literal["right", "left"] = "right"
     release_height_m: float = Field(1.5, ge=0.0, le=20.0, **Finite)
 
@@ -189,13 +225,36 @@ class Model(_Node):
 class Solver(_Node):
     """Integrator tolerances and limits."""
 
-    rtol: float = Field(1e-8, gt=0.0, le=1e-2, **Finite)
-    atol: float = Field(1e-10, gt=0.0, le=1e-2, **Finite)
+    rtol: float | None = Field(
+        None, gt=0.0, le=1e-2, description="relative tolerance (default 1e-8; 6-DOF 1e-6)", **Finite
+    )
+    atol: float | None = Field(
+        None,
+        gt=0.0,
+        le=1e-2,
+        description="absolute tolerance (default 1e-10; 6-DOF 1e-8)",
+        **Finite,
+    )
     max_time_s: float = Field(20.0, gt=0.0, le=600.0, description="time limit [s]", **Finite)
     max_steps: int = Field(200_000, ge=100, le=10_000_000)
     output_step_s: float = Field(
         0.01, gt=0.0, le=1.0, description="time between output samples [s]", **Finite
     )
+
+    #: Default tolerances by model: the paper model is cheap, the 6-DOF model resolves every
+    #: revolution (at 1e-6 its return point moves by ~2 cm against 1e-8, at 1/6 of the cost).
+    DEFAULT_TOLERANCES: ClassVar[dict[str, tuple[float, float]]] = {
+        "paper": (1e-8, 1e-10),
+        "bet": (1e-6, 1e-8),
+    }
+
+    def tolerances(self, model: str) -> tuple[float, float]:
+        """``(rtol, atol)`` for ``model``: the given values or the model's defaults."""
+        rtol, atol = self.DEFAULT_TOLERANCES[model]
+        return (
+            self.rtol if self.rtol is not None else rtol,
+            self.atol if self.atol is not None else atol,
+        )
 
 
 class Config(_Node):

@@ -84,7 +84,9 @@ def test_mirrored_planform_flies_the_mirrored_trajectory():
 
 
 def test_trajectory_converges_as_rtol_shrinks():
-    params = _params()
+    # A physical section (kα = +1): with kα = −1 the disc tumbles and neighbouring trajectories
+    # diverge, which measures the chaos, not the integrator.
+    params = _params(section=PHYSICAL)
     y0 = initial_state(20.0, SPIN, THETA, 0.0, 1.8, elevation_rad=0.2)
     ref = integrate_bet(params, y0, 1.0, rtol=1e-11, atol=1e-13, use_events=False).y[-1]
     errors = []

@@ -14,12 +14,12 @@ import numpy as np
 
 from boomsim.dynamics.planform import ElementGeometry, MassProperties
 from boomsim.kernels import bet as _k
+from boomsim.kernels import bet_flight as _flight
 from boomsim.kernels.dopri5 import (
     STATUS_EVENT,
     STATUS_FAILED,
     STATUS_MAX_STEPS,
     STATUS_T_END,
-    dopri5,
 )
 
 __all__ = [
@@ -291,13 +291,17 @@ def initial_state(
     release_height_m: float,
     elevation_rad: float = 0.0,
     spin_phase_rad: float = 0.0,
+    disc_aoa_rad: float = 0.0,
 ) -> np.ndarray:
     """Release state of a right-handed throw (``docs/conventions.md``).
 
-    The disc normal is ``n = (−sinθ·sinφ, sinθ·cosφ, cosθ)`` with ``φ = heading_rad``; the body
-    ``x`` axis points along the forward node direction ``(cosφ, sinφ, 0)`` turned about ``n`` by
-    ``spin_phase_rad``; the velocity is along the heading tilted up by ``elevation_rad``; the spin
-    is ``ω_b = (0, 0, spin)``.
+    The velocity is along the heading ``φ`` tilted up by ``elevation_rad``: ``v̂``. The disc normal
+    ``n`` makes the angle ``θ`` with the vertical and meets the flow at the disc angle of attack
+    ``α`` (``−v̂·n = sin α``, air from below for ``α > 0``), leaning to the thrower's left:
+    ``n = (sinθ·cos ξ, sinθ·sin ξ, cosθ)`` in the heading frame with
+    ``cos ξ = −(sin α + sin(el)·cosθ)/(cos(el)·sinθ)``, ``sin ξ > 0``. With ``α = el = 0`` this is
+    ``n = (−sinθ·sinφ, sinθ·cosφ, cosθ)``. The body ``x`` axis is the forward in-plane direction
+    turned about ``n`` by ``spin_phase_rad``; the spin is ``ω_b = (0, 0, spin)``.
 
     Parameters
     ----------
@@ -308,25 +312,40 @@ def initial_state(
     release_height_m : height of the centre of mass [m]
     elevation_rad : velocity above the horizon [rad]
     spin_phase_rad : rotation of the body about its normal at release [rad]
+    disc_aoa_rad : disc angle of attack at release [rad]
 
     Returns
     -------
     ndarray (14,)
+
+    Raises
+    ------
+    ValueError
+        When no disc attitude has this θ and α for this elevation.
     """
     st, ct = math.sin(theta_rad), math.cos(theta_rad)
+    se, ce = math.sin(elevation_rad), math.cos(elevation_rad)
+    cos_xi = -(math.sin(disc_aoa_rad) + se * ct) / (ce * st)
+    if abs(cos_xi) > 1.0:
+        raise ValueError(
+            "throw: no disc attitude has this launch angle and angle of attack at this elevation"
+        )
+    sin_xi = math.sqrt(1.0 - cos_xi * cos_xi)
     sp, cp = math.sin(heading_rad), math.cos(heading_rad)
-    n = np.array([-st * sp, st * cp, ct])
-    f = np.array([cp, sp, 0.0])
+    # heading frame: (forward, left, up) = ((cp, sp, 0), (-sp, cp, 0), (0, 0, 1))
+    a, b = st * cos_xi, st * sin_xi
+    n = np.array([a * cp - b * sp, a * sp + b * cp, ct])
+    v_hat = np.array([ce * cp, ce * sp, se])
+    f = v_hat - np.dot(v_hat, n) * n
+    f /= np.linalg.norm(f)
     g = np.cross(n, f)
     cs, ss = math.cos(spin_phase_rad), math.sin(spin_phase_rad)
     ex = cs * f + ss * g
     ey = np.cross(n, ex)
     q = _quat_from_matrix(np.column_stack([ex, ey, n]))
-    ce = math.cos(elevation_rad)
-    v = speed_mps * np.array([ce * cp, ce * sp, math.sin(elevation_rad)])
     y0 = np.zeros(_k.N_STATE)
     y0[0:3] = (0.0, 0.0, release_height_m)
-    y0[3:6] = v
+    y0[3:6] = speed_mps * v_hat
     y0[6:10] = q
     y0[10:13] = (0.0, 0.0, spin_radps)
     return y0
@@ -403,6 +422,7 @@ def integrate_bet(
     h_max: float = math.inf,
     t0: float = 0.0,
     use_events: bool = True,
+    dt_out: float = 0.0,
 ) -> BetSolution:
     """Integrate a BET flight with the compiled Dormand–Prince 5(4) integrator.
 
@@ -424,6 +444,8 @@ def integrate_bet(
         Start time [s].
     use_events : bool
         False integrates to ``t_end`` whatever happens (for numerical tests).
+    dt_out : float
+        Output interval [s] (dense output); 0 returns every accepted step.
     """
     y0 = np.ascontiguousarray(y0, dtype=float)
     if y0.shape != (_k.N_STATE,):
@@ -432,9 +454,9 @@ def integrate_bet(
         scalars = params[3].copy()
         scalars[_k.S_EVENTS] = 0.0
         params = (*params[:3], scalars, *params[4:])
-    t, y, status, event, nfev = dopri5(
-        _k.rhs, _k.events, float(t0), y0, params, float(t_end), float(rtol), float(atol),
-        int(max_steps), float(h_max),
+    t, y, status, event, nfev = _flight.fly(
+        y0, params, float(t0), float(t_end), float(rtol), float(atol), int(max_steps),
+        min(float(h_max), 1e300), float(dt_out),
     )  # fmt: skip
     return BetSolution(t=t, y=y, status=int(status), event_index=int(event), nfev=int(nfev))
 

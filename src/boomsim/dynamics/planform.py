@@ -469,9 +469,26 @@ def _triblader_52g() -> Planform:
     )
 
 
+def _paper_v120() -> Planform:
+    """The paper's typical blades built as a real two-blader: two radial arms at 120°.
+
+    Same blades as ``paper-typical`` (R = 0.15 m, C = 0.04 m, pitch 5°, 2 mm, 50 g), joined at an
+    elbow of 120° (Azuma's folding angle) instead of as one straight stick. boomsim's addition:
+    the straight stick cannot fly a return in the 6-DOF model (docs/model.md), this shape can.
+    """
+    arm = dict(length_m=0.15, root_chord_m=0.04, root_pitch_deg=5.0)
+    return Planform(
+        arms=(Arm(azimuth_deg=0.0, **arm), Arm(azimuth_deg=120.0, **arm)),
+        thickness_m=0.002,
+        mass_kg=0.050,
+        description="Paper's typical blades as a 120° two-blader (elbow at the hub), 50 g",
+    )
+
+
 #: The reference boomerangs of ``REFERENCE_CASES.md``; ``"paper-typical"`` is the default.
 PRESETS: dict[str, Planform] = {
     "paper-typical": _paper_typical(),
+    "paper-v120": _paper_v120(),
     "azuma-120": _azuma_120(),
     "triblader-98g": _triblader_98g(),
     "triblader-52g": _triblader_52g(),

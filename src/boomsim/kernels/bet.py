@@ -29,7 +29,8 @@ Element kinematics and loads (``docs/bet.md``)
 ----------------------------------------------
 ``v_rel = Rᵀ(v_e − wind(z)) + ω_b × r + v_i·z_b`` is the element's velocity relative to the air
 (body frame; ``v_i`` the optional induced inflow). ``V_c = v_rel·t`` (> 0: flow from the leading
-edge), ``w = −v_rel·nrm`` (air arriving from below positive); the spanwise component is ignored.
+edge), ``w = −v_rel·nrm`` (air arriving from below positive) evaluated at the three-quarter chord
+from the edge that meets the flow (pitch-rate damping); the spanwise component is ignored.
 Lift is positive toward ``+nrm`` in both flow directions and acts at the quarter chord from the
 edge that meets the flow (``r ± C/4·t``).
 
@@ -163,6 +164,12 @@ def _element_sum(elements, scalars, polar_fwd, polar_rev, vx, vy, vz, wx, wy, wz
         else:
             sgn = -1.0
             avc = -vc
+        # Incidence at the three-quarter chord from the edge that meets the flow (thin-airfoil
+        # collocation point, Pistolesi/Weissinger): it adds the pitch-rate damping of a
+        # rotation about the blade's span. Spin about the normal only adds spanwise velocity
+        # there, so the chordwise speed and the paper's loads are unchanged.
+        d34 = -0.25 * chord * sgn
+        w -= d34 * ((wy * tz - wz * ty) * nx + (wz * tx - wx * tz) * ny + (wx * ty - wy * tx) * nz)
         if tabulated:
             u = math.sqrt(vc * vc + w * w)
             if u == 0.0:

@@ -1,0 +1,386 @@
+"""Friendly layer of the 6-DOF blade-element model: config → planform, section, params → Flight.
+
+Choices (docs/model.md):
+
+* **Planform**: ``boomerang.preset`` if given, else ``boomerang.blades`` straight radial blades of
+  ``radius_m`` and ``chord_m`` (mid-chord line through the centre, pitch ``pitch_deg``) — for two
+  blades the paper's straight stick. Inertia: the planform's full tensor, unless
+  ``boomerang.inertia_z_kgm2``/``inertia_x_kgm2`` are given (then ``diag(I_x, I_x, I_z)``).
+* **Section**: ``section.mode = "auto"`` or ``"polars"`` uses the 360° forward and reversed
+  polars of ``section.name`` (default the shipped standard-section table) at the launch Reynolds
+  number; ``"constants"`` uses ``cl0_plus``, ``cla_plus_per_rad``, ``k0``, ``k_alpha``, ``cd0``
+  as a linear section (the paper's small-angle flow; the blade pitch is then in ``cl0_plus``).
+* **Left-handed** throws are the mirror image of the right-handed twin (``y → −y``).
+* ``model.trim`` and ``model.pitching_moment_scale`` belong to the paper model and are ignored.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from boomsim.config import Config, ConfigError
+from boomsim.dynamics import bet as dyn
+from boomsim.dynamics.planform import (
+    PRESETS,
+    Arm,
+    MassProperties,
+    Planform,
+    discretize,
+    mass_properties,
+)
+from boomsim.flight import Flight
+from boomsim.kernels import bet as kb
+from boomsim.kernels.dopri5 import STATUS_EVENT, STATUS_MAX_STEPS, STATUS_T_END
+
+__all__ = [
+    "AveragingComparison",
+    "blade_element_loads",
+    "compare_averaging",
+    "planform_of",
+    "simulate_bet",
+]
+
+_END = {
+    "ground": "ground",
+    "min_speed": "speed_too_low",
+    "upside_down": "upside_down",
+    "returned": "returned",
+}
+_MESSAGES = {
+    "returned": "The boomerang came back: closest approach to the thrower after a 180° turn.",
+    "ground": "The boomerang hit the ground before it came back.",
+    "speed_too_low": "The speed fell below the minimum before it came back.",
+    "upside_down": "The disc turned upside down.",
+    "time_limit": "The time limit (solver.max_time_s) was reached before the boomerang came back.",
+    "max_steps": "The integrator hit solver.max_steps.",
+    "solver_failure": "The integrator failed (non-finite state or step-size underflow).",
+}
+
+
+def planform_of(config: Config) -> Planform:
+    """The right-handed planform a config describes (preset, or radial blades from the keys)."""
+    b = config.boomerang
+    if b.preset is not None:
+        return PRESETS[b.preset]
+    arms = tuple(
+        Arm(
+            length_m=b.radius_m,
+            root_chord_m=b.chord_m,
+            root_pitch_deg=b.pitch_deg,
+            azimuth_deg=360.0 * i / b.blades,
+        )
+        for i in range(b.blades)
+    )
+    return Planform(arms=arms, thickness_m=b.thickness_m, mass_kg=b.mass_kg)
+
+
+def _mass(config: Config, planform: Planform) -> MassProperties:
+    mass = mass_properties(planform)
+    b = config.boomerang
+    if b.inertia_z_kgm2 is None and b.inertia_x_kgm2 is None:
+        return mass
+    iz = b.inertia_z_kgm2 if b.inertia_z_kgm2 is not None else mass.inertia_b[2, 2]
+    ix = b.inertia_x_kgm2 if b.inertia_x_kgm2 is not None else iz / 2.0
+    return MassProperties(mass_kg=mass.mass_kg, com_b=mass.com_b, inertia_b=np.diag([ix, ix, iz]))
+
+
+def _reynolds(config: Config, chord_m: float) -> float:
+    air = config.air
+    return air.density_kgpm3 * config.throw.speed_mps * chord_m / air.viscosity_pas
+
+
+def _section(config: Config, chord_m: float) -> tuple[object, float]:
+    """The kernel section and the Cl0+ it gives at zero incidence (blade pitch included)."""
+    sec = config.section
+    if sec.mode == "constants":
+        linear = dyn.LinearSection(
+            cl0_plus=sec.cl0_plus,
+            cla_plus_per_rad=sec.cla_plus_per_rad,
+            k0=sec.k0,
+            ka=sec.k_alpha,
+            cd0=sec.cd0,
+        )
+        return linear, sec.cl0_plus
+    from boomsim.airfoil import section_polar_360
+
+    name = sec.name or "standard"
+    re = _reynolds(config, chord_m)
+    try:
+        forward, reverse = section_polar_360(name, re, source=sec.source)
+    except (ValueError, OSError) as exc:
+        raise ConfigError(f"section.name = {name!r}: {exc}") from None
+    table = dyn.TabulatedSection.from_polars(forward, reverse)
+    cl0 = float(np.interp(config.boomerang.pitch_deg, forward.alpha_deg, forward.cl))
+    return table, cl0
+
+
+def _params(config: Config, n_elements: int | None = None):
+    planform = planform_of(config)
+    geometry = discretize(planform, n_elements or config.model.elements_per_blade)
+    mass = _mass(config, planform)
+    section, cl0 = _section(config, float(np.mean(geometry.chord)))
+    air = config.air
+    wind_sign = np.array([1.0, 1.0, 1.0])
+    if config.throw.handedness == "left":  # the right-handed twin flies in the mirrored wind
+        wind_sign[1] = -1.0
+    wind = dyn.Wind(
+        constant_e=tuple(np.array(air.wind_mps) * wind_sign),
+        reference_e=tuple(np.array(air.wind_profile_mps) * wind_sign),
+        reference_height_m=air.wind_reference_height_m,
+        exponent=air.wind_profile_exponent,
+    )
+    options = dyn.BetOptions(induced_inflow=config.model.induced_inflow)
+    params = dyn.pack_params(
+        geometry,
+        mass,
+        section,
+        dyn.Air(density_kgpm3=air.density_kgpm3, gravity_mps2=air.gravity_mps2),
+        wind,
+        options,
+    )
+    return params, geometry, cl0
+
+
+def _initial_state(config: Config) -> np.ndarray:
+    throw = config.throw
+    heading = throw.heading_rad if throw.handedness == "right" else -throw.heading_rad
+    try:
+        return dyn.initial_state(
+            throw.speed_mps,
+            throw.spin_radps,
+            throw.theta_rad,
+            heading,
+            throw.release_height_m,
+            elevation_rad=math.radians(throw.elevation_deg),
+            disc_aoa_rad=math.radians(throw.disc_aoa_deg),
+        )
+    except ValueError as exc:
+        raise ConfigError(
+            f"throw.disc_aoa_deg = {throw.disc_aoa_deg:g} with throw.launch_angle_deg = "
+            f"{throw.launch_angle_deg:g} and throw.elevation_deg = {throw.elevation_deg:g}: {exc}"
+        ) from None
+
+
+def _wrap(angle: np.ndarray) -> np.ndarray:
+    return (angle + np.pi) % (2 * np.pi) - np.pi
+
+
+def _series(config: Config, t: np.ndarray, y: np.ndarray, tip_radius: float) -> dict:
+    """Derived series in the throw frame from the right-handed twin's states."""
+    throw = config.throw
+    sign = 1.0 if throw.handedness == "right" else -1.0
+    heading0 = throw.heading_rad * sign
+    c, s = math.cos(heading0), math.sin(heading0)
+    q = y[:, 6:10]
+    q = q / np.linalg.norm(q, axis=1, keepdims=True)
+    q0, q1, q2, q3 = q.T
+    n_e = np.column_stack(
+        [2 * (q1 * q3 + q0 * q2), 2 * (q2 * q3 - q0 * q1), 1 - 2 * (q1 * q1 + q2 * q2)]
+    )
+    wind = np.array([kb.wind_e(z, _wind_scalars(config, sign)) for z in y[:, 2]])
+    v_air = y[:, 3:6] - wind
+    speed_air = np.linalg.norm(v_air, axis=1)
+    spin = y[:, 12]
+    heading = heading0 + y[:, 13]
+    phi = np.arctan2(-n_e[:, 0], n_e[:, 1])
+    return {
+        "t_s": t,
+        "x_m": c * y[:, 0] + s * y[:, 1],
+        "y_m": sign * (-s * y[:, 0] + c * y[:, 1]),
+        "z_m": y[:, 2],
+        "speed_mps": np.linalg.norm(y[:, 3:6], axis=1),
+        "spin_hz": spin / (2 * math.pi),
+        "chi": tip_radius * np.abs(spin) / np.maximum(speed_air, 1e-9),
+        "theta_deg": np.degrees(np.arccos(np.clip(n_e[:, 2], -1.0, 1.0))),
+        "phi_deg": sign * np.degrees(np.unwrap(phi)),
+        "heading_deg": sign * np.degrees(heading),
+        "misalignment_deg": sign * np.degrees(_wrap(heading - phi)),
+    }
+
+
+def _wind_scalars(config: Config, sign: float) -> np.ndarray:
+    scalars = np.zeros(kb.N_SCALARS)
+    air = config.air
+    scalars[kb.S_WIND0 : kb.S_WIND0 + 3] = np.array(air.wind_mps) * [1.0, sign, 1.0]
+    scalars[kb.S_WINDREF : kb.S_WINDREF + 3] = np.array(air.wind_profile_mps) * [1.0, sign, 1.0]
+    scalars[kb.S_ZREF] = air.wind_reference_height_m
+    scalars[kb.S_Z0] = 0.1
+    scalars[kb.S_WEXP] = air.wind_profile_exponent
+    return scalars
+
+
+def simulate_bet(config: Config) -> Flight:
+    """Fly ``config`` with the 6-DOF blade-element model."""
+    params, geometry, cl0 = _params(config)
+    y0 = _initial_state(config)
+    solver = config.solver
+    rtol, atol = solver.tolerances("bet")
+    sol = dyn.integrate_bet(
+        params,
+        y0,
+        solver.max_time_s,
+        rtol=rtol,
+        atol=atol,
+        max_steps=solver.max_steps,
+        dt_out=solver.output_step_s,
+    )
+    if sol.status == STATUS_EVENT:
+        reason = _END[kb.EVENT_NAMES[sol.event_index]]
+    elif sol.status == STATUS_T_END:
+        reason = "time_limit"
+    elif sol.status == STATUS_MAX_STEPS:
+        reason = "max_steps"
+    else:
+        reason = "solver_failure"
+    returned = reason == "returned"
+    state = sol.y if config.throw.handedness == "right" else dyn.mirror_state(sol.y)
+    series = _series(config, sol.t, sol.y, float(geometry.tip_radius_m))
+    return Flight(
+        series=series,
+        state=state,
+        status=reason,
+        message=_MESSAGES[reason],
+        events=(("release", 0.0), (reason, float(sol.t[-1]))),
+        config=config,
+        cl0_plus_used=cl0,
+        returned_index=(sol.t.size - 1) if returned else None,
+        nfev=sol.nfev,
+        extra={
+            "state_columns": [
+                "x_m",
+                "y_m",
+                "z_m",
+                "vx_mps",
+                "vy_mps",
+                "vz_mps",
+                "q0",
+                "q1",
+                "q2",
+                "q3",
+                "p_radps",
+                "q_radps",
+                "r_radps",
+                "turn_rad",
+            ]  # fmt: skip
+        },
+    )
+
+
+# ---------------------------------------------------------------------------------------------
+# Proofs: instantaneous loads and their revolution average vs the paper's closed forms
+
+
+def _constant_params(config: Config, n_elements: int):
+    """Params of the config with its section as linear constants (for the comparisons)."""
+    from boomsim.config import override
+
+    linear = override(config, {"section.mode": "constants"})
+    return _params(linear, n_elements)
+
+
+def blade_element_loads(
+    config: Config,
+    speed_mps: float,
+    spin_hz: float,
+    azimuth_deg: float,
+    disk_aoa_deg: float = 0.0,
+) -> dyn.DiscLoads:
+    """Loads at one instant, blade 1 at azimuth ψ, in the non-spinning disc frame.
+
+    The same compiled element-load routine as the 6-DOF right-hand side; the section is the
+    config's (polars or constants as ``section.mode`` says). ``lift_n`` along the disc normal,
+    ``roll_nm`` about X, ``pitch_nm`` about Y (``docs/conventions.md``).
+    """
+    _check_speed_spin(speed_mps, spin_hz)
+    params, _, _ = _params(config)
+    return dyn.instantaneous_disc_loads(
+        params,
+        speed_mps,
+        2 * math.pi * spin_hz,
+        math.radians(azimuth_deg),
+        math.radians(disk_aoa_deg),
+    )
+
+
+@dataclass(frozen=True)
+class AveragingComparison:
+    """Revolution average of the instantaneous loads vs the paper's closed forms."""
+
+    chi: float
+    instantaneous: dyn.DiscLoads
+    closed_form: dyn.DiscLoads
+    scale: dyn.DiscLoads
+
+    def relative_errors(self) -> dict[str, float]:
+        """|average − closed form| / scale for each load."""
+        return {
+            name: abs(getattr(self.instantaneous, name) - getattr(self.closed_form, name))
+            / getattr(self.scale, name)
+            for name in ("lift_n", "roll_nm", "pitch_nm")
+        }
+
+
+def _check_speed_spin(speed_mps: float, spin_hz: float) -> None:
+    if not (math.isfinite(speed_mps) and speed_mps > 0):
+        raise ValueError(f"speed_mps = {speed_mps!r}: must be > 0 (allowed range (0, 60])")
+    if not (math.isfinite(spin_hz) and spin_hz >= 0):
+        raise ValueError(f"spin_hz = {spin_hz!r}: must be >= 0 (allowed range [0, 60])")
+
+
+def compare_averaging(
+    config: Config,
+    speed_mps: float,
+    spin_hz: float,
+    disk_aoa_deg: float = 0.0,
+    n_elements: int = 200,
+    n_azimuth: int = 720,
+) -> AveragingComparison:
+    """Average :func:`blade_element_loads` over a revolution and compare with Eqs 6–14.
+
+    The section is taken as the config's constants (``cl0_plus``, ``cla_plus_per_rad``, ``k0``,
+    ``k_alpha``); the closed form uses the planform's blade count, radius, chord and the lift
+    offset C/4 of the blade-element model. The scale of each load is the sum of the magnitudes
+    of its Cl0 part and its α part.
+    """
+    from boomsim.aero.averaged import averaged_loads
+
+    _check_speed_spin(speed_mps, spin_hz)
+    params, geometry, _ = _constant_params(config, n_elements)
+    omega = 2 * math.pi * spin_hz
+    alpha = math.radians(disk_aoa_deg)
+    avg = dyn.revolution_average(params, speed_mps, omega, alpha, n_azimuth)
+    sec = config.section
+    planform = planform_of(config)
+    radius = max(arm.length_m for arm in planform.arms)
+    chord = float(np.mean(geometry.chord))
+    common = dict(
+        density_kgpm3=config.air.density_kgpm3,
+        speed_mps=speed_mps,
+        omega_radps=omega,
+        radius_m=radius,
+        chord_m=chord,
+        lift_offset_m=chord / 4.0,
+        k0=sec.k0,
+        ka=sec.k_alpha,
+        blades=len(planform.arms),
+    )
+    both = averaged_loads(
+        cl0_plus=sec.cl0_plus, cla_plus_per_rad=sec.cla_plus_per_rad, disk_aoa_rad=alpha, **common
+    )
+    part0 = averaged_loads(cl0_plus=sec.cl0_plus, cla_plus_per_rad=0.0, **common)
+    parta = averaged_loads(
+        cl0_plus=0.0, cla_plus_per_rad=sec.cla_plus_per_rad, disk_aoa_rad=alpha, **common
+    )
+    scale = dyn.DiscLoads(
+        *(
+            abs(float(getattr(part0, n))) + abs(float(getattr(parta, n))) or 1.0
+            for n in ("lift_n", "roll_nm", "pitch_nm")
+        )
+    )
+    closed = dyn.DiscLoads(float(both.lift_n), float(both.roll_nm), float(both.pitch_nm))
+    return AveragingComparison(
+        chi=radius * omega / speed_mps, instantaneous=avg, closed_form=closed, scale=scale
+    )

@@ -1,0 +1,147 @@
+"""CLI commands of the 6-DOF blade-element model: presets, check-averaging, compare."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from boomsim.cli import (
+    ConfigArg,
+    PresetOpt,
+    SetOpt,
+    _print_json,
+    build_config,
+    err,
+    out,
+    user_errors,
+)
+
+
+def presets_command(
+    json_out: Annotated[bool, typer.Option("--json", help="Print the presets as JSON.")] = False,
+) -> None:
+    """List the reference boomerangs (use one with --preset NAME)."""
+    from rich.table import Table
+
+    from boomsim.presets import preset_boomerang, presets
+
+    rows = {name: {"description": d, **preset_boomerang(name)} for name, d in presets().items()}
+    if json_out:
+        _print_json(rows)
+        return
+    table = Table(title="boomsim presets", header_style="bold")
+    for column in ("name", "blades", "radius_m", "chord_m", "mass_kg", "description"):
+        table.add_column(column)
+    for name, row in rows.items():
+        table.add_row(
+            name,
+            str(row["blades"]),
+            f"{row['radius_m']:.3f}",
+            f"{row['chord_m']:.4f}",
+            f"{row['mass_kg']:.4f}",
+            row["description"],
+        )
+    out.print(table)
+
+
+def check_averaging_command(
+    config_path: ConfigArg = None,
+    sets: SetOpt = None,
+    preset: PresetOpt = None,
+    speed_mps: Annotated[float, typer.Option("--speed", help="Speed [m/s].")] = 20.0,
+    disk_aoa_deg: Annotated[float, typer.Option("--aoa-deg", help="Disc incidence [deg].")] = 3.0,
+    json_out: Annotated[bool, typer.Option("--json", help="Print the table as JSON.")] = False,
+) -> None:
+    """Revolution average of the blade-element loads vs the paper's closed forms, χ = 0.3…3."""
+    from rich.table import Table
+
+    from boomsim._bet_model import compare_averaging, planform_of
+
+    config = build_config(config_path, None, sets, preset)
+    radius = max(arm.length_m for arm in planform_of(config).arms)
+    rows = []
+    for chi in (0.3, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0):
+        spin_hz = chi * speed_mps / radius / (2 * 3.141592653589793)
+        cmp = compare_averaging(config, speed_mps, spin_hz, disk_aoa_deg)
+        errors = cmp.relative_errors()
+        row = {"chi": chi}
+        for name in ("lift_n", "roll_nm", "pitch_nm"):
+            row[f"{name}_average"] = getattr(cmp.instantaneous, name)
+            row[f"{name}_closed_form"] = getattr(cmp.closed_form, name)
+            row[f"{name}_rel_error"] = errors[name]
+        rows.append(row)
+    if json_out:
+        _print_json({"rows": rows})
+        return
+    table = Table(title="revolution average vs closed forms (error relative to load scale)")
+    for column in ("χ", "lift [N]", "err", "roll [N·m]", "err", "pitch [N·m]", "err"):
+        table.add_column(column, justify="right")
+    for row in rows:
+        cells = [f"{row['chi']:.2f}"]
+        for name in ("lift_n", "roll_nm", "pitch_nm"):
+            cells += [f"{row[f'{name}_average']:.5g}", f"{row[f'{name}_rel_error']:.1e}"]
+        table.add_row(*cells)
+    out.print(table)
+    worst = max(max(r[f"{n}_rel_error"] for n in ("lift_n", "roll_nm", "pitch_nm")) for r in rows)
+    err.print(f"worst relative error {worst:.2e} (issue bound 5e-3)", highlight=False)
+
+
+def compare_command(
+    config_path: ConfigArg = None,
+    sets: SetOpt = None,
+    preset: PresetOpt = None,
+    out_dir: Annotated[Path, typer.Option("--out", help="Folder for the comparison plot.")] = (
+        Path("out")
+    ),
+    json_out: Annotated[bool, typer.Option("--json", help="Print both summaries as JSON.")] = False,
+) -> None:
+    """Fly the same throw with both models; plot them side by side and tabulate the differences."""
+    import warnings
+
+    import matplotlib.pyplot as plt
+    from rich.table import Table
+
+    from boomsim.config import override
+    from boomsim.plotting.flight import plot_ground_track, plot_theta
+    from boomsim.simulate import simulate
+
+    config = build_config(config_path, None, sets, preset)
+    flights = {}
+    for name in ("paper", "bet"):
+        if not json_out:
+            err.print(f"flying ({name} model) …", highlight=False)
+        with warnings.catch_warnings(record=True):
+            warnings.simplefilter("always")
+            flights[name] = simulate(override(config, {"model.name": name}))
+    summaries = {name: f.summary() for name, f in flights.items()}
+    out_dir.mkdir(parents=True, exist_ok=True)
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 5))
+    labels = ["paper (level flight)", "6-DOF blade element"]
+    plot_ground_track(list(flights.values()), labels=labels, ax=ax1)
+    plot_theta(list(flights.values()), labels=labels, ax=ax2)
+    fig.tight_layout()
+    png = out_dir / "compare.png"
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+    if json_out:
+        _print_json(summaries)
+        return
+    table = Table(title="paper model vs 6-DOF blade-element model", header_style="bold")
+    for column in ("key", "paper", "bet", "bet − paper"):
+        table.add_column(column, justify="right")
+    for key in summaries["paper"]:
+        a, b = summaries["paper"][key], summaries["bet"][key]
+        diff = f"{b - a:+.4g}" if isinstance(a, float) and isinstance(b, float) else ""
+        fmt = lambda v: f"{v:.4g}" if isinstance(v, float) else str(v)  # noqa: E731
+        table.add_row(key, fmt(a), fmt(b), diff)
+    out.print(table)
+    err.print(f"plot: {png}", highlight=False)
+
+
+def register(app: typer.Typer) -> None:
+    """Add the commands to the ``boomsim`` app."""
+    app.command("presets")(user_errors(presets_command))
+    app.command("check-averaging")(user_errors(check_averaging_command))
+    app.command("compare")(user_errors(compare_command))

@@ -1,0 +1,18 @@
+"""Driver of the 6-DOF blade-element flight: one compiled call per flight.
+
+The right-hand side and events live in :mod:`boomsim.kernels.bet` and reach the integrator as
+module attributes (``bet.rhs``) so that numba can cache this driver on disk (a jitted function
+passed by its bare global name counts as a "dynamic global" and disables the cache).
+"""
+
+from __future__ import annotations
+
+from boomsim.kernels import bet
+from boomsim.kernels._jit import jit
+from boomsim.kernels.dopri5 import dopri5
+
+
+@jit
+def fly(y0, params, t0, t_end, rtol, atol, max_steps, h_max, dt_out):
+    """Integrate one BET flight; returns ``(t, y, status, event, nfev)`` as ``dopri5``."""
+    return dopri5(bet.rhs, bet.events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_out)

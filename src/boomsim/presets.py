@@ -1,0 +1,54 @@
+"""Reference boomerangs (``REFERENCE_CASES.md``) as named presets for both flight models."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+__all__ = ["preset_boomerang", "preset_inertia", "presets"]
+
+
+def presets() -> dict[str, str]:
+    """Preset names and one-line descriptions (``boomsim presets``)."""
+    from boomsim.dynamics.planform import PRESET_DESCRIPTIONS
+
+    return dict(PRESET_DESCRIPTIONS)
+
+
+def preset_boomerang(name: str) -> dict[str, Any]:
+    """The ``boomerang`` table of a preset: its planform plus the numbers the paper model uses.
+
+    ``radius_m`` is the longest arm, ``chord_m`` the span-weighted mean chord. The inertia is not
+    in the table: with ``preset`` set, both models take it from the planform (the paper model its
+    spin average, :func:`preset_inertia`).
+    """
+    from boomsim.dynamics.planform import PRESETS, discretize, mass_properties
+
+    if name not in PRESETS:
+        raise ValueError(
+            f"boomerang.preset = {name!r}: unknown preset (allowed: {', '.join(PRESETS)})"
+        )
+    planform = PRESETS[name]
+    geometry = discretize(planform, 200)
+    mass = mass_properties(planform)
+    tips = np.array([arm.length_m for arm in planform.arms])
+    chord = float(np.sum(geometry.chord * geometry.dr) / np.sum(geometry.dr))
+    pitches = [arm.root_pitch_deg for arm in planform.arms]
+    return {
+        "preset": name,
+        "blades": len(planform.arms),
+        "radius_m": float(min(max(geometry.tip_radius_m, tips.max()), 1.0)),
+        "chord_m": chord,
+        "thickness_m": planform.thickness_m,
+        "mass_kg": float(mass.mass_kg),
+        "pitch_deg": float(np.mean(pitches)),
+    }
+
+
+def preset_inertia(name: str) -> tuple[float, float]:
+    """``(I_z, I_x)`` of a preset [kg m²]: the planform's tensor averaged over a spin."""
+    from boomsim.dynamics.planform import PRESETS, mass_properties
+
+    inertia = mass_properties(PRESETS[name]).inertia_b
+    return float(inertia[2, 2]), float(0.5 * (inertia[0, 0] + inertia[1, 1]))

@@ -1,0 +1,119 @@
+"""The 6-DOF model behind the public API: simulate(config), blade_element_loads,
+compare_averaging, presets and the CLI commands (issue 5)."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+import boomsim
+from boomsim.cli import app
+
+#: A thrower's launch for the paper's blades built as a 120° two-blader (docs/model.md).
+V120_THROW = {
+    "model.name": "bet",
+    "boomerang.preset": "paper-v120",
+    "throw.speed_mps": 30.5,
+    "throw.spin_hz": 16.7,
+    "throw.launch_angle_deg": 66.0,
+    "throw.elevation_deg": 4.0,
+    "throw.disc_aoa_deg": 1.5,
+}
+runner = CliRunner()
+
+
+def bet(changes=None):
+    return boomsim.override(boomsim.default_config(), {"model.name": "bet", **(changes or {})})
+
+
+def test_default_bet_flight_has_the_summary_keys():
+    flight = boomsim.simulate(bet())
+    summary = flight.summary()
+    assert tuple(summary) == boomsim.SUMMARY_KEYS
+    assert summary["model"] == "bet"
+    assert summary["end_reason"] in {"returned", "ground", "upside_down", "speed_too_low",
+                                     "time_limit"}  # fmt: skip
+    assert np.all(np.isfinite(flight.series["z_m"]))
+
+
+def test_the_thrower_launch_of_the_v120_two_blader_comes_back():
+    summary = boomsim.simulate(boomsim.override(boomsim.default_config(), V120_THROW)).summary()
+    assert summary["returned"]
+    assert summary["miss_distance_m"] < 3.0
+    assert summary["flight_time_s"] > 4.0
+    assert summary["theta_return_deg"] < summary["theta_launch_deg"] - 15  # it lays over
+
+
+def test_left_handed_bet_flight_is_the_mirror_image():
+    right = boomsim.simulate(boomsim.override(boomsim.default_config(), V120_THROW))
+    left = boomsim.simulate(
+        boomsim.override(boomsim.default_config(), {**V120_THROW, "throw.handedness": "left"})
+    )
+    np.testing.assert_allclose(left.series["x_m"], right.series["x_m"], atol=1e-9)
+    np.testing.assert_allclose(left.series["y_m"], -right.series["y_m"], atol=1e-9)
+    np.testing.assert_allclose(left.series["z_m"], right.series["z_m"], atol=1e-9)
+
+
+RNG = np.random.default_rng(2004)
+CASES = [(chi, *RNG.uniform(-2, 2, 2), RNG.uniform(-5, 5)) for chi in (0.3, 0.7, 1.0, 1.6, 3.0)]
+
+
+@pytest.mark.parametrize("chi,k0,ka,aoa_deg", CASES)
+def test_revolution_average_is_the_paper_closed_form(chi, k0, ka, aoa_deg):
+    """Oracle: Eqs 6–14 (averaged_loads). Bound: 0.5 % of each load's scale (issue 5)."""
+    config = boomsim.override(boomsim.default_config(), {"section.k0": k0, "section.k_alpha": ka})
+    spin_hz = chi * 20.0 / 0.15 / (2 * math.pi)
+    cmp = boomsim.compare_averaging(config, 20.0, spin_hz, aoa_deg)
+    assert cmp.chi == pytest.approx(chi)
+    assert max(cmp.relative_errors().values()) < 5e-3
+
+
+def test_blade_element_loads_average_to_compare_averaging():
+    config = boomsim.override(
+        boomsim.default_config(), {"section.mode": "constants", "model.elements_per_blade": 200}
+    )
+    spin_hz = 10.0
+    loads = [boomsim.blade_element_loads(config, 20.0, spin_hz, psi, 2.0) for psi in
+             np.arange(0.0, 360.0, 0.5)]  # fmt: skip
+    cmp = boomsim.compare_averaging(config, 20.0, spin_hz, 2.0)
+    for name in ("lift_n", "roll_nm", "pitch_nm"):
+        mean = np.mean([getattr(x, name) for x in loads])
+        assert mean == pytest.approx(getattr(cmp.instantaneous, name), rel=1e-9, abs=1e-12)
+
+
+def test_blade_element_loads_vary_around_the_revolution():
+    """Two blades: the lift at ψ = 0 (blades across the flight) beats ψ = 90° (along it)."""
+    config = bet({"section.mode": "constants", "section.k0": 1.0, "section.k_alpha": 1.0})
+    across = boomsim.blade_element_loads(config, 20.0, 10.0, 0.0)
+    along = boomsim.blade_element_loads(config, 20.0, 10.0, 90.0)
+    assert across.lift_n > along.lift_n > 0
+
+
+def test_bad_preset_is_named():
+    with pytest.raises(boomsim.ConfigError, match="boomerang.preset"):
+        bet({"boomerang.preset": "frisbee"})
+
+
+def test_cli_presets_check_averaging_fly_and_compare(tmp_path):
+    result = runner.invoke(app, ["presets", "--json"])
+    assert result.exit_code == 0, result.output
+    assert {"paper-typical", "azuma-120", "triblader-98g", "triblader-52g"} <= set(
+        json.loads(result.stdout)
+    )
+    result = runner.invoke(app, ["check-averaging", "--json"])
+    assert result.exit_code == 0, result.output
+    rows = json.loads(result.stdout)["rows"]
+    assert max(r["roll_nm_rel_error"] for r in rows) < 5e-3
+    result = runner.invoke(
+        app, ["fly", "--model", "bet", "--json", "--no-plots", "--out", str(tmp_path)]
+    )
+    assert result.exit_code == 0, result.output
+    assert json.loads(result.stdout)["model"] == "bet"
+    sets = [x for k, v in V120_THROW.items() if k != "model.name" for x in ("--set", f"{k}={v}")]
+    result = runner.invoke(app, ["compare", "--json", "--out", str(tmp_path), *sets])
+    assert result.exit_code == 0, result.output
+    both = json.loads(result.stdout)
+    assert both["paper"]["model"] == "paper" and both["bet"]["returned"] is True
+    assert (tmp_path / "compare.png").stat().st_size > 10_000
