@@ -1,0 +1,353 @@
+"""``boomsim sweep``, ``boomsim montecarlo`` and ``boomsim tune``: parsing and I/O only.
+
+Results go to stdout (tables or ``--json``), progress and notes to stderr. Registered by
+``boomsim.cli`` through :func:`register`.
+"""
+
+from __future__ import annotations
+
+import math
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+
+from boomsim.cli import (
+    ConfigArg,
+    ModelOpt,
+    PresetOpt,
+    SetOpt,
+    _print_json,
+    build_config,
+    err,
+    out,
+    summary_table,
+    user_errors,
+)
+
+WorkersOpt = Annotated[
+    int | None,
+    typer.Option("--workers", help="Run on a local Dask cluster of N single-threaded processes."),
+]
+SchedulerOpt = Annotated[
+    str | None, typer.Option("--scheduler", help="Run on an existing Dask scheduler (ADDRESS).")
+]
+ChunkOpt = Annotated[
+    int | None, typer.Option("--chunk-size", help="Cases per task (default: ≥ 100 ms of work).")
+]
+JsonOpt = Annotated[bool, typer.Option("--json", help="Print only the results as JSON.")]
+NoProgressOpt = Annotated[bool, typer.Option("--no-progress", help="No progress bar on stderr.")]
+
+
+@contextmanager
+def _progress_bar(label: str, enabled: bool = True):
+    """A rich progress bar on stderr (cases done, rate, ETA); yields the callback."""
+    if not enabled:
+        yield None
+        return
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        ProgressColumn,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+    from rich.text import Text
+
+    class RateColumn(ProgressColumn):
+        def render(self, task):
+            speed = task.finished_speed or task.speed
+            return Text("" if speed is None else f"{speed:,.0f} cases/s")
+
+    bar = Progress(
+        TextColumn(label),
+        BarColumn(),
+        MofNCompleteColumn(),
+        RateColumn(),
+        TimeElapsedColumn(),
+        TextColumn("eta"),
+        TimeRemainingColumn(),
+        console=err,
+        transient=False,
+    )
+    task = bar.add_task(label, total=None)
+    state = {"start": None}
+
+    def update(done: int, total: int) -> None:
+        if state["start"] is None:  # resumed cases do not count toward the rate
+            state["start"] = done
+            bar.reset(task, total=total, completed=done)
+            return
+        bar.update(task, completed=done, total=total)
+
+    with bar:
+        yield update
+
+
+def _check_out(path: Path) -> Path:
+    if path.suffix not in (".parquet", ".csv"):
+        raise ValueError(f"--out {path}: the study table must end in .parquet or .csv")
+    return path
+
+
+def _json_safe(value: Any) -> Any:
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if hasattr(value, "item"):
+        return _json_safe(value.item())
+    return value
+
+
+def sweep(
+    config_path: ConfigArg = None,
+    vary: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--vary", help="key=start:stop:n (n values, ends included) or key=a,b,c (repeatable)."
+        ),
+    ] = None,
+    model: ModelOpt = None,
+    sets: SetOpt = None,
+    preset: PresetOpt = None,
+    workers: WorkersOpt = None,
+    scheduler: SchedulerOpt = None,
+    chunk_size: ChunkOpt = None,
+    out_path: Annotated[
+        Path, typer.Option("--out", help="Table of results: .parquet or .csv (resumable).")
+    ] = Path("sweep.parquet"),
+    plot: Annotated[
+        str | None,
+        typer.Option("--plot", help="Metric to plot (e.g. miss_distance_m): png next to --out."),
+    ] = None,
+    json_out: JsonOpt = False,
+    no_progress: NoProgressOpt = False,
+) -> None:
+    """Fly the full grid of the --vary values: one row per case in --out."""
+    from boomsim.studies import parse_vary
+    from boomsim.studies import sweep as run_sweep
+
+    if not vary:
+        raise ValueError("--vary: give at least one key=start:stop:n or key=a,b,c")
+    config = build_config(config_path, model, sets, preset)
+    grid: dict[str, list] = {}
+    for item in vary:
+        key, values = parse_vary(item)
+        if key in grid:
+            raise ValueError(f"--vary {key}: given twice")
+        grid[key] = values
+    _check_out(out_path)
+    if plot is not None:
+        _check_metric(plot)
+    with _progress_bar("sweep", not no_progress) as progress:
+        result = run_sweep(
+            config,
+            grid,
+            workers=workers,
+            scheduler=scheduler,
+            chunk_size=chunk_size,
+            out=out_path,
+            progress=progress,
+        )
+    png = None
+    if plot is not None:
+        from boomsim.studies.plots import save_axes
+
+        png = save_axes(result.plot(plot), out_path.with_name(f"{out_path.stem}_{plot}.png"))
+    table = result.table
+    info = {
+        "out": str(result.out),
+        "cases": len(table),
+        "computed": result.computed,
+        "resumed": result.resumed,
+        "errors": int(table["error"].notna().sum()),
+        "returned": int(table["returned"].fillna(False).astype(bool).sum()),
+        "plot": None if png is None else str(png),
+    }
+    if json_out:
+        _print_json(info)
+        return
+    err.print(
+        f"{info['cases']} cases ({info['computed']} computed, {info['resumed']} resumed): "
+        f"{info['returned']} returned, {info['errors']} failed",
+        highlight=False,
+    )
+    out.print(str(result.out), highlight=False)
+    if png is not None:
+        out.print(str(png), highlight=False)
+
+
+def _check_metric(metric: str) -> None:
+    from boomsim.studies._engine import result_columns
+
+    allowed = [c for c in result_columns([]) if c not in ("case", "end_reason", "model", "error")]
+    if metric not in allowed:
+        raise ValueError(f"--plot {metric!r}: not a summary key (allowed: {', '.join(allowed)})")
+
+
+def montecarlo(
+    config_path: ConfigArg = None,
+    disperse: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--disperse",
+            help="key=normal(mean,sd), uniform(low,high) or triangular(low,mode,high); repeatable.",
+        ),
+    ] = None,
+    n: Annotated[int, typer.Option("--n", help="Number of throws.")] = 1000,
+    seed: Annotated[int, typer.Option("--seed", help="Random seed (same seed, same table).")] = 0,
+    model: ModelOpt = None,
+    sets: SetOpt = None,
+    preset: PresetOpt = None,
+    workers: WorkersOpt = None,
+    scheduler: SchedulerOpt = None,
+    chunk_size: ChunkOpt = None,
+    out_path: Annotated[
+        Path, typer.Option("--out", help="Table of throws: .parquet or .csv (resumable).")
+    ] = Path("mc.parquet"),
+    json_out: JsonOpt = False,
+    no_progress: NoProgressOpt = False,
+) -> None:
+    """Throw --n times with dispersed inputs: percentiles, catch-point scatter and ellipse (png)."""
+    from boomsim.studies import montecarlo as run_mc
+    from boomsim.studies import parse_disperse
+    from boomsim.studies.plots import save_axes
+
+    if not disperse:
+        raise ValueError("--disperse: give at least one key=normal(mean,sd) or similar")
+    if n < 1:
+        raise ValueError(f"--n {n}: at least 1 throw")
+    config = build_config(config_path, model, sets, preset)
+    dists = {}
+    for item in disperse:
+        key, dist = parse_disperse(item)
+        if key in dists:
+            raise ValueError(f"--disperse {key}: given twice")
+        dists[key] = dist
+    _check_out(out_path)
+    with _progress_bar("montecarlo", not no_progress) as progress:
+        result = run_mc(
+            config,
+            dists,
+            n,
+            seed,
+            workers=workers,
+            scheduler=scheduler,
+            chunk_size=chunk_size,
+            out=out_path,
+            progress=progress,
+        )
+    png = save_axes(result.plot(), out_path.with_name(f"{out_path.stem}_catch.png"))
+    data = result.to_dict()
+    data["plot"] = str(png)
+    if json_out:
+        _print_json(data)
+        return
+    from rich.console import Console
+
+    Console(width=max(out.width, 112)).print(_percentile_table(result))  # 9 columns: keep wide
+    ellipse = result.ellipse
+    if ellipse is not None:
+        out.print(
+            f"catch ellipse ({ellipse.coverage:.0%}, {ellipse.n_points} throws): centre "
+            f"({ellipse.center_m[0]:.2f}, {ellipse.center_m[1]:.2f}) m, semi-axes "
+            f"{ellipse.semi_axes_m[0]:.2f} × {ellipse.semi_axes_m[1]:.2f} m at "
+            f"{ellipse.angle_deg:.0f}°",
+            highlight=False,
+        )
+    err.print(
+        f"{result.n} throws ({result.computed} computed, {result.resumed} resumed): "
+        f"{result.n_returned} returned, {result.n_errors} failed; table {result.out}, plot {png}",
+        highlight=False,
+    )
+
+
+def _percentile_table(result):
+    from rich import box
+    from rich.table import Table
+
+    pct = result.percentiles
+    table = Table(
+        title=f"boomsim montecarlo: {result.n} throws, seed {result.seed}",
+        box=box.SIMPLE_HEAD,
+        pad_edge=False,
+    )
+    table.add_column("key", no_wrap=True)
+    for column in pct.columns:
+        table.add_column(column, justify="right", no_wrap=True)
+    for key, row in pct.iterrows():
+        cells = [f"{int(row['n'])}"]
+        cells += [f"{v:.4g}" if math.isfinite(v) else "—" for v in row.drop("n")]
+        table.add_row(str(key), *cells)
+    return table
+
+
+def _parse_bounds(items: list[str] | None) -> dict[str, tuple[float, float]]:
+    bounds = {}
+    for item in items or []:
+        key, _, spec = item.partition("=")
+        parts = spec.split(":")
+        try:
+            if len(parts) != 2:
+                raise ValueError
+            bounds[key.strip()] = (float(parts[0]), float(parts[1]))
+        except ValueError:
+            raise ValueError(f"--bounds {item!r}: expected key=low:high") from None
+    return bounds
+
+
+def tune(
+    config_path: ConfigArg = None,
+    free: Annotated[
+        str,
+        typer.Option("--free", help="Comma-separated keys to tune (default launch conditions)."),
+    ] = "throw.speed_mps,throw.spin_hz,throw.launch_angle_deg,throw.heading_deg",
+    bounds: Annotated[
+        list[str] | None,
+        typer.Option("--bounds", help="key=low:high (default: the paper's Table 1 ranges)."),
+    ] = None,
+    target: Annotated[
+        float, typer.Option("--target", help="Success: miss distance below this [m].")
+    ] = 0.5,
+    model: ModelOpt = None,
+    sets: SetOpt = None,
+    preset: PresetOpt = None,
+    json_out: JsonOpt = False,
+) -> None:
+    """Find launch conditions that bring the boomerang back to the thrower (scipy.optimize)."""
+    from boomsim.studies import tune as run_tune
+
+    keys = [k.strip() for k in free.split(",") if k.strip()]
+    if not keys:
+        raise ValueError("--free: give at least one key")
+    config = build_config(config_path, model, sets, preset)
+    if not json_out:
+        err.print(f"tuning {', '.join(keys)} ({config.model.name} model) …", highlight=False)
+    result = run_tune(config, keys, bounds=_parse_bounds(bounds), target_m=target)
+    if json_out:
+        _print_json({k: _json_safe(v) for k, v in result.summary().items()})
+    else:
+        from rich.table import Table
+
+        table = Table(title="tuned values")
+        table.add_column("key")
+        table.add_column("start", justify="right")
+        table.add_column("tuned", justify="right")
+        table.add_column("bounds", justify="right")
+        for key, value in result.values.items():
+            lo, hi = result.bounds[key]
+            table.add_row(key, f"{result.start[key]:.4g}", f"{value:.4g}", f"{lo:g} – {hi:g}")
+        out.print(table)
+        out.print(summary_table(result.flight.summary(), f"boomsim tune: {result.flight.status}"))
+        err.print(result.message, highlight=False)
+    if not result.success:
+        raise typer.Exit(code=1)
+
+
+def register(app: typer.Typer) -> None:
+    """Add the study commands to the ``boomsim`` app."""
+    app.command("sweep")(user_errors(sweep))
+    app.command("montecarlo")(user_errors(montecarlo))
+    app.command("tune")(user_errors(tune))

@@ -1,0 +1,46 @@
+"""Design studies at scale: parameter sweeps, Monte Carlo dispersion and throw tuning.
+
+Every study varies a whole config with :func:`boomsim.override` and runs its cases in chunks on
+one of three backends (``"serial"``, ``"parallel"``, ``"dask"``) that give identical tables; see
+``docs/studies.md``.
+"""
+
+from boomsim.studies.distributions import (
+    Distribution,
+    Normal,
+    Triangular,
+    Uniform,
+    parse_distribution,
+)
+from boomsim.studies.montecarlo import (
+    CatchEllipse,
+    MonteCarloResult,
+    catch_ellipse,
+    montecarlo,
+    parse_disperse,
+    percentile_table,
+)
+from boomsim.studies.sweep import SweepResult, grid, parse_vary, sweep
+from boomsim.studies.tune import DEFAULT_FREE, TABLE1_BOUNDS, TuneResult, tune
+
+__all__ = [
+    "DEFAULT_FREE",
+    "TABLE1_BOUNDS",
+    "CatchEllipse",
+    "Distribution",
+    "MonteCarloResult",
+    "Normal",
+    "SweepResult",
+    "Triangular",
+    "TuneResult",
+    "Uniform",
+    "catch_ellipse",
+    "grid",
+    "montecarlo",
+    "parse_disperse",
+    "parse_distribution",
+    "parse_vary",
+    "percentile_table",
+    "sweep",
+    "tune",
+]

@@ -1,0 +1,108 @@
+"""Resumable study output: finished chunks as Parquet part files, keyed by case index.
+
+Next to the output ``results.parquet`` (or ``.csv``) a folder ``results.parquet.parts/`` holds
+``study.json`` (a fingerprint of the study: kind, base config, every case's changes) and one
+``part-<first case>-<n>.parquet`` per finished chunk, each written to a temporary name and
+renamed, so a killed run never leaves half a part. A rerun with the same output and the same study
+reads the parts, skips their cases and computes only the rest; a different study on the same
+output is refused rather than mixed in.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from boomsim._version import __version__
+from boomsim.studies._engine import normalize
+
+SUFFIXES = (".parquet", ".csv")
+
+
+def check_out(out: str | Path) -> Path:
+    """The output path, checked to end in ``.parquet`` or ``.csv``."""
+    out = Path(out)
+    if out.suffix not in SUFFIXES:
+        raise ValueError(f"--out {out}: the study table must end in .parquet or .csv")
+    return out
+
+
+def fingerprint(kind: str, base_config: dict[str, Any], cases: Sequence[dict[str, Any]]) -> str:
+    """A hash of what a study computes (not how: backend and chunking do not change results)."""
+    text = json.dumps(
+        {"kind": kind, "version": __version__, "config": base_config, "cases": list(cases)},
+        sort_keys=True,
+        default=repr,
+    )
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+class PartStore:
+    """The part-file folder of one study output (see the module docstring)."""
+
+    def __init__(self, out: str | Path, print_: str, kind: str, n_cases: int) -> None:
+        self.out = check_out(out)
+        self.folder = self.out.with_name(self.out.name + ".parts")
+        self.fingerprint = print_
+        self.kind = kind
+        self.n_cases = n_cases
+
+    def open(self) -> None:
+        """Create the folder, or check that the one there belongs to this same study."""
+        meta_path = self.folder / "study.json"
+        if meta_path.exists():
+            meta = json.loads(meta_path.read_text())
+            if meta.get("fingerprint") != self.fingerprint:
+                raise ValueError(
+                    f"--out {self.out}: {self.folder} holds a different study "
+                    "(other config, keys, values or seed); remove it or choose another --out"
+                )
+            return
+        self.folder.mkdir(parents=True, exist_ok=True)
+        meta = {"kind": self.kind, "fingerprint": self.fingerprint, "n_cases": self.n_cases}
+        meta["version"] = __version__
+        _atomic_write_text(meta_path, json.dumps(meta, indent=2))
+
+    def parts(self) -> list[Path]:
+        return sorted(self.folder.glob("part-*.parquet"))
+
+    def read_done(self, keys: Sequence[str]) -> pd.DataFrame | None:
+        """Every case already written, or None."""
+        parts = self.parts()
+        if not parts:
+            return None
+        frame = pd.concat([pd.read_parquet(p) for p in parts], ignore_index=True)
+        frame = frame.drop_duplicates("case", keep="first")
+        return normalize(frame, keys)
+
+    def write(self, chunk: pd.DataFrame) -> Path:
+        """Write one finished chunk (atomically)."""
+        first = int(chunk["case"].min())
+        path = self.folder / f"part-{first:09d}-{len(chunk)}.parquet"
+        tmp = path.with_name(path.name + ".tmp")
+        chunk.to_parquet(tmp, index=False)
+        os.replace(tmp, path)
+        return path
+
+    def write_table(self, table: pd.DataFrame) -> Path:
+        """Write the whole study table to the output (Parquet or CSV by its suffix)."""
+        self.out.parent.mkdir(parents=True, exist_ok=True)
+        tmp = self.out.with_name(self.out.name + ".tmp")
+        if self.out.suffix == ".parquet":
+            table.to_parquet(tmp, index=False)
+        else:
+            table.to_csv(tmp, index=False)
+        os.replace(tmp, self.out)
+        return self.out
+
+
+def _atomic_write_text(path: Path, text: str) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)

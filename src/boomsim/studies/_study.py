@@ -1,0 +1,113 @@
+"""What sweeps and Monte Carlo studies share: key checks, backends, resume, progress."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from boomsim.config import Config, ConfigError
+from boomsim.studies._engine import (
+    Progress,
+    default_chunk_size,
+    execute,
+    normalize,
+)
+from boomsim.studies._store import PartStore, fingerprint
+
+BACKENDS = ("serial", "parallel", "dask")
+
+
+def check_key(key: str) -> str:
+    """``key`` if it names a config value (``table.key``), else a ConfigError naming it."""
+    parts = key.split(".")
+    tables = ", ".join(Config.model_fields)
+    if len(parts) != 2 or parts[0] not in Config.model_fields:
+        raise ConfigError(f"{key}: keys are <table>.<key> with table one of {tables}")
+    table, name = parts
+    fields = Config.model_fields[table].annotation.model_fields  # type: ignore[union-attr]
+    if name not in fields:
+        raise ConfigError(f"{key}: unknown key (allowed in table {table}: {', '.join(fields)})")
+    return key
+
+
+def resolve_backend(backend: str | None, workers: int | None, scheduler: Any) -> str:
+    """The backend implied by the arguments (``workers``/``scheduler`` mean Dask)."""
+    if workers is not None and scheduler is not None:
+        raise ValueError("give either workers (a local Dask cluster) or scheduler, not both")
+    if workers is not None and int(workers) < 1:
+        raise ValueError(f"workers = {workers}: at least 1")
+    wants_dask = workers is not None or scheduler is not None
+    if backend is None:
+        return "dask" if wants_dask else "parallel"
+    if backend not in BACKENDS:
+        raise ValueError(f"backend = {backend!r}: allowed {', '.join(BACKENDS)}")
+    if wants_dask and backend != "dask":
+        raise ValueError(f"backend = {backend!r} with workers/scheduler: those are Dask options")
+    return backend
+
+
+def run_study(
+    kind: str,
+    base: Config,
+    cases: Sequence[dict[str, Any]],
+    keys: Sequence[str],
+    *,
+    fingerprint_extra: dict[str, Any] | None = None,
+    workers: int | None = None,
+    scheduler: Any = None,
+    backend: str | None = None,
+    chunk_size: int | None = None,
+    out: str | Path | None = None,
+    progress: Progress | None = None,
+) -> tuple[pd.DataFrame, int, int, Path | None]:
+    """Run every case (resuming from ``out``'s parts); return (table, computed, resumed, out)."""
+    if not cases:
+        raise ValueError(f"{kind}: no cases to run")
+    backend = resolve_backend(backend, workers, scheduler)
+    size = default_chunk_size(base) if chunk_size is None else int(chunk_size)
+    if size < 1:
+        raise ValueError(f"chunk_size = {chunk_size}: at least 1")
+    keys = list(keys)
+    total = len(cases)
+    frames: list[pd.DataFrame] = []
+    done: set[int] = set()
+    store = None
+    if out is not None:
+        extra = fingerprint_extra or {}
+        store = PartStore(out, fingerprint(kind, {**base.to_dict(), **extra}, cases), kind, total)
+        store.open()
+        previous = store.read_done(keys)
+        if previous is not None:
+            previous = previous[previous["case"] < total]
+            frames.append(previous)
+            done = set(previous["case"].tolist())
+    pending = [(i, dict(c)) for i, c in enumerate(cases) if i not in done]
+    count = [len(done)]
+    if progress is not None:
+        progress(count[0], total)
+
+    def on_chunk(frame: pd.DataFrame) -> None:
+        if store is not None:
+            store.write(frame)
+        frames.append(frame)
+        count[0] += len(frame)
+        if progress is not None:
+            progress(count[0], total)
+
+    if pending:
+        execute(
+            base,
+            pending,
+            keys,
+            backend=backend,
+            chunk_size=size,
+            workers=workers,
+            scheduler=scheduler,
+            on_chunk=on_chunk,
+        )
+    table = normalize(pd.concat(frames, ignore_index=True), keys)
+    written = store.write_table(table) if store is not None else None
+    return table, len(pending), len(done), written

@@ -1,0 +1,297 @@
+"""Monte Carlo studies: throws with dispersed inputs, catch-point ellipse, percentiles."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from boomsim.config import Config, ConfigError, override
+from boomsim.flight import SUMMARY_KEYS
+from boomsim.studies._engine import Progress
+from boomsim.studies._study import check_key, run_study
+from boomsim.studies.distributions import Distribution, parse_distribution
+
+__all__ = [
+    "PERCENTILES",
+    "CatchEllipse",
+    "MonteCarloResult",
+    "catch_ellipse",
+    "montecarlo",
+    "parse_disperse",
+    "percentile_table",
+]
+
+#: Percentiles of the summary table [%].
+PERCENTILES = (5.0, 25.0, 50.0, 75.0, 95.0)
+#: Numeric columns summarised by :func:`percentile_table` (``returned`` as 0/1: its mean is the
+#: fraction of throws that came back).
+NUMERIC_KEYS = (
+    *(k for k in SUMMARY_KEYS if k not in ("end_reason", "model")),
+    "x_return_m",
+    "y_return_m",
+)
+
+
+def parse_disperse(text: str) -> tuple[str, Distribution]:
+    """Parse ``key=normal(20, 1)`` (see :func:`parse_distribution`)."""
+    if "=" not in text:
+        raise ConfigError(f"--disperse {text!r}: expected key=normal(mean, sd) or similar")
+    key, spec = (part.strip() for part in text.split("=", 1))
+    check_key(key)
+    try:
+        return key, parse_distribution(spec)
+    except ValueError as exc:
+        raise ConfigError(f"--disperse {key}: {exc}") from None
+
+
+def draw(disperse: Mapping[str, Distribution], n: int, seed: int) -> list[dict[str, float]]:
+    """The ``n`` cases: one ``numpy.random.default_rng(seed)``, keys drawn in the given order."""
+    rng = np.random.default_rng(seed)
+    columns = {key: dist.sample(rng, n) for key, dist in disperse.items()}
+    return [{k: float(v[i]) for k, v in columns.items()} for i in range(n)]
+
+
+@dataclass(frozen=True)
+class CatchEllipse:
+    """The dispersion ellipse of the catch points (x_return_m, y_return_m) of returned throws.
+
+    Attributes
+    ----------
+    center_m : tuple of float
+        Mean catch point (x, y) [m, throw frame].
+    semi_axes_m : tuple of float
+        Semi-major and semi-minor axes [m].
+    angle_deg : float
+        Direction of the major axis, counter-clockwise from x [deg].
+    coverage : float
+        Probability inside the ellipse for a Gaussian spread (0.95: the 95 % ellipse).
+    n_points : int
+        Catch points used.
+    """
+
+    center_m: tuple[float, float]
+    semi_axes_m: tuple[float, float]
+    angle_deg: float
+    coverage: float
+    n_points: int
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "center_m": list(self.center_m),
+            "semi_axes_m": list(self.semi_axes_m),
+            "angle_deg": self.angle_deg,
+            "coverage": self.coverage,
+            "n_points": self.n_points,
+        }
+
+
+def catch_ellipse(table: pd.DataFrame, coverage: float = 0.95) -> CatchEllipse | None:
+    """The ``coverage`` ellipse of the returned throws' catch points (None for < 3 points)."""
+    ok = table["returned"].fillna(False).astype(bool) & table["error"].isna()
+    xy = table.loc[ok, ["x_return_m", "y_return_m"]].to_numpy(dtype=float)
+    xy = xy[np.all(np.isfinite(xy), axis=1)]
+    if len(xy) < 3:
+        return None
+    center = xy.mean(axis=0)
+    eigval, eigvec = np.linalg.eigh(np.cov(xy.T))
+    scale = -2.0 * math.log(1.0 - coverage)  # chi-square quantile, 2 degrees of freedom
+    major = eigvec[:, 1]
+    return CatchEllipse(
+        center_m=(float(center[0]), float(center[1])),
+        semi_axes_m=(
+            float(math.sqrt(max(eigval[1], 0) * scale)),
+            float(math.sqrt(max(eigval[0], 0) * scale)),
+        ),
+        angle_deg=float(math.degrees(math.atan2(major[1], major[0])) % 180.0),
+        coverage=coverage,
+        n_points=len(xy),
+    )
+
+
+def percentile_table(
+    table: pd.DataFrame, percentiles: Sequence[float] = PERCENTILES
+) -> pd.DataFrame:
+    """Count, mean, std and percentiles of each numeric summary key over the cases that ran.
+
+    Failed cases (``error`` set) are left out; an undefined value (None) is skipped.
+    """
+    ran = table[table["error"].isna()]
+    rows = {}
+    for key in NUMERIC_KEYS:
+        values = ran[key].astype("float64").to_numpy()
+        values = values[np.isfinite(values)]
+        row = {"n": float(values.size)}
+        if values.size:
+            row["mean"] = float(values.mean())
+            row["std"] = float(values.std(ddof=1)) if values.size > 1 else 0.0
+            for q, v in zip(percentiles, np.percentile(values, percentiles), strict=True):
+                row[f"p{q:g}"] = float(v)
+        else:
+            row.update({"mean": np.nan, "std": np.nan, **{f"p{q:g}": np.nan for q in percentiles}})
+        rows[key] = row
+    return pd.DataFrame.from_dict(rows, orient="index")
+
+
+@dataclass(frozen=True)
+class MonteCarloResult:
+    """The outcome of :func:`montecarlo`.
+
+    Attributes
+    ----------
+    table : DataFrame
+        One row per throw: ``case``, one column per dispersed key (its dotted name, the key's
+        unit), the summary keys, the catch point ``x_return_m``/``y_return_m`` [m] and ``error``.
+    base : Config
+        The config every throw overrides.
+    disperse : dict of str to Distribution
+    n, seed : int
+    percentiles : DataFrame
+        :func:`percentile_table` of ``table``.
+    ellipse : CatchEllipse or None
+        95 % dispersion ellipse of the catch points of the throws that returned.
+    computed, resumed : int
+    out : Path or None
+    """
+
+    table: pd.DataFrame
+    base: Config
+    disperse: dict[str, Distribution]
+    n: int
+    seed: int
+    percentiles: pd.DataFrame
+    ellipse: CatchEllipse | None
+    computed: int = 0
+    resumed: int = 0
+    out: Path | None = None
+
+    @property
+    def n_errors(self) -> int:
+        return int(self.table["error"].notna().sum())
+
+    @property
+    def n_returned(self) -> int:
+        return int(self.table["returned"].fillna(False).astype(bool).sum())
+
+    def config(self, case: int) -> Config:
+        """The config of one throw (raises for a throw whose drawn values are invalid)."""
+        row = self.table.iloc[case]
+        return override(self.base, {k: float(row[k]) for k in self.disperse})
+
+    @property
+    def configs(self) -> list[Config | None]:
+        out: list[Config | None] = []
+        for case in range(len(self.table)):
+            try:
+                out.append(self.config(case))
+            except ConfigError:
+                out.append(None)
+        return out
+
+    def to_pandas(self) -> pd.DataFrame:
+        return self.table.copy()
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready numbers: counts, seed, percentiles (NaN → None) and the ellipse."""
+        pct = {
+            key: {c: (None if not math.isfinite(v) else v) for c, v in row.items()}
+            for key, row in self.percentiles.to_dict(orient="index").items()
+        }
+        return {
+            "n": self.n,
+            "seed": self.seed,
+            "disperse": {k: d.text() for k, d in self.disperse.items()},
+            "n_errors": self.n_errors,
+            "n_returned": self.n_returned,
+            "percentiles": pct,
+            "ellipse": None if self.ellipse is None else self.ellipse.to_dict(),
+            "out": None if self.out is None else str(self.out),
+        }
+
+    def plot(self, ax=None):
+        """Catch-point scatter with the dispersion ellipse; returns the axes."""
+        from boomsim.studies.plots import plot_catch
+
+        return plot_catch(self.table, self.ellipse, ax=ax)
+
+
+def montecarlo(
+    config: Config,
+    disperse: Mapping[str, Distribution | str],
+    n: int = 1000,
+    seed: int = 0,
+    *,
+    workers: int | None = None,
+    scheduler: Any = None,
+    backend: str | None = None,
+    chunk_size: int | None = None,
+    out: str | Path | None = None,
+    progress: Progress | None = None,
+) -> MonteCarloResult:
+    """Fly ``n`` throws whose ``disperse`` keys are drawn at random (seeded).
+
+    Parameters
+    ----------
+    config : Config
+        The nominal throw; every other key keeps its value (solver settings included).
+    disperse : mapping of str to Distribution or str
+        ``{"throw.speed_mps": Normal(20, 1), "throw.spin_hz": "uniform(9, 11)"}`` in each key's
+        unit. A draw outside a key's allowed range is a failed throw (its ``error`` says why).
+    n : int
+        Throws.
+    seed : int
+        Seed of ``numpy.random.default_rng``: the same seed and the same ``disperse`` (same order)
+        give the same table.
+    workers, scheduler, backend, chunk_size, out, progress
+        As for :func:`boomsim.studies.sweep`.
+
+    Returns
+    -------
+    MonteCarloResult
+    """
+    if not isinstance(config, Config):
+        raise TypeError(f"montecarlo expects a boomsim Config, got {type(config).__name__}")
+    if int(n) < 1:
+        raise ValueError(f"n = {n}: at least 1 throw")
+    dists: dict[str, Distribution] = {}
+    for key, dist in disperse.items():
+        check_key(key)
+        dists[key] = parse_distribution(dist) if isinstance(dist, str) else dist
+        if not isinstance(dists[key], Distribution):
+            raise TypeError(f"{key}: expected a Distribution or its text, got {dist!r}")
+    if not dists:
+        raise ValueError("montecarlo: nothing to disperse")
+    cases = draw(dists, int(n), int(seed))
+    table, computed, resumed, written = run_study(
+        "montecarlo",
+        config,
+        cases,
+        list(dists),
+        fingerprint_extra={
+            "_seed": int(seed),
+            "_disperse": {k: d.text() for k, d in dists.items()},
+        },
+        workers=workers,
+        scheduler=scheduler,
+        backend=backend,
+        chunk_size=chunk_size,
+        out=out,
+        progress=progress,
+    )
+    return MonteCarloResult(
+        table=table,
+        base=config,
+        disperse=dists,
+        n=int(n),
+        seed=int(seed),
+        percentiles=percentile_table(table),
+        ellipse=catch_ellipse(table),
+        computed=computed,
+        resumed=resumed,
+        out=written,
+    )

@@ -1,0 +1,263 @@
+"""Throw tuning: launch conditions that bring the boomerang back to the thrower.
+
+The search is a bounded Nelder–Mead (``scipy.optimize.minimize``) on the free keys scaled to
+``[0, 1]`` between their bounds, starting from the config's values. Its objective is the miss
+distance of a *valid* throw — one that returned after a full flight of at least ``min_flight_s``
+— and a penalty above any valid miss otherwise, so a boomerang dropped at the thrower's feet, or
+one that never comes back, is never a solution. When the local search from the config's values
+fails, a coarse grid over the bounds (flown as one batch) picks new starts.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import warnings
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from scipy.optimize import minimize
+
+from boomsim.config import Config, ConfigError, override
+from boomsim.flight import Flight
+from boomsim.studies._engine import case_rows
+from boomsim.studies._study import check_key
+
+__all__ = ["DEFAULT_FREE", "TABLE1_BOUNDS", "TuneResult", "tune"]
+
+#: Launch ranges of the paper's Table 1 [unit of each key] (heading: any).
+TABLE1_BOUNDS: dict[str, tuple[float, float]] = {
+    "throw.speed_mps": (10.0, 35.0),
+    "throw.spin_hz": (5.0, 25.0),
+    "throw.launch_angle_deg": (45.0, 90.0),
+    "throw.heading_deg": (-180.0, 180.0),
+}
+#: The paper's level-flight model needs θ < 90° (Eq. 21): its upper bound on the launch angle.
+PAPER_MAX_LAUNCH_ANGLE_DEG = 89.5
+DEFAULT_FREE = (
+    "throw.speed_mps",
+    "throw.spin_hz",
+    "throw.launch_angle_deg",
+    "throw.heading_deg",
+)
+
+
+@dataclass(frozen=True)
+class TuneResult:
+    """The outcome of :func:`tune`.
+
+    Attributes
+    ----------
+    config : Config
+        The tuned config (the best throw found, even when ``success`` is False).
+    flight : Flight
+        ``simulate(config)``.
+    values : dict of str to float
+        The tuned value of each free key, in its unit.
+    success : bool
+        The flight returned, lasted at least ``min_flight_s`` and missed by less than
+        ``target_m``, with every value inside its bounds.
+    message : str
+        What was found, or why it failed.
+    bounds : dict of str to (float, float)
+        The bounds searched.
+    nfev : int
+        Flights flown by the search.
+    start : dict of str to float
+        The values the search started from (the config's).
+    """
+
+    config: Config
+    flight: Flight
+    values: dict[str, float]
+    success: bool
+    message: str
+    bounds: dict[str, tuple[float, float]] = field(default_factory=dict)
+    nfev: int = 0
+    start: dict[str, float] = field(default_factory=dict)
+
+    def summary(self) -> dict[str, Any]:
+        """The flight summary followed by each tuned value under its dotted key."""
+        return {**self.flight.summary(), **self.values}
+
+
+class _Found(Exception):
+    def __init__(self, u: np.ndarray) -> None:
+        self.u = u
+
+
+def _bounds_for(
+    config: Config, free: Sequence[str], bounds: Mapping[str, tuple[float, float]] | None
+) -> dict[str, tuple[float, float]]:
+    given = dict(bounds or {})
+    out = {}
+    for key in free:
+        check_key(key)
+        if key in given:
+            lo, hi = (float(v) for v in given[key])
+        elif key in TABLE1_BOUNDS:
+            lo, hi = TABLE1_BOUNDS[key]
+        else:
+            raise ConfigError(f"tune: no bounds known for {key}; give them (bounds={{...}})")
+        if key == "throw.launch_angle_deg" and config.model.name == "paper":
+            hi = min(hi, PAPER_MAX_LAUNCH_ANGLE_DEG)
+        if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+            raise ConfigError(f"tune: bounds of {key} = ({lo:g}, {hi:g}) need low < high")
+        out[key] = (lo, hi)
+    return out
+
+
+def tune(
+    config: Config,
+    free: Sequence[str] = DEFAULT_FREE,
+    *,
+    bounds: Mapping[str, tuple[float, float]] | None = None,
+    target_m: float = 0.5,
+    min_flight_s: float = 2.0,
+    tol_m: float | None = None,
+    max_flights: int = 3000,
+) -> TuneResult:
+    """Find values of the ``free`` keys that make the throw come back to the thrower.
+
+    Parameters
+    ----------
+    config : Config
+        The throw to tune; the search starts from its values (clipped into the bounds).
+    free : sequence of str
+        Dotted keys to tune (default speed, spin, launch angle and heading).
+    bounds : mapping of str to (low, high), optional
+        Bounds per key [unit of the key]; default the paper's Table 1 (speed 10–35 m/s, spin
+        5–25 Hz, launch angle 45–90°, heading any), the launch angle below 89.5° for the paper
+        model. A free key outside Table 1 needs its bounds here.
+    target_m : float
+        Success: a miss distance below this [m].
+    min_flight_s : float
+        Success: a flight that returned after at least this long [s].
+    tol_m : float, optional
+        Stop searching once a valid throw misses by at most this [m] (default ``target_m / 5``).
+    max_flights : int
+        Budget of flights for the whole search.
+
+    Returns
+    -------
+    TuneResult
+    """
+    if not isinstance(config, Config):
+        raise TypeError(f"tune expects a boomsim Config, got {type(config).__name__}")
+    free = list(dict.fromkeys(free))
+    if not free:
+        raise ConfigError("tune: no free keys")
+    box = _bounds_for(config, free, bounds)
+    lo = np.array([b[0] for b in box.values()])
+    hi = np.array([b[1] for b in box.values()])
+    tol = target_m / 5.0 if tol_m is None else float(tol_m)
+    data = config.to_dict()
+    start = {k: float(data[k.split(".")[0]][k.split(".")[1]]) for k in free}
+    u0 = np.clip((np.array(list(start.values())) - lo) / (hi - lo), 0.0, 1.0)
+    flights = [0]
+    best: dict[str, Any] = {"f": math.inf, "u": u0}
+
+    def changes(u: np.ndarray) -> dict[str, float]:
+        x = lo + np.clip(u, 0.0, 1.0) * (hi - lo)
+        return {k: float(v) for k, v in zip(free, x, strict=True)}
+
+    def score(row: dict[str, Any]) -> float:
+        if row["error"] is not None:
+            return 1e4
+        miss = row["miss_distance_m"] if row["miss_distance_m"] is not None else 1e3
+        if not row["returned"]:
+            return 2e3 + miss
+        t = row["flight_time_s"] or 0.0
+        if t < min_flight_s:
+            return 1e3 + 100.0 * (min_flight_s - t) + miss
+        return miss
+
+    def scores(us: Sequence[np.ndarray]) -> list[float]:
+        flights[0] += len(us)
+        rows = case_rows(config, [changes(u) for u in us])
+        out = [score(r) for r in rows]
+        for u, f in zip(us, out, strict=True):
+            if f < best["f"]:
+                best.update(f=f, u=np.clip(u, 0.0, 1.0))
+        return out
+
+    def objective(u: np.ndarray) -> float:
+        f = scores([u])[0]
+        if f <= tol:
+            raise _Found(u)
+        return f
+
+    def local(u_start: np.ndarray) -> None:
+        step = 0.15
+        simplex = [u_start.copy()]
+        for i in range(len(free)):
+            v = u_start.copy()
+            v[i] = v[i] + step if v[i] + step <= 1.0 else v[i] - step
+            simplex.append(v)
+        budget = max(max_flights - flights[0], 1)
+        minimize(
+            objective,
+            u_start,
+            method="Nelder-Mead",
+            bounds=[(0.0, 1.0)] * len(free),
+            options={
+                "initial_simplex": np.array(simplex),
+                "maxfev": min(budget, 150 * len(free) + 200),
+                "xatol": 1e-5,
+                "fatol": 1e-5,
+                "adaptive": len(free) > 2,
+            },
+        )
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            local(u0)
+            if best["f"] > tol and flights[0] < max_flights:
+                levels = np.linspace(0.1, 0.9, 5)
+                starts = [np.array(p) for p in itertools.product(levels, repeat=len(free))]
+                starts = starts[: max(max_flights // 4, 1)]
+                ranked = np.argsort(scores(starts), kind="stable")
+                for i in ranked[:4]:
+                    if best["f"] <= tol or flights[0] >= max_flights:
+                        break
+                    local(starts[i])
+        except _Found:
+            pass
+        values = changes(best["u"])
+        tuned = override(config, values)
+        from boomsim.simulate import simulate
+
+        flight = simulate(tuned)
+    s = flight.summary()
+    inside = all(box[k][0] <= v <= box[k][1] for k, v in values.items())
+    valid = bool(s["returned"]) and (s["flight_time_s"] or 0.0) >= min_flight_s
+    miss = s["miss_distance_m"]
+    success = valid and inside and miss is not None and miss < target_m
+    if success:
+        message = (
+            f"returned to {miss:.3f} m of the thrower after {s['flight_time_s']:.2f} s "
+            f"({flights[0]} flights searched)"
+        )
+    elif not valid:
+        message = (
+            f"no throw within the bounds returned after ≥ {min_flight_s:g} s "
+            f"(best: {s['end_reason']} after {s['flight_time_s']:.2f} s, {flights[0]} flights)"
+        )
+    else:
+        message = (
+            f"best throw misses by {miss:.3f} m, not below the {target_m:g} m target "
+            f"({flights[0]} flights searched)"
+        )
+    return TuneResult(
+        config=tuned,
+        flight=flight,
+        values=values,
+        success=success,
+        message=message,
+        bounds=box,
+        nfev=flights[0],
+        start=start,
+    )

@@ -1,0 +1,51 @@
+"""Serial = parallel (numba prange) = Dask LocalCluster, bit for bit; Dask resumes too."""
+
+import pandas as pd
+import pytest
+
+import boomsim
+from boomsim.studies import montecarlo, sweep
+from boomsim.studies._engine import warm_up
+
+distributed = pytest.importorskip("distributed")
+
+BASE = boomsim.default_config()
+VARY = {
+    "throw.speed_mps": [16.0, 20.0, 24.0],
+    "throw.launch_angle_deg": [60.0, 70.0, 75.0, 80.0, 95.0],  # 95° fails in the paper model
+    "throw.handedness": ["right", "left"],
+}
+
+
+@pytest.fixture(scope="module")
+def client():
+    warm_up()  # compile here once, the workers load the cache
+    cluster = distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    )
+    with distributed.Client(cluster) as c:
+        yield c
+    cluster.close()
+
+
+def test_sweep_identical_on_every_backend(client):
+    serial = sweep(BASE, VARY, backend="serial", chunk_size=7).table
+    parallel = sweep(BASE, VARY, backend="parallel", chunk_size=11).table
+    dask = sweep(BASE, VARY, scheduler=client, chunk_size=4).table
+    assert len(serial) == 30
+    assert serial["error"].notna().sum() == 6  # the 95° cases, recorded not raised
+    pd.testing.assert_frame_equal(serial, parallel, check_exact=True)
+    pd.testing.assert_frame_equal(serial, dask, check_exact=True)
+
+
+def test_montecarlo_identical_on_dask_and_resumable(client, tmp_path):
+    dist = {"throw.speed_mps": "normal(20, 1)", "throw.spin_hz": "uniform(9, 11)"}
+    serial = montecarlo(BASE, dist, n=40, seed=3, backend="serial")
+    out = tmp_path / "mc.parquet"
+    first = montecarlo(BASE, dist, n=40, seed=3, scheduler=client, chunk_size=8, out=out)
+    assert first.computed == 40
+    pd.testing.assert_frame_equal(serial.table, first.table, check_exact=True)
+    again = montecarlo(BASE, dist, n=40, seed=3, scheduler=client, chunk_size=8, out=out)
+    assert (again.computed, again.resumed) == (0, 40)
+    pd.testing.assert_frame_equal(serial.table, again.table, check_exact=True)
+    pd.testing.assert_frame_equal(serial.table, pd.read_parquet(out), check_exact=True)

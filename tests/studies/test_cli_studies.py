@@ -1,0 +1,78 @@
+"""`boomsim sweep | montecarlo | tune`: results on stdout, files written, bad input exit 2."""
+
+import json
+
+import pandas as pd
+import pytest
+from typer.testing import CliRunner
+
+from boomsim import SUMMARY_KEYS
+from boomsim.cli import app
+
+runner = CliRunner()
+
+
+def test_sweep_writes_the_grid_and_a_plot(tmp_path):
+    out = tmp_path / "r.parquet"
+    args = ["sweep", "--vary", "throw.speed_mps=18:22:3", "--vary", "throw.launch_angle_deg=70,75"]
+    result = runner.invoke(app, [*args, "--out", str(out), "--plot", "miss_distance_m", "--json"])
+    assert result.exit_code == 0, result.output
+    info = json.loads(result.stdout)
+    assert info["cases"] == 6 and info["computed"] == 6 and info["errors"] == 0
+    table = pd.read_parquet(out)
+    assert table["throw.speed_mps"].tolist() == [18.0, 18.0, 20.0, 20.0, 22.0, 22.0]
+    assert table["throw.launch_angle_deg"].tolist() == [70, 75] * 3
+    assert set(SUMMARY_KEYS) <= set(table.columns)
+    assert (tmp_path / "r_miss_distance_m.png").stat().st_size > 5000
+    again = runner.invoke(app, [*args, "--out", str(out), "--json"])
+    assert json.loads(again.stdout)["resumed"] == 6
+
+
+def test_montecarlo_table_json_and_plot(tmp_path):
+    out = tmp_path / "mc.csv"
+    args = ["montecarlo", "--disperse", "throw.speed_mps=normal(20,1)", "--n", "24"]
+    args += ["--disperse", "throw.spin_hz=uniform(9,11)", "--seed", "1", "--out", str(out)]
+    result = runner.invoke(app, [*args, "--json"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["n"] == 24 and data["ellipse"]["n_points"] == data["n_returned"]
+    assert set(data["percentiles"]["miss_distance_m"]) >= {"p5", "p50", "p95"}
+    assert len(pd.read_csv(out)) == 24
+    assert (tmp_path / "mc_catch.png").stat().st_size > 5000
+    table = runner.invoke(app, [*args, "--no-progress"])
+    assert table.exit_code == 0 and "miss_distance_m" in table.stdout and "p95" in table.stdout
+
+
+def test_tune_json_has_the_summary_and_the_tuned_values():
+    result = runner.invoke(
+        app, ["tune", "--set", "throw.speed_mps=30", "--set", "throw.spin_hz=20", "--json"]
+    )
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert list(data)[: len(SUMMARY_KEYS)] == list(SUMMARY_KEYS)
+    assert data["returned"] is True and data["miss_distance_m"] < 0.5
+    assert 10 <= data["throw.speed_mps"] <= 35 and 45 <= data["throw.launch_angle_deg"] < 90
+
+
+@pytest.mark.parametrize(
+    ("args", "needle"),
+    [
+        (["sweep", "--vary", "throw.speed_mps=18:22"], "start:stop:n"),
+        (["sweep", "--vary", "throw.sped=1,2"], "throw.sped"),
+        (["sweep", "--vary", "throw.speed_mps"], "key=start:stop:n"),
+        (["sweep", "--vary", "throw.speed_mps=1:2:x"], "whole count"),
+        (["sweep", "--vary", "throw.speed_mps=1,2", "--out", "r.txt"], ".parquet or .csv"),
+        (["sweep", "--vary", "throw.speed_mps=1,2", "--plot", "nope"], "nope"),
+        (["montecarlo", "--disperse", "throw.speed_mps=gauss(1,2)"], "gauss"),
+        (["montecarlo", "--disperse", "throw.speed_mps=normal(1,-2)"], "sd"),
+        (["montecarlo", "--disperse", "throw.spin=normal(1,2)"], "throw.spin"),
+        (["tune", "--free", "throw.elevation_deg"], "no bounds"),
+        (["tune", "--bounds", "throw.speed_mps=10"], "low:high"),
+    ],
+)
+def test_bad_input_is_one_line_and_exit_2(args, needle, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    result = runner.invoke(app, args)
+    assert result.exit_code == 2, result.output
+    assert needle in result.stderr and "Traceback" not in result.output
+    assert result.stdout == ""
