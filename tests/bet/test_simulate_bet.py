@@ -15,10 +15,10 @@ from boomsim.cli import app
 V120_THROW = {
     "model.name": "bet",
     "boomerang.preset": "paper-v120",
-    "throw.speed_mps": 30.5,
-    "throw.spin_hz": 16.7,
-    "throw.launch_angle_deg": 66.0,
-    "throw.elevation_deg": 4.0,
+    "throw.speed_mps": 31.4,
+    "throw.spin_hz": 16.2,
+    "throw.launch_angle_deg": 69.9,
+    "throw.elevation_deg": 3.9,
     "throw.disc_aoa_deg": 1.5,
 }
 runner = CliRunner()
@@ -41,7 +41,7 @@ def test_default_bet_flight_has_the_summary_keys():
 def test_the_thrower_launch_of_the_v120_two_blader_comes_back():
     summary = boomsim.simulate(boomsim.override(boomsim.default_config(), V120_THROW)).summary()
     assert summary["returned"]
-    assert summary["miss_distance_m"] < 3.0
+    assert summary["miss_distance_m"] < 1.0
     assert summary["flight_time_s"] > 4.0
     assert summary["theta_return_deg"] < summary["theta_launch_deg"] - 15  # it lays over
 
