@@ -5,7 +5,8 @@
 # sudo without a password). Never fails the build: when it cannot install, it says why on stderr
 # and exits 0, and the browser test skips with a clear reason. Never downloads a browser of its
 # own (no `playwright install`).
-CHROMIUM=/usr/bin/chromium
+# BOOMSIM_CHROMIUM: another path, only to test this script.
+CHROMIUM=${BOOMSIM_CHROMIUM:-/usr/bin/chromium}
 
 say() { echo "install-browser: $*" >&2; }
 

@@ -67,6 +67,17 @@ def test_schema_defaults_presets_limits(client):
     assert limits["max_concurrent"] >= 1 and "tune_available" in limits
 
 
+def test_each_preset_flies(client):
+    presets = client.get("/api/presets").json()["presets"]
+    if not presets:
+        pytest.skip("this boomsim has no presets")
+    for preset in presets:
+        table = {**preset.get("boomerang", {}), "preset": preset["name"]}
+        response = client.post("/api/fly", json={"boomerang": table})
+        assert response.status_code == 200, (preset["name"], response.json())
+        assert response.json()["config"]["boomerang"]["preset"] == preset["name"]
+
+
 def test_toml_round_trip(client):
     config = {"throw": {"speed_mps": 23.5}, "model": {"drag": False}}
     toml_text = client.post("/api/config.toml", json=config)

@@ -101,3 +101,29 @@ def test_page_throws_and_shows_the_flight(browser, live_server, tmp_path):
         shutil.copyfile(shot, target)
     assert not problems, problems
     page.close()
+
+
+def test_tune_button_fills_the_launch(browser, live_server):
+    try:
+        from boomsim.studies import tune  # noqa: F401
+    except ImportError:
+        pytest.skip("boomsim.studies.tune is not there yet (the button is disabled)")
+    page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    page.goto(live_server + "/")
+    page.wait_for_selector("body[data-ready='1']", timeout=30_000)
+    presets = page.locator('[data-key="boomerang.preset"] option').all_inner_texts()
+    if "triblader-52g" in presets:  # a preset fills in the boomerang
+        page.select_option('[data-key="boomerang.preset"]', "triblader-52g")
+        assert page.locator('[data-key="boomerang.blades"]').input_value() == "3"
+    speed = page.locator('[data-key="throw.speed_mps"]')
+    speed.fill("14")
+    # The first tune after a source change compiles the tuner's kernels: allow for it.
+    with page.expect_response("**/api/tune", timeout=180_000) as answer:
+        page.click("#tune")
+    values = answer.value.json()["values"]
+    page.locator("#status").filter(has_text="throw.speed_mps = ").wait_for(timeout=30_000)
+    page.wait_for_selector("#summary tr[data-key='returned']", timeout=30_000)
+    for key, value in values.items():  # the form holds what the tuner found
+        field = page.locator(f'[data-key="{key}"]')
+        assert float(field.input_value()) == pytest.approx(value), key
+    page.close()

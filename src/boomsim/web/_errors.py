@@ -71,7 +71,8 @@ def config_error_details(message: str) -> list[dict[str, str]]:
         key = match.group(1) if match else ""
         known = key.split(".")[0] in (*_TABLES, "config")
         # "thro: unknown key (...)" names a key that is not a table: still that key.
-        loc = key if key and (known or match.group("after") in (" = ", ": ")) else "config"
+        named = match is not None and match.group("after") in (" = ", ": ")
+        loc = key if key and (known or named) else "config"
         details.append({"loc": loc, "msg": part})
     return details or [{"loc": "config", "msg": message}]
 

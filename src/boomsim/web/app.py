@@ -226,7 +226,7 @@ def _fly(config: Config) -> Any:
 def _tune(config: Config, free: list[str], max_flights: int) -> Any:
     from boomsim.studies import tune
 
-    options = {}
+    options: dict[str, Any] = {}
     if "max_flights" in inspect.signature(tune).parameters:
         options["max_flights"] = max_flights
     return tune(config, free=free, **options)
@@ -252,36 +252,52 @@ def _json_value(value: Any) -> Any:
     return value
 
 
+def _planform_geometry(shape: Any) -> dict[str, Any] | None:
+    """Blades, radius, chord, thickness and mass of a planform (before ``preset_boomerang``)."""
+    arms = getattr(shape, "arms", None)
+    if not arms:
+        return None
+    geometry = {
+        "blades": len(arms),
+        "radius_m": max(arm.length_m for arm in arms),
+        "chord_m": arms[0].root_chord_m,
+        "thickness_m": shape.thickness_m,
+    }
+    if getattr(shape, "mass_kg", None) is not None:
+        geometry["mass_kg"] = shape.mass_kg
+    return geometry
+
+
 def _presets() -> list[dict[str, Any]]:
-    """Preset boomerangs: ``boomsim.presets()`` when the package has it, else the planforms."""
+    """Preset boomerangs, with the ``boomerang`` table each one sets.
+
+    Uses ``boomsim.presets()`` and ``boomsim.preset_boomerang(name)`` where this boomsim has them,
+    else the planforms of ``boomsim.dynamics.planform``.
+    """
     import boomsim
 
-    descriptions: dict[str, str] = {}
     planforms: dict[str, Any] = {}
-    try:
+    descriptions: dict[str, str] = {}
+    with contextlib.suppress(ImportError):
         from boomsim.dynamics import planform
 
         planforms = dict(getattr(planform, "PRESETS", {}))
         descriptions = dict(getattr(planform, "PRESET_DESCRIPTIONS", {}))
-    except ImportError:
-        pass
     if callable(getattr(boomsim, "presets", None)):
         descriptions = dict(boomsim.presets())
+    table_of = getattr(boomsim, "preset_boomerang", None)
     out = []
     for name, description in descriptions.items():
         entry: dict[str, Any] = {"name": name, "description": description}
-        shape = planforms.get(name)
-        arms = getattr(shape, "arms", None)
-        if arms:
-            geometry = {
-                "blades": len(arms),
-                "radius_m": max(arm.length_m for arm in arms),
-                "chord_m": arms[0].root_chord_m,
-                "thickness_m": shape.thickness_m,
-            }
-            if shape.mass_kg is not None:
-                geometry["mass_kg"] = shape.mass_kg
-            entry["boomerang"] = geometry
+        table = None
+        if callable(table_of):
+            with contextlib.suppress(ValueError, KeyError):
+                table = _json_value(dict(table_of(name)))
+        if table is None:
+            table = _planform_geometry(planforms.get(name))
+        if table is not None:
+            table.pop("preset", None)
+            entry["boomerang"] = table
         out.append(entry)
     return out
 
