@@ -22,6 +22,7 @@ demo: install
 	@echo "Plots, flight.csv and flight.json are in out/ ; the paper's figures: make figures"
 
 test: install
+	sh scripts/install-browser.sh
 	$(BIN)/python -m pytest -q
 
 lint: install

@@ -45,9 +45,12 @@ def numpy_rhs(t, y, params):
     omega = y[10:13]
     u = rot.T @ y[3:6] + np.cross(omega, r_b)
     vc = np.einsum("ij,ij->i", u, t_b)
-    w = -np.einsum("ij,ij->i", u, n_b)
-    qd = 0.5 * s[k.S_RHO] * chord * dr
     fwd = vc >= 0
+    # incidence at the three-quarter chord from the edge that meets the flow
+    d34 = -0.25 * chord * np.where(fwd, 1.0, -1.0)
+    u34 = u + d34[:, None] * np.cross(omega, t_b)
+    w = -np.einsum("ij,ij->i", u34, n_b)
+    qd = 0.5 * s[k.S_RHO] * chord * dr
     cl0 = np.where(fwd, s[k.S_CL0], s[k.S_K0] * s[k.S_CL0])
     cla = np.where(fwd, s[k.S_CLA], s[k.S_KA] * s[k.S_CLA])
     fn = qd * (cl0 * vc * vc + cla * w * np.abs(vc))
@@ -69,14 +72,50 @@ def numpy_rhs(t, y, params):
     return dy
 
 
-def main() -> None:
+def _case():
     planform = PRESETS["paper-typical"]
     section = LinearSection(cl0_plus=0.38, cla_plus_per_rad=5.3, k0=-1.0, ka=1.0, cd0=0.01)
     params = pack_params(
         discretize(planform, 20), mass_properties(planform).spin_averaged(), section
     )
     y0 = initial_state(20.0, 2 * math.pi * 10, math.radians(75), 0.0, 1.8, math.radians(12))
+    return params, y0
 
+
+def run():
+    """``make bench`` section: the 5 s linear-section flight, and a real returning flight."""
+    from run import best_of
+
+    import boomsim
+
+    params, y0 = _case()
+    integrate_bet(params, y0, T_END, RTOL, ATOL, use_events=False)
+    ours = best_of(lambda: integrate_bet(params, y0, T_END, RTOL, ATOL, use_events=False), 7)
+    base = best_of(
+        lambda: solve_ivp(numpy_rhs, (0.0, T_END), y0, rtol=RTOL, atol=ATOL, args=(params,)), 1
+    )
+    v120 = boomsim.override(
+        boomsim.default_config(),
+        {
+            "model.name": "bet",
+            "boomerang.preset": "paper-v120",
+            "throw.speed_mps": 31.4,
+            "throw.spin_hz": 16.2,
+            "throw.launch_angle_deg": 69.9,
+            "throw.elevation_deg": 3.9,
+            "throw.disc_aoa_deg": 1.5,
+        },
+    )
+    boomsim.simulate(v120)
+    real = best_of(lambda: boomsim.simulate(v120), 3)
+    return [
+        ("6-DOF 5 s flight, 2x20 elements, linear section (target 20 ms)", ours, base),
+        ("6-DOF paper-v120 return, 5.7 s, polars (no baseline)", real, float("nan")),
+    ]
+
+
+def main() -> None:
+    params, y0 = _case()
     t0 = time.perf_counter()
     integrate_bet(params, y0, T_END, RTOL, ATOL, use_events=False)
     compile_s = time.perf_counter() - t0
@@ -86,7 +125,7 @@ def main() -> None:
         sol = integrate_bet(params, y0, T_END, RTOL, ATOL, use_events=False)
         runs.append(time.perf_counter() - t0)
     bet_s = min(runs)
-    print(f"compiled BET: first call (compile + run) {compile_s:.2f} s")
+    print(f"compiled BET: first call (compile or cache load + run) {compile_s:.2f} s")
     median_ms = 1e3 * np.median(runs)
     steps = len(sol.t) - 1
     print(f"compiled BET: 5 s flight, best of 20: {1e3 * bet_s:.2f} ms (median {median_ms:.2f} ms)")

@@ -14,7 +14,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-SECTIONS = ["bench_coefficients", "bench_paper_flight"]  # more register below
+SECTIONS = ["bench_coefficients", "bench_paper_flight", "bench_bet", "bench_studies"]
 
 
 def best_of(func, repeat: int = 5, number: int = 1) -> float:
@@ -40,7 +40,7 @@ def main() -> None:
         if not hasattr(module, "run"):
             continue
         for label, ours, base in module.run():
-            ratio = base / ours if ours > 0 else float("inf")
+            ratio = base / ours if ours > 0 else float("inf")  # nan: no baseline
             print(f"{label:58s} {ours * 1e3:10.3f}ms {base * 1e3:10.3f}ms {ratio:8.1f}x")
 
 
