@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -92,7 +93,9 @@ def _reynolds(config: Config, chord_m: float) -> float:
     return air.density_kgpm3 * config.throw.speed_mps * chord_m / air.viscosity_pas
 
 
-def _section(config: Config, chord_m: float) -> tuple[object, float]:
+def _section(
+    config: Config, chord_m: float
+) -> tuple[dyn.LinearSection | dyn.TabulatedSection, float]:
     """The kernel section and the Cl0+ it gives at zero incidence (blade pitch included)."""
     sec = config.section
     if sec.mode == "constants":
@@ -249,22 +252,8 @@ def simulate_bet(config: Config) -> Flight:
         returned_index=(sol.t.size - 1) if returned else None,
         nfev=sol.nfev,
         extra={
-            "state_columns": [
-                "x_m",
-                "y_m",
-                "z_m",
-                "vx_mps",
-                "vy_mps",
-                "vz_mps",
-                "q0",
-                "q1",
-                "q2",
-                "q3",
-                "p_radps",
-                "q_radps",
-                "r_radps",
-                "turn_rad",
-            ]  # fmt: skip
+            "state_columns": "x_m y_m z_m vx_mps vy_mps vz_mps q0 q1 q2 q3 p_radps q_radps "
+            "r_radps turn_rad".split()
         },
     )
 
@@ -356,7 +345,7 @@ def compare_averaging(
     planform = planform_of(config)
     radius = max(arm.length_m for arm in planform.arms)
     chord = float(np.mean(geometry.chord))
-    common = dict(
+    common: dict[str, Any] = dict(
         density_kgpm3=config.air.density_kgpm3,
         speed_mps=speed_mps,
         omega_radps=omega,

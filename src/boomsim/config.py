@@ -45,32 +45,39 @@ class _Node(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, validate_default=True)
 
 
-Finite = {"allow_inf_nan": False}
-
-
 class Boomerang(_Node):
     """Geometry and mass of the boomerang (paper's model: N identical radial blades)."""
 
     blades: int = Field(2, ge=1, le=8, description="number of blades N")
-    radius_m: float = Field(0.15, gt=0.0, le=1.0, description="blade radius R [m]", **Finite)
-    chord_m: float = Field(0.04, gt=0.0, le=0.3, description="blade chord C [m]", **Finite)
-    thickness_m: float = Field(0.002, gt=0.0, le=0.03, description="blade thickness [m]", **Finite)
-    mass_kg: float = Field(0.05, gt=0.0, le=1.0, description="mass m [kg]", **Finite)
+    radius_m: float = Field(
+        0.15, gt=0.0, le=1.0, description="blade radius R [m]", allow_inf_nan=False
+    )
+    chord_m: float = Field(
+        0.04, gt=0.0, le=0.3, description="blade chord C [m]", allow_inf_nan=False
+    )
+    thickness_m: float = Field(
+        0.002, gt=0.0, le=0.03, description="blade thickness [m]", allow_inf_nan=False
+    )
+    mass_kg: float = Field(0.05, gt=0.0, le=1.0, description="mass m [kg]", allow_inf_nan=False)
     lift_offset_m: float | None = Field(
         None,
         ge=0.0,
         le=0.15,
         description="R_offset: lift from the mid-chord line [m]; default chord/4",
-        **Finite,
+        allow_inf_nan=False,
     )
     inertia_z_kgm2: float | None = Field(
-        None, gt=0.0, le=1.0, description="I_z about the disc normal [kg m²]", **Finite
+        None, gt=0.0, le=1.0, description="I_z about the disc normal [kg m²]", allow_inf_nan=False
     )
     inertia_x_kgm2: float | None = Field(
-        None, gt=0.0, le=1.0, description="I_x = I_y in-plane [kg m²]", **Finite
+        None, gt=0.0, le=1.0, description="I_x = I_y in-plane [kg m²]", allow_inf_nan=False
     )
     pitch_deg: float = Field(
-        5.0, ge=-20.0, le=20.0, description="blade pitch, leading edge up [deg]", **Finite
+        5.0,
+        ge=-20.0,
+        le=20.0,
+        description="blade pitch, leading edge up [deg]",
+        allow_inf_nan=False,
     )
     preset: str | None = Field(
         None,
@@ -129,14 +136,22 @@ class Section(_Node):
     name: str | None = Field(None, description="section preset or .dat file (boomsim airfoil)")
     source: str | None = Field(None, description="polar source: thin, neuralfoil, xfoil, FILE.csv")
     cl0_plus: float = Field(
-        0.4, ge=-3.0, le=3.0, description="Cl0+ at zero disc incidence (forward flow)", **Finite
+        0.4,
+        ge=-3.0,
+        le=3.0,
+        description="Cl0+ at zero disc incidence (forward flow)",
+        allow_inf_nan=False,
     )
     cla_plus_per_rad: float = Field(
-        5.5, ge=0.0, le=10.0, description="Clα+ forward lift slope [1/rad]", **Finite
+        5.5, ge=0.0, le=10.0, description="Clα+ forward lift slope [1/rad]", allow_inf_nan=False
     )
-    k0: float = Field(-1.0, ge=-10.0, le=10.0, description="k0 = Cl0−/Cl0+", **Finite)
-    k_alpha: float = Field(-1.0, ge=-10.0, le=10.0, description="kα = Clα−/Clα+", **Finite)
-    cd0: float = Field(0.03, ge=0.0, le=2.0, description="profile drag coefficient Cd0", **Finite)
+    k0: float = Field(-1.0, ge=-10.0, le=10.0, description="k0 = Cl0−/Cl0+", allow_inf_nan=False)
+    k_alpha: float = Field(
+        -1.0, ge=-10.0, le=10.0, description="kα = Clα−/Clα+", allow_inf_nan=False
+    )
+    cd0: float = Field(
+        0.03, ge=0.0, le=2.0, description="profile drag coefficient Cd0", allow_inf_nan=False
+    )
 
     @model_validator(mode="after")
     def _source_needs_name(self) -> Section:
@@ -148,17 +163,21 @@ class Section(_Node):
 class Air(_Node):
     """The atmosphere."""
 
-    density_kgpm3: float = Field(1.225, gt=0.0, le=2.0, description="ρ [kg/m³]", **Finite)
-    viscosity_pas: float = Field(1.81e-5, gt=0.0, le=1e-3, description="μ [Pa s]", **Finite)
-    gravity_mps2: float = Field(9.81, gt=0.0, le=30.0, description="g [m/s²]", **Finite)
+    density_kgpm3: float = Field(
+        1.225, gt=0.0, le=2.0, description="ρ [kg/m³]", allow_inf_nan=False
+    )
+    viscosity_pas: float = Field(
+        1.81e-5, gt=0.0, le=1e-3, description="μ [Pa s]", allow_inf_nan=False
+    )
+    gravity_mps2: float = Field(9.81, gt=0.0, le=30.0, description="g [m/s²]", allow_inf_nan=False)
     wind_mps: tuple[float, float, float] = Field(
         (0.0, 0.0, 0.0), description="constant wind (x, y, z) in the earth frame [m/s]"
     )
     wind_profile_mps: tuple[float, float, float] = Field(
         (0.0, 0.0, 0.0), description="power-law wind at the reference height [m/s]"
     )
-    wind_reference_height_m: float = Field(10.0, gt=0.0, le=100.0, **Finite)
-    wind_profile_exponent: float = Field(1.0 / 7.0, ge=0.0, le=1.0, **Finite)
+    wind_reference_height_m: float = Field(10.0, gt=0.0, le=100.0, allow_inf_nan=False)
+    wind_profile_exponent: float = Field(1.0 / 7.0, ge=0.0, le=1.0, allow_inf_nan=False)
 
     @model_validator(mode="after")
     def _finite_wind(self) -> Air:
@@ -172,26 +191,36 @@ class Air(_Node):
 class Throw(_Node):
     """Launch conditions (right-handed unless ``handedness = "left"``)."""
 
-    speed_mps: float = Field(20.0, gt=0.0, le=60.0, description="launch speed V [m/s]", **Finite)
-    spin_hz: float = Field(10.0, gt=0.0, le=60.0, description="spin [rev/s]", **Finite)
+    speed_mps: float = Field(
+        20.0, gt=0.0, le=60.0, description="launch speed V [m/s]", allow_inf_nan=False
+    )
+    spin_hz: float = Field(10.0, gt=0.0, le=60.0, description="spin [rev/s]", allow_inf_nan=False)
     launch_angle_deg: float = Field(
-        75.0, gt=0.0, lt=180.0, description="θ at release: spin axis from vertical [deg]", **Finite
+        75.0,
+        gt=0.0,
+        lt=180.0,
+        description="θ at release: spin axis from vertical [deg]",
+        allow_inf_nan=False,
     )
     heading_deg: float = Field(
-        0.0, ge=-360.0, le=360.0, description="initial heading from x [deg]", **Finite
+        0.0, ge=-360.0, le=360.0, description="initial heading from x [deg]", allow_inf_nan=False
     )
     elevation_deg: float = Field(
-        0.0, ge=-45.0, le=60.0, description="velocity above the horizon [deg] (6-DOF)", **Finite
+        0.0,
+        ge=-45.0,
+        le=60.0,
+        description="velocity above the horizon [deg] (6-DOF)",
+        allow_inf_nan=False,
     )
     disc_aoa_deg: float = Field(
         0.0,
         ge=-30.0,
         le=30.0,
         description="disc angle of attack at release [deg] (6-DOF)",
-        **Finite,
+        allow_inf_nan=False,
     )
     handedness: Literal["right", "left"] = "right"
-    release_height_m: float = Field(1.5, ge=0.0, le=20.0, **Finite)
+    release_height_m: float = Field(1.5, ge=0.0, le=20.0, allow_inf_nan=False)
 
     @property
     def spin_radps(self) -> float:
@@ -211,12 +240,20 @@ class Model(_Node):
 
     name: Literal["paper", "bet"] = "paper"
     pitching_moment_scale: float = Field(
-        1.0, ge=0.0, le=10.0, description="factor on M_Y (0 and 2 give Figs 22–23)", **Finite
+        1.0,
+        ge=0.0,
+        le=10.0,
+        description="factor on M_Y (0 and 2 give Figs 22–23)",
+        allow_inf_nan=False,
     )
     drag: bool = Field(True, description="profile drag and spin-down (false: paper's equations)")
     trim: bool = Field(True, description="set Cl0+ at launch by the trim condition")
     misalignment_warn_deg: float = Field(
-        30.0, gt=0.0, le=180.0, description="warn when heading and φ drift apart [deg]", **Finite
+        30.0,
+        gt=0.0,
+        le=180.0,
+        description="warn when heading and φ drift apart [deg]",
+        allow_inf_nan=False,
     )
     elements_per_blade: int = Field(20, ge=2, le=200, description="6-DOF blade elements")
     induced_inflow: bool = Field(False, description="6-DOF uniform momentum-theory inflow")
@@ -226,19 +263,25 @@ class Solver(_Node):
     """Integrator tolerances and limits."""
 
     rtol: float | None = Field(
-        None, gt=0.0, le=1e-2, description="relative tolerance (default 1e-8; 6-DOF 1e-6)", **Finite
+        None,
+        gt=0.0,
+        le=1e-2,
+        description="relative tolerance (default 1e-8; 6-DOF 1e-6)",
+        allow_inf_nan=False,
     )
     atol: float | None = Field(
         None,
         gt=0.0,
         le=1e-2,
         description="absolute tolerance (default 1e-10; 6-DOF 1e-8)",
-        **Finite,
+        allow_inf_nan=False,
     )
-    max_time_s: float = Field(20.0, gt=0.0, le=600.0, description="time limit [s]", **Finite)
+    max_time_s: float = Field(
+        20.0, gt=0.0, le=600.0, description="time limit [s]", allow_inf_nan=False
+    )
     max_steps: int = Field(200_000, ge=100, le=10_000_000)
     output_step_s: float = Field(
-        0.01, gt=0.0, le=1.0, description="time between output samples [s]", **Finite
+        0.01, gt=0.0, le=1.0, description="time between output samples [s]", allow_inf_nan=False
     )
 
     #: Default tolerances by model: the paper model is cheap, the 6-DOF model resolves every
@@ -368,7 +411,7 @@ def dump_toml(config: Config) -> str:
 
 
 def parse_value(text: str) -> Any:
-    """A ``--set`` value: a TOML literal if it parses (``false``, ``2.5``, ``[1, 0, 0]``), else text."""
+    """A ``--set`` value: a TOML literal if it parses (``false``, ``2.5``, ``[1, 0]``), or text."""
     try:
         return tomllib.loads(f"v = {text}")["v"]
     except tomllib.TOMLDecodeError:

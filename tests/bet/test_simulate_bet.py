@@ -9,6 +9,7 @@ import pytest
 from typer.testing import CliRunner
 
 import boomsim
+from boomsim._bet_model import compare_averaging as compare_averaging_at
 from boomsim.cli import app
 
 #: A thrower's launch for the paper's blades built as a 120° two-blader (docs/model.md).
@@ -76,8 +77,8 @@ def test_blade_element_loads_average_to_compare_averaging():
     )
     spin_hz = 10.0
     loads = [boomsim.blade_element_loads(config, 20.0, spin_hz, psi, 2.0) for psi in
-             np.arange(0.0, 360.0, 0.5)]  # fmt: skip
-    cmp = boomsim.compare_averaging(config, 20.0, spin_hz, 2.0)
+             np.arange(0.0, 360.0, 5.0)]  # fmt: skip
+    cmp = compare_averaging_at(config, 20.0, spin_hz, 2.0, n_elements=200, n_azimuth=72)
     for name in ("lift_n", "roll_nm", "pitch_nm"):
         mean = np.mean([getattr(x, name) for x in loads])
         assert mean == pytest.approx(getattr(cmp.instantaneous, name), rel=1e-9, abs=1e-12)
@@ -92,7 +93,7 @@ def test_blade_element_loads_vary_around_the_revolution():
 
 
 def test_bad_preset_is_named():
-    with pytest.raises(boomsim.ConfigError, match="boomerang.preset"):
+    with pytest.raises(boomsim.ConfigError, match=r"boomerang\.preset"):
         bet({"boomerang.preset": "frisbee"})
 
 

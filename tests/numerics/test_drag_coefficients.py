@@ -3,13 +3,13 @@
 import numpy as np
 import pytest
 
+from boomsim.aero._quadrature import drag_quadrature
 from boomsim.aero.averaged import (
     SERIES_SWITCH_CHI,
     coefficients_scalar,
     drag_scalar,
     roll_pitch_drag_scalar,
 )
-from boomsim.aero._quadrature import drag_quadrature
 
 CHIS = [0.0, 1e-4, 0.05, SERIES_SWITCH_CHI, 0.5, 0.999, 1.0, 1.001, 2.0, 10.0]
 

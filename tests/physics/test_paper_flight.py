@@ -102,9 +102,10 @@ def test_tolerance_refinement_converges():
     errors = []
     for rtol in (1e-5, 1e-7, 1e-9):
         s = fly({"solver.rtol": rtol, "solver.atol": rtol * 1e-2}).summary()
-        errors.append(abs(s["flight_time_s"] - ref["flight_time_s"]) + abs(
-            s["theta_return_deg"] - ref["theta_return_deg"]
-        ))
+        errors.append(
+            abs(s["flight_time_s"] - ref["flight_time_s"])
+            + abs(s["theta_return_deg"] - ref["theta_return_deg"])
+        )
     assert errors[2] < errors[1] < errors[0]
     assert errors[2] < 1e-6
 

@@ -82,7 +82,7 @@ def quadrature(chi: float, k0: float = -1.0, ka: float = -1.0) -> dict[str, floa
 
 
 def drag_quadrature(chi: float) -> dict[str, float]:
-    """Averaged profile-drag coefficients ``cdrag`` (force) and ``cspin`` (spin torque) by quadrature.
+    """Averaged profile-drag coefficients ``cdrag`` (force), ``cspin`` (spin torque) by quadrature.
 
     See :func:`boomsim.aero.averaged.drag_scalar` for their definitions.
     """

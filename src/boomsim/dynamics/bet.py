@@ -279,8 +279,8 @@ def _quat_from_matrix(r: np.ndarray) -> np.ndarray:
         q[1 + i] = v
         q[1 + j] = (r[j, i] + r[i, j]) / (4 * v)
         q[1 + m] = (r[m, i] + r[i, m]) / (4 * v)
-    q = np.array(q)
-    return q if q[0] >= 0 else -q
+    quat = np.array(q)
+    return quat if quat[0] >= 0 else -quat
 
 
 def initial_state(

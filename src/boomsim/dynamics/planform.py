@@ -45,6 +45,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 
@@ -295,10 +296,12 @@ def _raw_elements(planform: Planform, n: int) -> dict[str, np.ndarray]:
         s = s_frac * arm.length_m
         out["r"].append(root + s[:, None] * d)
         out["dr"].append(np.full(n, arm.length_m / n))
-        out["chord"].append(arm.root_chord_m + (arm.tip_chord_m - arm.root_chord_m) * s_frac)
+        tip_chord = arm.root_chord_m if arm.tip_chord_m is None else arm.tip_chord_m
+        out["chord"].append(arm.root_chord_m + (tip_chord - arm.root_chord_m) * s_frac)
         out["t"].append(np.tile(t, (n, 1)))
         out["nrm"].append(np.tile(nrm, (n, 1)))
-        pitch_deg = arm.root_pitch_deg + (arm.tip_pitch_deg - arm.root_pitch_deg) * s_frac
+        tip_pitch = arm.root_pitch_deg if arm.tip_pitch_deg is None else arm.tip_pitch_deg
+        pitch_deg = arm.root_pitch_deg + (tip_pitch - arm.root_pitch_deg) * s_frac
         out["pitch"].append(np.radians(pitch_deg))
         out["arm"].append(np.full(n, index, dtype=np.int64))
         out["p"].append(np.tile(d, (n, 1)))
@@ -311,6 +314,7 @@ def _density(planform: Planform, raw: dict[str, np.ndarray]) -> float:
     if planform.material_density_kgpm3 is not None:
         return float(planform.material_density_kgpm3)
     volume = float(np.sum(raw["chord"] * raw["dr"])) * planform.thickness_m
+    assert planform.mass_kg is not None  # Planform checks that one of the two is given
     return float(planform.mass_kg) / volume
 
 
@@ -409,7 +413,7 @@ def _paper_typical() -> Planform:
     straight stick through the centre (arms at body azimuths 0° and 180°, mid-chord line through
     the centre), so that the blades start at the centre as in the paper's ∫₀ᴿ dr.
     """
-    arm = dict(length_m=0.15, root_chord_m=0.04, root_pitch_deg=5.0)
+    arm: dict[str, Any] = dict(length_m=0.15, root_chord_m=0.04, root_pitch_deg=5.0)
     return Planform(
         arms=(Arm(azimuth_deg=0.0, **arm), Arm(azimuth_deg=180.0, **arm)),
         thickness_m=0.002,
@@ -427,7 +431,7 @@ def _azuma_120() -> Planform:
     term of the inertia. The quoted inertias are inconsistent as a tensor (REFERENCE_CASES.md):
     the tensor here comes from the planform and the mass.
     """
-    arm = dict(length_m=0.30, root_chord_m=0.0488)
+    arm: dict[str, Any] = dict(length_m=0.30, root_chord_m=0.0488)
     return Planform(
         arms=(Arm(azimuth_deg=0.0, **arm), Arm(azimuth_deg=120.0, **arm)),
         thickness_m=0.006,
@@ -476,7 +480,7 @@ def _paper_v120() -> Planform:
     elbow of 120° (Azuma's folding angle) instead of as one straight stick. boomsim's addition:
     the straight stick cannot fly a return in the 6-DOF model (docs/model.md), this shape can.
     """
-    arm = dict(length_m=0.15, root_chord_m=0.04, root_pitch_deg=5.0)
+    arm: dict[str, Any] = dict(length_m=0.15, root_chord_m=0.04, root_pitch_deg=5.0)
     return Planform(
         arms=(Arm(azimuth_deg=0.0, **arm), Arm(azimuth_deg=120.0, **arm)),
         thickness_m=0.002,

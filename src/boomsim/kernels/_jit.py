@@ -37,7 +37,7 @@ def _configure_cache() -> None:
         target.mkdir(parents=True, exist_ok=True)
     except OSError:  # read-only home: numba falls back to its own default
         return
-    numba.config.CACHE_DIR = str(target)
+    setattr(numba.config, "CACHE_DIR", str(target))  # noqa: B010 (read at decoration time)
 
 
 _configure_cache()

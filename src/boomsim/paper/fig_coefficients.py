@@ -75,7 +75,7 @@ def _fig17(out_dir: Path) -> Path:
     table = fig17_table()
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     sel = table.chi >= 0.2
-    for number, (name, symbol, _) in _TITLES.items():
+    for name, symbol, _ in _TITLES.values():
         ax.plot(table.chi[sel], table[f"{name}_pct"][sel], label=symbol, lw=1.4)
     ax.plot(table.chi[sel], table.mean_abs_pct[sel], "k--", label="mean of |%|", lw=1.8)
     ax.axhline(0.0, color="0.5", lw=0.8)
