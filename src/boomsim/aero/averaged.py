@@ -70,11 +70,13 @@ def _horner(coeffs, x):
 
 @jit
 def _brackets_printed(chi):
-    """The reversed-flow brackets ``P`` for 0 < χ < 1, as printed in Eqs 6–9, 13, 14."""
+    """The reversed-flow brackets ``P`` for 0 < χ < 1, as printed in Eqs 6–9, 13, 14, and the
+    spin-down bracket ``Q`` of :func:`drag_scalar` (sharing the square root and arc cosine)."""
     sq = math.sqrt(1.0 - chi * chi)
     sq3 = sq * sq * sq
     ac = math.acos(chi)
-    asx = math.asin(chi) / chi
+    asn = 0.5 * _PI - ac
+    asx = asn / chi
     c2 = chi * chi
     p_l0 = (sq - sq3 - chi * ac) / (2.0 * _PI * chi) - (
         c2 * chi * ac - ((2.0 + c2) * sq - 2.0) / 3.0
@@ -94,12 +96,15 @@ def _brackets_printed(chi):
         - (asx + 2.0 * chi * ac - sq) / (4.0 * _PI)
     )  # Eq. 13
     p_mya = (1.0 - sq3) / (6.0 * _PI * chi) - (1.0 + chi * ac - sq) / (2.0 * _PI * chi)  # Eq. 14
-    return p_l0, p_la, p_mx0, p_mxa, p_my0, p_mya
+    q = (
+        16.0 * c2 * c2 * ac + 16.0 * c2 * ac - 28.0 * c2 * chi * sq - 2.0 * chi * sq + 2.0 * asn
+    ) / (64.0 * _PI * c2)
+    return p_l0, p_la, p_mx0, p_mxa, p_my0, p_mya, q
 
 
 @jit
 def _brackets(chi):
-    """The reversed-flow brackets ``P(χ)`` on the whole domain χ ≥ 0 (three branches)."""
+    """The reversed-flow brackets ``P(χ)`` (six) and the spin bracket ``Q(χ)`` on χ ≥ 0."""
     if chi < SERIES_SWITCH_CHI:
         return (
             _horner(_series.P_L0, chi),
@@ -108,6 +113,7 @@ def _brackets(chi):
             _horner(_series.P_MXA, chi),
             _horner(_series.P_MY0, chi),
             _horner(_series.P_MYA, chi),
+            _horner(_series.Q_SPIN, chi),
         )
     if chi < 1.0:
         return _brackets_printed(chi)
@@ -120,6 +126,7 @@ def _brackets(chi):
         -1.0 / (32.0 * c2),
         1.0 / (16.0 * chi),
         -1.0 / (3.0 * _PI * chi),
+        1.0 / (64.0 * c2),
     )
 
 
@@ -139,7 +146,7 @@ def coefficients_scalar(chi, k0, ka):
     tuple of float
         ``(cl0, cla, cmx0, cmxa, cmy0, cmya)``.
     """
-    p_l0, p_la, p_mx0, p_mxa, p_my0, p_mya = _brackets(chi)
+    p_l0, p_la, p_mx0, p_mxa, p_my0, p_mya, _ = _brackets(chi)
     return (
         0.5 + chi * chi / 3.0 + (1.0 - k0) * p_l0,  # Eq. 6
         0.5 * chi + (1.0 + ka) * p_la,  # Eq. 7
@@ -165,28 +172,14 @@ def drag_scalar(chi):
 
     Returns ``(c_drag, c_spin)``; both checked against quadrature in the tests.
     """
-    return _drag_from_bracket(chi, _brackets(chi)[4])
+    b = _brackets(chi)
+    return _drag_from_brackets(chi, b[4], b[6])
 
 
 @jit
-def _drag_from_bracket(chi, p_my0):
+def _drag_from_brackets(chi, p_my0, q):
     c_drag = 0.5 * chi + 2.0 * p_my0  # C_MY0 at k0 = +1
-    c2 = chi * chi
-    if chi < SERIES_SWITCH_CHI:
-        q = _horner(_series.Q_SPIN, chi)
-    elif chi < 1.0:
-        sq = math.sqrt(1.0 - c2)
-        ac = math.acos(chi)
-        q = (
-            16.0 * c2 * c2 * ac
-            + 16.0 * c2 * ac
-            - 28.0 * c2 * chi * sq
-            - 2.0 * chi * sq
-            + 2.0 * math.asin(chi)
-        ) / (64.0 * _PI * c2)
-    else:
-        q = 1.0 / (64.0 * c2)
-    return c_drag, 0.25 + 0.25 * c2 - 2.0 * q
+    return c_drag, 0.25 + 0.25 * chi * chi - 2.0 * q
 
 
 @jit
@@ -196,7 +189,7 @@ def roll_pitch_drag_scalar(chi, k0):
     Equal to ``coefficients_scalar(chi, k0, ·)[2]``, ``[4]`` and ``drag_scalar(chi)``.
     """
     b = _brackets(chi)
-    c_drag, c_spin = _drag_from_bracket(chi, b[4])
+    c_drag, c_spin = _drag_from_brackets(chi, b[4], b[6])
     return chi / 3.0 + (1.0 - k0) * b[2], 0.5 * chi + (1.0 + k0) * b[4], c_drag, c_spin
 
 
