@@ -84,9 +84,8 @@ def _case():
 
 def run():
     """``make bench`` section: the 5 s linear-section flight, and a real returning flight."""
-    from run import best_of
-
     import boomsim
+    from run import best_of
 
     params, y0 = _case()
     integrate_bet(params, y0, T_END, RTOL, ATOL, use_events=False)

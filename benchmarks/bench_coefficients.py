@@ -1,10 +1,10 @@
 """Averaged coefficients: compiled closed forms vs scipy quadrature of the same integrals."""
 
 import numpy as np
-from run import best_of
 
 from boomsim import averaged_coefficients
 from boomsim.aero.averaged import quadrature
+from run import best_of
 
 
 def run():

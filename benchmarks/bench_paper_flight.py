@@ -4,7 +4,6 @@ Python right-hand side of the same equations, same rtol/atol (1e-8/1e-10), same 
 import math
 
 import numpy as np
-from run import best_of
 from scipy.integrate import solve_ivp
 
 from boomsim import default_config, simulate
@@ -12,6 +11,7 @@ from boomsim._paper_model import params_and_state
 from boomsim.aero.averaged import coefficients_scalar, drag_scalar
 from boomsim.kernels import paper_flight
 from boomsim.kernels import paper_rhs as kp
+from run import best_of
 
 
 def python_rhs(t, y, p):
