@@ -74,7 +74,7 @@ def _progress_bar(label: str, enabled: bool = True):
         transient=False,
     )
     task = bar.add_task(label, total=None)
-    state = {"start": None}
+    state: dict[str, int | None] = {"start": None}
 
     def update(done: int, total: int) -> None:
         if state["start"] is None:  # resumed cases do not count toward the rate
