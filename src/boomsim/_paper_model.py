@@ -58,6 +58,19 @@ _MESSAGES = {
 }
 
 
+def end_reason(returned: bool, status: int, event: int) -> str:
+    """The ``end_reason`` of a paper-model flight from the kernel's status and event."""
+    if returned:
+        return "returned"
+    if status == STATUS_EVENT:
+        return _EVENT_NAMES[int(event)]
+    if status == STATUS_T_END:
+        return "time_limit"
+    if status == STATUS_MAX_STEPS:
+        return "max_steps"
+    return "solver_failure"
+
+
 def trim_cl0(config: Config) -> float:
     """Cl0+ that makes the precession rate equal the turn rate at launch (see module docstring)."""
     b, air, throw, sec = config.boomerang, config.air, config.throw, config.section
@@ -155,16 +168,7 @@ def simulate_paper(config: Config) -> Flight:
     t, y, status, event, returned, nfev = paper_flight.fly(
         y0, p, solver.max_time_s, rtol, atol, solver.max_steps, solver.output_step_s
     )
-    if returned:
-        reason = "returned"
-    elif status == STATUS_EVENT:
-        reason = _EVENT_NAMES[int(event)]
-    elif status == STATUS_T_END:
-        reason = "time_limit"
-    elif status == STATUS_MAX_STEPS:
-        reason = "max_steps"
-    else:
-        reason = "solver_failure"
+    reason = end_reason(returned, status, event)
 
     heading0 = p[kp.P_BETA0]
     sign = 1.0 if config.throw.handedness == "right" else -1.0

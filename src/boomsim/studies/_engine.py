@@ -90,8 +90,7 @@ def _simulate_row(config: Config) -> dict[str, Any]:
 
 def _paper_rows(configs: list[Config], parallel: bool) -> list[dict[str, Any]]:
     """Rows of paper-model configs, flown by the compiled batch."""
-    from boomsim._paper_model import _EVENT_NAMES, params_and_state
-    from boomsim.kernels.dopri5 import STATUS_EVENT, STATUS_MAX_STEPS, STATUS_T_END
+    from boomsim._paper_model import end_reason, params_and_state
     from boomsim.studies import _kernel as kb
 
     rows: list[dict[str, Any] | None] = [None] * len(configs)
@@ -120,16 +119,7 @@ def _paper_rows(configs: list[Config], parallel: bool) -> list[dict[str, Any]]:
         for k, j in enumerate(ok):
             o, c = outs[k], codes[k]
             status, event, returned = int(c[kb.C_STATUS]), int(c[kb.C_EVENT]), bool(c[2])
-            if returned:
-                reason = "returned"
-            elif status == STATUS_EVENT:
-                reason = _EVENT_NAMES[event]
-            elif status == STATUS_T_END:
-                reason = "time_limit"
-            elif status == STATUS_MAX_STEPS:
-                reason = "max_steps"
-            else:
-                reason = "solver_failure"
+            reason = end_reason(returned, status, event)
             rows[j] = {
                 "returned": returned,
                 "flight_time_s": _clean(o[kb.O_FLIGHT_TIME]),

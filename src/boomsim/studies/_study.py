@@ -20,6 +20,30 @@ from boomsim.studies._store import PartStore, fingerprint
 BACKENDS = ("serial", "parallel", "dask")
 
 
+class StudyTable:
+    """What every study result offers on top of its ``table`` and ``config(case)``."""
+
+    table: pd.DataFrame
+
+    def config(self, case: int) -> Config:  # pragma: no cover - defined by each result
+        raise NotImplementedError
+
+    @property
+    def configs(self) -> list[Config | None]:
+        """The config of every case (None where its values are invalid)."""
+        out: list[Config | None] = []
+        for case in range(len(self.table)):
+            try:
+                out.append(self.config(case))
+            except ConfigError:
+                out.append(None)
+        return out
+
+    def to_pandas(self) -> pd.DataFrame:
+        """A copy of the table."""
+        return self.table.copy()
+
+
 def check_key(key: str) -> str:
     """``key`` if it names a config value (``table.key``), else a ConfigError naming it."""
     parts = key.split(".")

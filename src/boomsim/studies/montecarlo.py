@@ -14,7 +14,7 @@ import pandas as pd
 from boomsim.config import Config, ConfigError, override
 from boomsim.flight import SUMMARY_KEYS
 from boomsim.studies._engine import Progress
-from boomsim.studies._study import check_key, run_study
+from boomsim.studies._study import StudyTable, check_key, run_study
 from boomsim.studies.distributions import Distribution, parse_distribution
 
 __all__ = [
@@ -139,7 +139,7 @@ def percentile_table(
 
 
 @dataclass(frozen=True)
-class MonteCarloResult:
+class MonteCarloResult(StudyTable):
     """The outcome of :func:`montecarlo`.
 
     Attributes
@@ -182,19 +182,6 @@ class MonteCarloResult:
         """The config of one throw (raises for a throw whose drawn values are invalid)."""
         row = self.table.iloc[case]
         return override(self.base, {k: float(row[k]) for k in self.disperse})
-
-    @property
-    def configs(self) -> list[Config | None]:
-        out: list[Config | None] = []
-        for case in range(len(self.table)):
-            try:
-                out.append(self.config(case))
-            except ConfigError:
-                out.append(None)
-        return out
-
-    def to_pandas(self) -> pd.DataFrame:
-        return self.table.copy()
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready numbers: counts, seed, percentiles (NaN → None) and the ellipse."""

@@ -14,7 +14,7 @@ import pandas as pd
 
 from boomsim.config import Config, ConfigError, override, parse_value
 from boomsim.studies._engine import Progress
-from boomsim.studies._study import check_key, run_study
+from boomsim.studies._study import StudyTable, check_key, run_study
 
 __all__ = ["SweepResult", "grid", "parse_vary", "sweep"]
 
@@ -67,7 +67,7 @@ def grid(vary: Mapping[str, Sequence[Any]]) -> list[dict[str, Any]]:
 
 
 @dataclass(frozen=True)
-class SweepResult:
+class SweepResult(StudyTable):
     """The outcome of :func:`sweep`.
 
     Attributes
@@ -102,20 +102,6 @@ class SweepResult:
         """The config of one case (``override(base, its values)``; raises for a failed one)."""
         row = self.table.iloc[case]
         return override(self.base, {k: _python(row[k]) for k in self.vary})
-
-    @property
-    def configs(self) -> list[Config | None]:
-        """The config of every case (None where the values are invalid)."""
-        out: list[Config | None] = []
-        for case in range(len(self.table)):
-            try:
-                out.append(self.config(case))
-            except ConfigError:
-                out.append(None)
-        return out
-
-    def to_pandas(self) -> pd.DataFrame:
-        return self.table.copy()
 
     def plot(self, metric: str = "miss_distance_m", ax=None):
         """Line plot (one key) or heat map (two or more keys) of ``metric``; returns the axes."""
