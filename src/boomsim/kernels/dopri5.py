@@ -184,12 +184,14 @@ def dopri5(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_
     y = y0.copy()
     t = t0
     f = rhs(t, y, params)
+    y_new = np.empty(n)
     nfev = 1
     g = events(t, y, params)
     span = t_end - t0
     h = min(_initial_step(rhs, t0, y0, f, params, span, rtol, atol), h_max)
     nfev += 1
     k = np.empty((7, n))
+    k[0] = f
     ytmp = np.empty(n)
     err = np.empty(n)
     step = 0
@@ -204,7 +206,7 @@ def dopri5(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_
         if h < 1e-14 * max(1.0, abs(t)):
             status = STATUS_FAILED
             break
-        k[0] = f
+        # FSAL: k[6] of the last accepted step is f(t, y); k[0] holds it from the start
         for i in range(n):
             ytmp[i] = y[i] + h * (_A21 * k[0, i])
         k[1] = rhs(t + _C2 * h, ytmp, params)
@@ -222,7 +224,6 @@ def dopri5(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_
                 _A61 * k[0, i] + _A62 * k[1, i] + _A63 * k[2, i] + _A64 * k[3, i] + _A65 * k[4, i]
             )
         k[5] = rhs(t + h, ytmp, params)
-        y_new = np.empty(n)
         for i in range(n):
             y_new[i] = y[i] + h * (
                 _B1 * k[0, i] + _B3 * k[2, i] + _B4 * k[3, i] + _B5 * k[4, i] + _B6 * k[5, i]
@@ -280,14 +281,17 @@ def dopri5(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_
             factor = min(1.0, factor)
         rejected = False
         t = t + h
-        y = y_new
-        f = k[6].copy()  # the rows of k are overwritten by the next step
+        finite = True
+        for i in range(n):
+            y[i] = y_new[i]
+            k[0, i] = k[6, i]
+            finite = finite and np.isfinite(y_new[i])
         g = g_new
         if dt_out <= 0.0 or t >= t_end:
             ts[stored] = t
             ys[stored] = y
             stored += 1
-        if not np.all(np.isfinite(y)):
+        if not finite:
             status = STATUS_FAILED
             break
         h = min(h * min(_MAX_FACTOR, max(_MIN_FACTOR, factor)), h_max)
