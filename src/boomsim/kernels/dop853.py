@@ -280,17 +280,12 @@ _ERROR_EXPONENT = -1.0 / 8.0  # -1 / (error estimator order 7 + 1), as scipy
 
 @jit
 def _combine(out, y, h, k, a):
-    """``out = y + h·Σ_j a[j]·k[j]`` over the ``len(a)`` first stages (zero weights skipped)."""
-    n = y.size
-    for i in range(n):
-        out[i] = 0.0
-    for j in range(len(a)):
-        aj = a[j]
-        if aj != 0.0:
-            for i in range(n):
-                out[i] += aj * k[j, i]
-    for i in range(n):
-        out[i] = y[i] + h * out[i]
+    """``out = y + h·Σ_j a[j]·k[j]`` over the ``len(a)`` first stages (as scipy, zeros included)."""
+    for i in range(y.size):
+        acc = 0.0
+        for j in range(len(a)):
+            acc += a[j] * k[j, i]
+        out[i] = y[i] + h * acc
 
 
 @jit
@@ -343,8 +338,7 @@ def _dense_row(dense, row, h, k, d):
     for i in range(k.shape[1]):
         acc = 0.0
         for j in range(16):
-            if d[j] != 0.0:
-                acc += d[j] * k[j, i]
+            acc += d[j] * k[j, i]
         dense[row, i] = h * acc
 
 
