@@ -183,7 +183,8 @@ def _series(config: Config, t: np.ndarray, y: np.ndarray, tip_radius: float) -> 
     n_e = np.column_stack(
         [2 * (q1 * q3 + q0 * q2), 2 * (q2 * q3 - q0 * q1), 1 - 2 * (q1 * q1 + q2 * q2)]
     )
-    wind = np.array([kb.wind_e(z, _wind_scalars(config, sign)) for z in y[:, 2]])
+    scalars = _wind_scalars(config, sign)
+    wind = np.array([kb.wind_e(z, scalars) for z in y[:, 2]])
     v_air = y[:, 3:6] - wind
     speed_air = np.linalg.norm(v_air, axis=1)
     spin = y[:, 12]

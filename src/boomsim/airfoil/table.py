@@ -9,6 +9,7 @@ Lines starting with ``#`` are comments. Every error names the file line.
 from __future__ import annotations
 
 import csv
+import functools
 import io
 from importlib import resources
 from pathlib import Path
@@ -194,15 +195,22 @@ def write_polar_csv(polars: list[Polar], path: str | Path | None = None) -> str:
 def load_standard_polar() -> list[Polar]:
     """The shipped 360° NeuralFoil polars of the ``standard`` section (no NeuralFoil needed).
 
+    The file is parsed once per process (the polars are frozen).
+
     Returns
     -------
     list of Polar
         One per ``(flow, re)`` in ``boomsim/data/standard_polar.csv``; angles −180…180° in the
         section's own frame, up-positive lift (docs/airfoil.md).
     """
+    return list(_standard_polars())
+
+
+@functools.lru_cache(maxsize=1)
+def _standard_polars() -> tuple[Polar, ...]:
     ref = resources.files("boomsim").joinpath("data", STANDARD_POLAR_FILE)
     text = ref.read_text(encoding="utf-8")
     polars = parse_polar_csv(text, source=STANDARD_POLAR_FILE)
-    return [
+    return tuple(
         Polar(p.alpha_deg, p.cl, p.cd, p.cm, "neuralfoil+360", p.re, None, p.flow) for p in polars
-    ]
+    )

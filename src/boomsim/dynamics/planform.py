@@ -43,6 +43,7 @@ trajectory, which the tests check.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field, replace
 from typing import Any
@@ -324,21 +325,19 @@ def _mass_from_raw(planform: Planform, raw: dict[str, np.ndarray]) -> MassProper
     mass = float(np.sum(dm))
     com = np.sum(dm[:, None] * raw["r"], axis=0) / mass
     rel = raw["r"] - com
-    inertia = np.zeros((3, 3))
-    eye = np.eye(3)
-    for i in range(dm.size):
-        span = raw["p"][i]
-        cp, sp = math.cos(raw["pitch"][i]), math.sin(raw["pitch"][i])
-        chordwise = cp * raw["t"][i] + sp * raw["nrm"][i]
-        normal = np.cross(span, chordwise)
-        ds, c = raw["dr"][i], raw["chord"][i]
-        local = (
-            (c * c + h * h) * np.outer(span, span)
-            + (ds * ds + h * h) * np.outer(chordwise, chordwise)
-            + (ds * ds + c * c) * np.outer(normal, normal)
-        ) * (dm[i] / 12.0)
-        r = rel[i]
-        inertia += local + dm[i] * (np.dot(r, r) * eye - np.outer(r, r))
+    span = raw["p"]
+    pitch = raw["pitch"]
+    chordwise = np.cos(pitch)[:, None] * raw["t"] + np.sin(pitch)[:, None] * raw["nrm"]
+    normal = np.cross(span, chordwise)
+    ds, c = raw["dr"], raw["chord"]
+    w = dm / 12.0
+    inertia = (
+        np.einsum("i,ij,ik->jk", w * (c * c + h * h), span, span)
+        + np.einsum("i,ij,ik->jk", w * (ds * ds + h * h), chordwise, chordwise)
+        + np.einsum("i,ij,ik->jk", w * (ds * ds + c * c), normal, normal)
+        + np.sum(dm * np.einsum("ij,ij->i", rel, rel)) * np.eye(3)
+        - np.einsum("i,ij,ik->jk", dm, rel, rel)
+    )
     inertia = 0.5 * (inertia + inertia.T)
     return MassProperties(mass_kg=mass, com_b=com, inertia_b=inertia)
 
@@ -364,6 +363,12 @@ def mass_properties(
         Mass [kg], centre of mass relative to the reference point [m, body], inertia about the
         centre of mass [kg·m², body].
     """
+    cached = _cached_mass(planform, int(n_elements_per_arm))
+    return MassProperties(cached.mass_kg, cached.com_b.copy(), cached.inertia_b.copy())
+
+
+@functools.lru_cache(maxsize=64)
+def _cached_mass(planform: Planform, n_elements_per_arm: int) -> MassProperties:
     return _mass_from_raw(planform, _raw_elements(planform, n_elements_per_arm))
 
 
