@@ -171,7 +171,9 @@ def _wrap(angle: np.ndarray) -> np.ndarray:
     return (angle + np.pi) % (2 * np.pi) - np.pi
 
 
-def _series(config: Config, t: np.ndarray, y: np.ndarray, tip_radius: float) -> dict:
+def _series(
+    config: Config, t: np.ndarray, y: np.ndarray, tip_radius: float, scalars: np.ndarray
+) -> dict:
     """Derived series in the throw frame from the right-handed twin's states."""
     throw = config.throw
     sign = 1.0 if throw.handedness == "right" else -1.0
@@ -183,8 +185,7 @@ def _series(config: Config, t: np.ndarray, y: np.ndarray, tip_radius: float) -> 
     n_e = np.column_stack(
         [2 * (q1 * q3 + q0 * q2), 2 * (q2 * q3 - q0 * q1), 1 - 2 * (q1 * q1 + q2 * q2)]
     )
-    scalars = _wind_scalars(config, sign)
-    wind = np.array([kb.wind_e(z, scalars) for z in y[:, 2]])
+    wind = np.array([kb.wind_e(z, scalars) for z in y[:, 2]])  # the flight's own wind
     v_air = y[:, 3:6] - wind
     speed_air = np.linalg.norm(v_air, axis=1)
     spin = y[:, 12]
@@ -203,17 +204,6 @@ def _series(config: Config, t: np.ndarray, y: np.ndarray, tip_radius: float) -> 
         "heading_deg": sign * np.degrees(heading),
         "misalignment_deg": sign * np.degrees(_wrap(heading - phi)),
     }
-
-
-def _wind_scalars(config: Config, sign: float) -> np.ndarray:
-    scalars = np.zeros(kb.N_SCALARS)
-    air = config.air
-    scalars[kb.S_WIND0 : kb.S_WIND0 + 3] = np.array(air.wind_mps) * [1.0, sign, 1.0]
-    scalars[kb.S_WINDREF : kb.S_WINDREF + 3] = np.array(air.wind_profile_mps) * [1.0, sign, 1.0]
-    scalars[kb.S_ZREF] = air.wind_reference_height_m
-    scalars[kb.S_Z0] = 0.1
-    scalars[kb.S_WEXP] = air.wind_profile_exponent
-    return scalars
 
 
 def simulate_bet(config: Config) -> Flight:
@@ -241,7 +231,7 @@ def simulate_bet(config: Config) -> Flight:
         reason = "solver_failure"
     returned = reason == "returned"
     state = sol.y if config.throw.handedness == "right" else dyn.mirror_state(sol.y)
-    series = _series(config, sol.t, sol.y, float(geometry.tip_radius_m))
+    series = _series(config, sol.t, sol.y, float(geometry.tip_radius_m), params[3])
     return Flight(
         series=series,
         state=state,

@@ -93,6 +93,23 @@ def trim_cl0(config: Config) -> float:
     return need / (scale * c_mx0)
 
 
+class IgnoredInputWarning(UserWarning):
+    """A config value the paper's level-flight model has no use for was set."""
+
+
+def _ignored_inputs(config: Config) -> list[str]:
+    """Keys that only the 6-DOF model uses but that this config sets."""
+    air, throw = config.air, config.throw
+    ignored = []
+    if any(air.wind_mps) or any(air.wind_profile_mps):
+        ignored.append("air.wind_mps / air.wind_profile_mps")
+    if throw.elevation_deg != 0.0:
+        ignored.append("throw.elevation_deg")
+    if throw.disc_aoa_deg != 0.0:
+        ignored.append("throw.disc_aoa_deg")
+    return ignored
+
+
 def _check(config: Config) -> None:
     theta = config.throw.launch_angle_deg
     if not 0.0 < theta < 90.0:
@@ -196,6 +213,13 @@ def simulate_paper(config: Config) -> Flight:
             state[:, i] = -state[:, i]
 
     model_warnings = []
+    ignored = _ignored_inputs(config)
+    if ignored:
+        text = (
+            f"the paper's level-flight model ignores {', '.join(ignored)} (use model.name = 'bet')"
+        )
+        model_warnings.append(text)
+        warnings.warn(text, IgnoredInputWarning, stacklevel=3)
     bound = config.model.misalignment_warn_deg
     worst = float(np.max(np.abs(misalignment)))
     if worst > bound:

@@ -47,7 +47,7 @@ def user_errors(func):
         warnings.showwarning = _show_warning
         try:
             return func(*args, **kwargs)
-        except (ValueError, FileNotFoundError, KeyError) as exc:
+        except (ValueError, OSError, KeyError) as exc:
             raise fail(str(exc).splitlines()[0] if str(exc) else type(exc).__name__) from None
 
     return wrapper

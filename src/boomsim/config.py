@@ -220,7 +220,13 @@ class Throw(_Node):
         allow_inf_nan=False,
     )
     handedness: Literal["right", "left"] = "right"
-    release_height_m: float = Field(1.5, ge=0.0, le=20.0, allow_inf_nan=False)
+    release_height_m: float = Field(
+        1.5,
+        gt=0.0,
+        le=20.0,
+        description="height of the release above the ground [m]",
+        allow_inf_nan=False,
+    )
 
     @property
     def spin_radps(self) -> float:
@@ -290,6 +296,20 @@ class Solver(_Node):
         "paper": (1e-8, 1e-10),
         "bet": (1e-6, 1e-8),
     }
+
+    #: Largest number of output samples a flight may ask for (memory is allocated up front).
+    MAX_SAMPLES: ClassVar[int] = 1_000_000
+
+    @model_validator(mode="after")
+    def _bounded_output(self) -> Solver:
+        samples = self.max_time_s / self.output_step_s
+        if samples > self.MAX_SAMPLES:
+            raise ValueError(
+                f"solver.output_step_s = {self.output_step_s:g}: with solver.max_time_s = "
+                f"{self.max_time_s:g} that is {samples:.3g} samples (at most "
+                f"{self.MAX_SAMPLES:,}; allowed range [{self.max_time_s / self.MAX_SAMPLES:g}, 1])"
+            )
+        return self
 
     def tolerances(self, model: str) -> tuple[float, float]:
         """``(rtol, atol)`` for ``model``: the given values or the model's defaults."""
@@ -398,6 +418,8 @@ def load_config(path: str | Path) -> Config:
         text = path.read_text()
     except FileNotFoundError:
         raise ConfigError(f"config file not found: {path}") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ConfigError(f"config file {path}: cannot be read ({exc})") from None
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:

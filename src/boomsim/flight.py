@@ -198,4 +198,5 @@ def load_flight(path: str | Path) -> Flight:
         nfev=meta["nfev"],
         warnings=tuple(meta["warnings"]),
         version=meta["version"],
+        extra={"state_columns": meta.get("state_columns", [])},
     )

@@ -57,6 +57,26 @@ def test_left_handed_bet_flight_is_the_mirror_image():
     np.testing.assert_allclose(left.series["z_m"], right.series["z_m"], atol=1e-9)
 
 
+def test_left_handed_throw_in_a_crosswind_mirrors_with_the_wind():
+    """Heading 30° and a crosswind: the left-handed mirror flies heading −30° in the mirrored
+    wind (wind is given in the earth frame, so a wrong twin heading would show here)."""
+    short = {**V120_THROW, "solver.max_time_s": 2.0}
+    right = boomsim.simulate(boomsim.override(boomsim.default_config(), {
+        **short, "throw.heading_deg": 30.0, "air.wind_mps": [2.0, 1.5, 0.0]}))  # fmt: skip
+    left = boomsim.simulate(boomsim.override(boomsim.default_config(), {
+        **short, "throw.heading_deg": -30.0, "air.wind_mps": [2.0, -1.5, 0.0],
+        "throw.handedness": "left"}))  # fmt: skip
+    np.testing.assert_allclose(left.series["x_m"], right.series["x_m"], atol=1e-9)
+    np.testing.assert_allclose(left.series["y_m"], -right.series["y_m"], atol=1e-9)
+    np.testing.assert_allclose(left.series["heading_deg"], -right.series["heading_deg"], atol=1e-7)
+    still = boomsim.simulate(boomsim.override(boomsim.default_config(), {
+        **short, "throw.heading_deg": 30.0}))  # fmt: skip
+    drift = np.hypot(
+        still.series["x_m"] - right.series["x_m"], still.series["y_m"] - right.series["y_m"]
+    )
+    assert drift.max() > 0.05  # the wind matters, so the mirror above is not trivial
+
+
 RNG = np.random.default_rng(2004)
 CASES = [(chi, *RNG.uniform(-2, 2, 2), RNG.uniform(-5, 5)) for chi in (0.3, 0.7, 1.0, 1.6, 3.0)]
 

@@ -86,6 +86,9 @@ def test_left_handed_throw_is_the_mirror_image(heading):
     np.testing.assert_allclose(left.series["x_m"], right.series["x_m"], atol=1e-12)
     np.testing.assert_allclose(left.series["y_m"], -right.series["y_m"], atol=1e-12)
     np.testing.assert_allclose(left.series["theta_deg"], right.series["theta_deg"], atol=1e-12)
+    # earth-frame angles mirror too: heading and precession change sign
+    np.testing.assert_allclose(left.series["heading_deg"], -right.series["heading_deg"], atol=1e-9)
+    np.testing.assert_allclose(left.series["phi_deg"], -right.series["phi_deg"], atol=1e-9)
     assert left.summary()["y_min_m"] == pytest.approx(-right.summary()["y_max_m"])
 
 
@@ -121,3 +124,11 @@ def test_drag_slows_the_boomerang_and_its_spin():
 def test_paper_model_needs_a_tilted_disc():
     with pytest.raises(ValueError, match="launch_angle_deg"):
         fly({"throw.launch_angle_deg": 90.0})
+
+
+def test_inputs_only_the_6dof_model_uses_are_flagged():
+    from boomsim._paper_model import IgnoredInputWarning
+
+    with pytest.warns(IgnoredInputWarning, match="air.wind_mps"):
+        flight = fly({"air.wind_mps": [3.0, 0.0, 0.0]})
+    assert any("ignores" in w for w in flight.warnings)

@@ -36,3 +36,11 @@ def test_fly_config_file_and_bad_values(tmp_path):
     assert "throw.speed_mps" in result.output and "Traceback" not in result.output
     result = runner.invoke(app, ["fly", "--set", "throw.spin_hz"])
     assert result.exit_code == 2 and "dotted.key=value" in result.output
+
+
+def test_fly_output_folder_that_is_a_file_is_one_clear_error(tmp_path):
+    blocker = tmp_path / "out"
+    blocker.write_text("not a folder")
+    result = runner.invoke(app, ["fly", "--json", "--no-plots", "--out", str(blocker)])
+    assert result.exit_code == 2
+    assert "error:" in result.output

@@ -70,3 +70,15 @@ def test_missing_file_is_a_clear_error(tmp_path):
     bad.write_text("[throw\nspeed_mps = 3")
     with pytest.raises(ConfigError, match="not valid TOML"):
         load_config(bad)
+
+
+def test_release_on_the_ground_and_runaway_output_are_rejected():
+    with pytest.raises(ConfigError, match="throw.release_height_m"):
+        config_from_dict({"throw": {"release_height_m": 0.0}})
+    with pytest.raises(ConfigError, match=r"solver\.output_step_s.*at most"):
+        config_from_dict({"solver": {"output_step_s": 1e-9}})
+
+
+def test_a_folder_is_not_a_config_file(tmp_path):
+    with pytest.raises(ConfigError, match="cannot be read"):
+        load_config(tmp_path)

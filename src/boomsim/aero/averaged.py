@@ -364,12 +364,16 @@ def averaged_loads(
     radius = _finite_array("radius_m", radius_m)
     if np.any(radius <= 0):
         raise ValueError(f"radius_m must be > 0 (allowed range (0, inf)), got {radius_m!r}")
-    if int(blades) != blades or blades < 1:
+    if not (isinstance(blades, int | np.integer | float) and math.isfinite(blades)) or (
+        int(blades) != blades or blades < 1
+    ):
         raise ValueError(f"blades must be a positive integer, got {blades!r}")
     omega = _finite_array("omega_radps", omega_radps, nonnegative=True)
     coeffs = averaged_coefficients(radius * omega / speed, k0, ka, form=form)
     rho = _finite_array("density_kgpm3", density_kgpm3, nonnegative=True)
     chord = _finite_array("chord_m", chord_m)
+    if np.any(chord <= 0):
+        raise ValueError(f"chord_m must be > 0 (allowed range (0, inf)), got {chord_m!r}")
     offset = _finite_array("lift_offset_m", lift_offset_m)
     cl0 = _finite_array("cl0_plus", cl0_plus)
     cla = _finite_array("cla_plus_per_rad", cla_plus_per_rad)

@@ -5,8 +5,8 @@ State vector ``y`` (14 floats)
 ====== ========== ==========================================================================
 index  name       meaning
 ====== ========== ==========================================================================
-0:3    ``r_e``    position of the centre of mass, earth frame [m] (x along the initial heading,
-                  y to the thrower's left, z up; origin on the ground below the release point)
+0:3    ``r_e``    position of the centre of mass, earth frame E [m] (docs/conventions.md: x fixed,
+                  y to its left, z up; origin on the ground below the release point)
 3:6    ``v_e``    velocity of the centre of mass, earth frame [m/s]
 6:10   ``q``      attitude quaternion body → earth, scalar first (``v_e = R(q)·v_b``)
 10:13  ``ω_b``    angular velocity, body frame [rad/s]

@@ -482,6 +482,7 @@ def dop853(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_
             status = STATUS_MAX_STEPS
             break
         h = min(h, t_end - t)
+        last = h >= t_end - t  # this step would reach t_end: land on it exactly
         if h < 1e-14 * max(1.0, abs(t)):
             status = STATUS_FAILED
             break
@@ -561,7 +562,7 @@ def dop853(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_
         if rejected:  # no growth right after a rejection (as scipy)
             factor = min(1.0, factor)
         rejected = False
-        t = t + h
+        t = t_end if last else t + h
         finite = True
         for i in range(n):
             y[i] = y_new[i]

@@ -174,7 +174,7 @@ def normalize(frame: pd.DataFrame, keys: Sequence[str]) -> pd.DataFrame:
         frame[key] = frame[key].astype("float64")
     frame["returned"] = frame["returned"].astype("boolean")
     for key in STRING_KEYS:
-        frame[key] = frame[key].astype("str")
+        frame[key] = frame[key].astype("string")  # None stays missing on pandas 2 and 3
     return frame.sort_values("case", kind="stable").reset_index(drop=True)
 
 
