@@ -14,7 +14,13 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-SECTIONS = ["bench_coefficients", "bench_paper_flight", "bench_dop853", "bench_bet", "bench_studies"]
+SECTIONS = [
+    "bench_coefficients",
+    "bench_paper_flight",
+    "bench_dop853",
+    "bench_bet",
+    "bench_studies",
+]
 
 
 def best_of(func, repeat: int = 5, number: int = 1) -> float:

@@ -73,7 +73,7 @@ def test_missing_file_is_a_clear_error(tmp_path):
 
 
 def test_release_on_the_ground_and_runaway_output_are_rejected():
-    with pytest.raises(ConfigError, match="throw.release_height_m"):
+    with pytest.raises(ConfigError, match=r"throw\.release_height_m"):
         config_from_dict({"throw": {"release_height_m": 0.0}})
     with pytest.raises(ConfigError, match=r"solver\.output_step_s.*at most"):
         config_from_dict({"solver": {"output_step_s": 1e-9}})
