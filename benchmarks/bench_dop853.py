@@ -9,63 +9,15 @@ import numpy as np
 
 from boomsim import default_config
 from boomsim._paper_model import params_and_state
-from boomsim.kernels import paper_flight, paper_rhs
-from boomsim.kernels._jit import jit
-from boomsim.kernels.dop853 import STATUS_EVENT, dop853
-from boomsim.kernels.paper_rhs import EV_TURN_OR_RETURN, N_STATE, P_PHASE
+from boomsim.kernels import dop853, paper_flight
 from run import best_of
 
-_NO_STEP_LIMIT = 1e300
 _MAX_STEPS = 200_000
 
 
-@jit
 def fly853(y0, p, t_end, rtol, atol, max_steps, dt_out):
-    """:func:`boomsim.kernels.paper_flight.fly` with DOP853: the flight in its two phases.
-
-    Returns ``(t, y, status, event, returned, nfev)``.
-    """
-    p0 = p.copy()
-    p0[P_PHASE] = 0.0
-    t1, y1, status, event, nfev = dop853(
-        paper_rhs.rhs,
-        paper_rhs.events,
-        0.0,
-        y0,
-        p0,
-        t_end,
-        rtol,
-        atol,
-        max_steps,
-        _NO_STEP_LIMIT,
-        dt_out,
-    )
-    if not (status == STATUS_EVENT and event == EV_TURN_OR_RETURN):
-        return t1, y1, status, event, False, nfev
-    p1 = p.copy()
-    p1[P_PHASE] = 1.0
-    t2, y2, status, event, nfev2 = dop853(
-        paper_rhs.rhs,
-        paper_rhs.events,
-        t1[-1],
-        y1[-1],
-        p1,
-        t_end,
-        rtol,
-        atol,
-        max_steps,
-        _NO_STEP_LIMIT,
-        dt_out,
-    )
-    n1 = t1.size
-    t = np.empty(n1 + t2.size - 1)
-    y = np.empty((n1 + t2.size - 1, N_STATE))
-    t[:n1] = t1
-    y[:n1] = y1
-    t[n1:] = t2[1:]
-    y[n1:] = y2[1:]
-    returned = status == STATUS_EVENT and event == EV_TURN_OR_RETURN
-    return t, y, status, event, returned, nfev + nfev2
+    """:func:`boomsim.kernels.paper_flight.fly` with DOP853 (the same two-phase driver)."""
+    return paper_flight.fly_with(dop853.dop853, y0, p, t_end, rtol, atol, max_steps, dt_out)
 
 
 def run():

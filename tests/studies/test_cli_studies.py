@@ -74,5 +74,5 @@ def test_bad_input_is_one_line_and_exit_2(args, needle, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     result = runner.invoke(app, args)
     assert result.exit_code == 2, result.output
-    assert needle in result.stderr and "Traceback" not in result.output
+    assert needle in result.stderr and isinstance(result.exception, SystemExit)
     assert result.stdout == ""

@@ -24,4 +24,4 @@ def test_unknown_figure_is_one_clear_error(tmp_path):
     result = runner.invoke(app, ["figures", "--out", str(tmp_path), "--only", "99"])
     assert result.exit_code == 2
     assert "no figure 99" in result.output
-    assert "Traceback" not in result.output
+    assert isinstance(result.exception, SystemExit)  # a clean exit, not an escaped exception

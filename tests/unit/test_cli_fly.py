@@ -33,7 +33,11 @@ def test_fly_config_file_and_bad_values(tmp_path):
     path.write_text("[throw]\nspeed_mps = 400\n")
     result = runner.invoke(app, ["fly", str(path), "--json"])
     assert result.exit_code == 2
-    assert "throw.speed_mps" in result.output and "Traceback" not in result.output
+    # CliRunner keeps an escaped exception in result.exception, not in the output: check it is
+    # the clean exit of the CLI, and that the one line says which key.
+    assert isinstance(result.exception, SystemExit)
+    assert result.output.strip().splitlines() == [result.output.strip()]
+    assert result.output.startswith("error: throw.speed_mps")
     result = runner.invoke(app, ["fly", "--set", "throw.spin_hz"])
     assert result.exit_code == 2 and "dotted.key=value" in result.output
 

@@ -6,16 +6,18 @@ the path — a maximum of the distance — can never be mistaken for the return.
 
 The right-hand side and events live in :mod:`boomsim.kernels.paper_rhs` and are passed to the
 integrator as *module attributes* (``paper_rhs.rhs``): a jitted function passed by its bare
-global name makes numba refuse to cache the caller ("dynamic globals").
+global name makes numba refuse to cache the caller ("dynamic globals"). The same holds for the
+integrator handed to :func:`fly_with`.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from boomsim.kernels import dopri5 as _dopri5
 from boomsim.kernels import paper_rhs
 from boomsim.kernels._jit import jit
-from boomsim.kernels.dopri5 import STATUS_EVENT, dopri5
+from boomsim.kernels.dopri5 import STATUS_EVENT
 from boomsim.kernels.paper_rhs import EV_TURN_OR_RETURN, N_STATE, P_PHASE
 
 _NO_STEP_LIMIT = 1e300  # h_max
@@ -23,14 +25,20 @@ _NO_STEP_LIMIT = 1e300  # h_max
 
 @jit
 def fly(y0, p, t_end, rtol, atol, max_steps, dt_out):
-    """Integrate a whole flight in its two phases, output every ``dt_out`` seconds.
+    """Integrate a whole flight in its two phases with DOPRI5, output every ``dt_out`` seconds.
 
     Returns ``(t, y, status, event, returned, nfev)``: ``event`` is the index of the event that
     ended the flight (-1 for none), ``returned`` is True when it ended on the return event.
     """
+    return fly_with(_dopri5.dopri5, y0, p, t_end, rtol, atol, max_steps, dt_out)
+
+
+@jit
+def fly_with(integrate, y0, p, t_end, rtol, atol, max_steps, dt_out):
+    """:func:`fly` with any integrator of the ``dopri5`` interface (e.g. ``dop853.dop853``)."""
     p0 = p.copy()
     p0[P_PHASE] = 0.0
-    t1, y1, status, event, nfev = dopri5(
+    t1, y1, status, event, nfev = integrate(
         paper_rhs.rhs,
         paper_rhs.events,
         0.0,
@@ -47,7 +55,7 @@ def fly(y0, p, t_end, rtol, atol, max_steps, dt_out):
         return t1, y1, status, event, False, nfev
     p1 = p.copy()
     p1[P_PHASE] = 1.0
-    t2, y2, status, event, nfev2 = dopri5(
+    t2, y2, status, event, nfev2 = integrate(
         paper_rhs.rhs,
         paper_rhs.events,
         t1[-1],
