@@ -11,8 +11,6 @@ from __future__ import annotations
 
 import math
 
-from scipy.integrate import quad
-
 __all__ = ["QUADRATURE_NAMES", "drag_quadrature", "quadrature"]
 
 QUADRATURE_NAMES = ("cl0", "cla", "cmx0", "cmxa", "cmy0", "cmya")
@@ -38,6 +36,8 @@ _OPTS = {"epsabs": 1e-14, "epsrel": 1e-12, "limit": 200}
 
 
 def _inner(s: float, chi: float, n: int, with_cos: bool, te_factor: float) -> float:
+    from scipy.integrate import quad  # the oracle only; kept off `import boomsim`
+
     u = s * chi
 
     def le(psi: float) -> float:
@@ -93,6 +93,8 @@ def drag_quadrature(chi: float) -> dict[str, float]:
 
 
 def _integrate_all(chi: float, defs: dict, ks: dict[str, float]) -> dict[str, float]:
+    from scipy.integrate import quad
+
     out = {}
     for name, (n, with_cos, radial, sign, kname) in defs.items():
         te_factor = sign * ks[kname]
