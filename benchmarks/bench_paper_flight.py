@@ -1,5 +1,6 @@
 """The paper model's default flight: compiled DOPRI5 vs scipy solve_ivp (RK45) with a plain
-Python right-hand side of the same equations, same rtol/atol (1e-8/1e-10), same events."""
+Python right-hand side of the same equations, same rtol/atol, same events: at the default
+tolerances (1e-6/1e-8) and at 1e-8/1e-10."""
 
 import math
 
@@ -40,12 +41,12 @@ def python_rhs(t, y, p):
     ]
 
 
-def scipy_flight(y0, p, t_end):
+def scipy_flight(y0, p, t_end, rtol, atol):
     def turned(t, y, *_):
         return math.pi - (y[kp.S_BETA] - p[kp.P_BETA0])
 
     turned.terminal = True
-    first = solve_ivp(python_rhs, (0, t_end), y0, args=(p,), rtol=1e-8, atol=1e-10, events=turned)
+    first = solve_ivp(python_rhs, (0, t_end), y0, args=(p,), rtol=rtol, atol=atol, events=turned)
 
     def closest(t, y, *_):
         return -(y[0] * math.cos(y[kp.S_BETA]) + y[1] * math.sin(y[kp.S_BETA]))
@@ -57,8 +58,8 @@ def scipy_flight(y0, p, t_end):
         (first.t[-1], t_end),
         first.y[:, -1],
         args=(p,),
-        rtol=1e-8,
-        atol=1e-10,
+        rtol=rtol,
+        atol=atol,
         events=closest,
     )
 
@@ -67,19 +68,21 @@ def run():
     config = default_config()
     p, y0, _ = params_and_state(config)
     t_end = config.solver.max_time_s
-    ours_fly = lambda: paper_flight.fly(y0, p, t_end, 1e-8, 1e-10, 200_000, 0.0)  # noqa: E731
-    ours_fly()
     simulate(config)
-    kernel = best_of(ours_fly, repeat=7, number=5)
     full = best_of(lambda: simulate(config), repeat=5, number=3)
-    base = best_of(lambda: scipy_flight(y0, p, t_end), repeat=2)
-    ref = scipy_flight(y0, p, t_end)
-    mine = paper_flight.fly(y0, p, t_end, 1e-8, 1e-10, 200_000, 0.0)
-    assert abs(ref.t[-1] - mine[0][-1]) < 1e-5, (ref.t[-1], mine[0][-1])
-    return [
-        ("paper model default flight: kernel vs solve_ivp RK45", kernel, base),
-        ("paper model default flight: simulate() vs solve_ivp", full, base),
-    ]
+    rows = []
+    for rtol, atol in (config.solver.tolerances("paper"), (1e-8, 1e-10)):
+        ours_fly = lambda r=rtol, a=atol: paper_flight.fly(y0, p, t_end, r, a, 200_000, 0.0)  # noqa: E731
+        mine = ours_fly()
+        kernel = best_of(ours_fly, repeat=7, number=5)
+        base = best_of(lambda r=rtol, a=atol: scipy_flight(y0, p, t_end, r, a), repeat=2)
+        ref = scipy_flight(y0, p, t_end, rtol, atol)
+        assert abs(ref.t[-1] - mine[0][-1]) < 1e-4, (ref.t[-1], mine[0][-1])
+        label = f"rtol {rtol:g}, nfev {mine[5]}"
+        rows.append((f"paper default flight ({label}): kernel vs solve_ivp RK45", kernel, base))
+        if rtol == config.solver.tolerances("paper")[0]:
+            rows.append((f"paper default flight ({label}): simulate() vs solve_ivp", full, base))
+    return rows
 
 
 if __name__ == "__main__":

@@ -72,8 +72,11 @@ def run():
     cores = os.cpu_count()
     warm_up()
     for label, base in (
-        ("rtol 1e-8", boomsim.default_config()),
-        ("rtol 1e-6", boomsim.override(boomsim.default_config(), {"solver.rtol": 1e-6})),
+        ("default rtol 1e-6", boomsim.default_config()),
+        (
+            "rtol 1e-8",
+            boomsim.override(boomsim.default_config(), {"solver.rtol": 1e-8, "solver.atol": 1e-10}),
+        ),
     ):
         vary = _paper_grid(N_PAPER)
         n = _n_cases(vary)
@@ -115,6 +118,18 @@ def run():
     return rows
 
 
+#: A real 6-DOF return (docs/model.md): the paper's blades as a 120° two-blader, 5.7 s flight.
+V120_THROW = {
+    "model.name": "bet",
+    "boomerang.preset": "paper-v120",
+    "throw.speed_mps": 31.4,
+    "throw.spin_hz": 16.2,
+    "throw.launch_angle_deg": 69.9,
+    "throw.elevation_deg": 3.9,
+    "throw.disc_aoa_deg": 1.5,
+}
+
+
 def _bet_rows(client):
     bet = boomsim.override(boomsim.default_config(), {"model.name": "bet"})
     try:
@@ -123,6 +138,7 @@ def _bet_rows(client):
             boomsim.simulate(bet)
     except boomsim.ConfigError:
         return []
+    cores = os.cpu_count()
     vary = {
         "throw.speed_mps": [float(v) for v in np.linspace(18.0, 22.0, N_BET // 4)],
         "throw.spin_hz": [9.0, 10.0, 11.0, 12.0],
@@ -131,11 +147,36 @@ def _bet_rows(client):
     base_s = _baseline(bet, vary)
     sweep(bet, {"throw.speed_mps": [20.0] * 4}, scheduler=client, chunk_size=1)  # warm workers
     serial = _timed(lambda: sweep(bet, vary, backend="serial"))
+    threads = _timed(lambda: sweep(bet, vary, backend="parallel"))
     dask = _timed(lambda: sweep(bet, vary, scheduler=client, chunk_size=3))
-    return [
-        (f"bet: {n} flights, 1 core ({_rate(n, serial)})", serial, base_s),
-        (f"bet: {n} flights, Dask 2 workers ({_rate(n, dask)})", dask, base_s),
+    rows = [
+        (f"bet default throw: {n} flights, 1 core ({_rate(n, serial)})", serial, base_s),
+        (f"bet default throw: {n} flights, {cores} threads ({_rate(n, threads)})", threads, base_s),
+        (f"bet default throw: {n} flights, Dask 2 workers ({_rate(n, dask)})", dask, base_s),
     ]
+    v120 = boomsim.override(boomsim.default_config(), V120_THROW)
+    speeds = {"throw.speed_mps": [31.0, 31.2, 31.4, 31.6]}
+    n = len(speeds["throw.speed_mps"])
+    base_s = _timed(lambda: _baseline_cases(v120, speeds), repeat=2)
+    serial = _timed(lambda: sweep(v120, speeds, backend="serial"), repeat=2)
+    threads = _timed(lambda: sweep(v120, speeds, backend="parallel"), repeat=2)
+    rows += [
+        (f"bet paper-v120 5.7 s return: {n} flights, 1 core ({_rate(n, serial)})", serial, base_s),
+        (
+            f"bet paper-v120 5.7 s return: {n} flights, {cores} threads ({_rate(n, threads)})",
+            threads,
+            base_s,
+        ),
+    ]
+    return rows
+
+
+def _baseline_cases(base, vary) -> None:
+    key, values = next(iter(vary.items()))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for value in values:
+            boomsim.simulate(boomsim.override(base, {key: value})).summary()
 
 
 if __name__ == "__main__":

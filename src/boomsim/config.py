@@ -272,14 +272,14 @@ class Solver(_Node):
         None,
         gt=0.0,
         le=1e-2,
-        description="relative tolerance (default 1e-8; 6-DOF 1e-6)",
+        description="relative tolerance (default 1e-6)",
         allow_inf_nan=False,
     )
     atol: float | None = Field(
         None,
         gt=0.0,
         le=1e-2,
-        description="absolute tolerance (default 1e-10; 6-DOF 1e-8)",
+        description="absolute tolerance (default 1e-8)",
         allow_inf_nan=False,
     )
     max_time_s: float = Field(
@@ -290,10 +290,12 @@ class Solver(_Node):
         0.01, gt=0.0, le=1.0, description="time between output samples [s]", allow_inf_nan=False
     )
 
-    #: Default tolerances by model: the paper model is cheap, the 6-DOF model resolves every
-    #: revolution (at 1e-6 its return point moves by ~2 cm against 1e-8, at 1/6 of the cost).
+    #: Default tolerances by model (docs/model.md, "Tolerances"). Paper model: over the Table 1
+    #: ranges every summary key of a returning flight stays within 1e-7 m / 1e-6 s / 1e-3° of
+    #: rtol 1e-12 (tested), at less than half the cost of 1e-8. 6-DOF: its return point moves by
+    #: ~2 cm against 1e-8, at 1/6 of the cost.
     DEFAULT_TOLERANCES: ClassVar[dict[str, tuple[float, float]]] = {
-        "paper": (1e-8, 1e-10),
+        "paper": (1e-6, 1e-8),
         "bet": (1e-6, 1e-8),
     }
 

@@ -28,7 +28,14 @@ def test_trim_values_of_the_notes():
 
 
 def test_trimmed_flight_without_pitching_moment_is_the_analytic_circle():
-    flight = fly(CIRCLE)
+    """At rtol 1e-8 the path is the circle to 1e-7; at the default 1e-6 to 1e-4 m."""
+    default = fly(CIRCLE)
+    r0 = default.config.throw.speed_mps**2 / (
+        default.config.air.gravity_mps2 * math.tan(default.config.throw.theta_rad)
+    )
+    off = np.hypot(default.series["x_m"], default.series["y_m"] - r0) - r0
+    assert default.returned and np.max(np.abs(off)) < 1e-4
+    flight = fly({**CIRCLE, "solver.rtol": 1e-8, "solver.atol": 1e-10})
     s = flight.series
     cfg = flight.config
     radius = cfg.throw.speed_mps**2 / (cfg.air.gravity_mps2 * math.tan(cfg.throw.theta_rad))
@@ -111,6 +118,48 @@ def test_tolerance_refinement_converges():
         )
     assert errors[2] < errors[1] < errors[0]
     assert errors[2] < 1e-6
+
+
+def test_default_tolerance_is_far_below_what_a_throw_can_resolve():
+    """The default rtol 1e-6 / atol 1e-8 against rtol 1e-12, over the Table 1 launch ranges.
+
+    Random throws (speed, spin, launch angle, k0, pitching-moment scale); every flight that
+    returns must return at both tolerances with its summary within a micrometre-scale bound
+    (measured over 300 such throws: miss 4e-8 m, flight time 6e-7 s, θ 1.7e-4°).
+    """
+    from boomsim.studies._engine import case_rows
+
+    rng = np.random.default_rng(7)
+    n = 24
+    changes = [
+        {
+            "throw.speed_mps": float(rng.uniform(15.0, 30.0)),
+            "throw.spin_hz": float(rng.uniform(5.0, 15.0)),
+            "throw.launch_angle_deg": float(rng.uniform(45.0, 85.0)),
+            "section.k0": float(rng.uniform(-1.0, 1.0)),
+            "model.pitching_moment_scale": float(rng.uniform(0.0, 1.5)),
+        }
+        for _ in range(n)
+    ]
+    default = case_rows(default_config(), changes)
+    tight = override(default_config(), {"solver.rtol": 1e-12, "solver.atol": 1e-14})
+    ref = case_rows(tight, changes)
+    both = [(a, b) for a, b in zip(default, ref, strict=True) if a["returned"] and b["returned"]]
+    assert len(both) >= 18
+    assert all(a["returned"] == b["returned"] for a, b in zip(default, ref, strict=True))
+    bounds = {
+        "miss_distance_m": 1e-6,
+        "x_return_m": 1e-4,
+        "y_return_m": 1e-4,
+        "flight_time_s": 1e-5,
+        "theta_return_deg": 1e-2,
+        "speed_return_mps": 1e-4,
+        "max_range_m": 1e-6,
+        "max_misalignment_deg": 1e-2,
+    }
+    for key, bound in bounds.items():
+        worst = max(abs(a[key] - b[key]) for a, b in both)
+        assert worst < bound, (key, worst)
 
 
 def test_drag_slows_the_boomerang_and_its_spin():

@@ -38,6 +38,24 @@ def test_sweep_identical_on_every_backend(client):
     pd.testing.assert_frame_equal(serial, dask, check_exact=True)
 
 
+def test_parallel_backend_restores_numba_scheduling_and_default_chunks():
+    """The parallel batch hands out one case at a time, then puts numba's setting back; its
+    default chunk is one serial chunk per thread; the table equals the serial one."""
+    import numba
+
+    from boomsim.studies._engine import DEFAULT_CHUNK, default_chunk_size
+
+    before = numba.get_parallel_chunksize()
+    parallel = sweep(BASE, VARY, backend="parallel").table
+    assert numba.get_parallel_chunksize() == before
+    serial = sweep(BASE, VARY, backend="serial").table
+    pd.testing.assert_frame_equal(serial, parallel, check_exact=True)
+    threads = numba.get_num_threads()
+    assert default_chunk_size(BASE, "parallel") == DEFAULT_CHUNK["paper"] * threads
+    bet = boomsim.override(BASE, {"model.name": "bet"})
+    assert default_chunk_size(bet, "parallel") == DEFAULT_CHUNK["bet"]
+
+
 def test_montecarlo_identical_on_dask_and_resumable(client, tmp_path):
     dist = {"throw.speed_mps": "normal(20, 1)", "throw.spin_hz": "uniform(9, 11)"}
     serial = montecarlo(BASE, dist, n=40, seed=3, backend="serial")
@@ -49,3 +67,14 @@ def test_montecarlo_identical_on_dask_and_resumable(client, tmp_path):
     assert (again.computed, again.resumed) == (0, 40)
     pd.testing.assert_frame_equal(serial.table, again.table, check_exact=True)
     pd.testing.assert_frame_equal(serial.table, pd.read_parquet(out), check_exact=True)
+
+
+def test_bet_cases_on_threads_equal_the_serial_ones():
+    """6-DOF cases of the parallel backend fly on a thread per core: same rows as serial, and a
+    bad case is still its own row."""
+    bet = boomsim.override(BASE, {"model.name": "bet", "solver.max_time_s": 0.3})
+    vary = {"throw.speed_mps": [18.0, 20.0, 22.0, -1.0], "throw.spin_hz": [9.0, 11.0]}
+    serial = sweep(bet, vary, backend="serial").table
+    parallel = sweep(bet, vary, backend="parallel", chunk_size=8).table
+    assert serial["error"].notna().sum() == 2 and (serial["model"] == "bet").sum() == 6
+    pd.testing.assert_frame_equal(serial, parallel, check_exact=True)

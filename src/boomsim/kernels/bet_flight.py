@@ -12,7 +12,7 @@ from boomsim.kernels._jit import jit
 from boomsim.kernels.dopri5 import dopri5
 
 
-@jit
+@jit(nogil=True)
 def fly(y0, params, t0, t_end, rtol, atol, max_steps, h_max, dt_out):
     """Integrate one BET flight; returns ``(t, y, status, event, nfev)`` as ``dopri5``."""
     return dopri5(bet.rhs, bet.events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_out)

@@ -23,7 +23,7 @@ from boomsim.kernels.paper_rhs import EV_TURN_OR_RETURN, N_STATE, P_PHASE
 _NO_STEP_LIMIT = 1e300  # h_max
 
 
-@jit
+@jit(nogil=True)
 def fly(y0, p, t_end, rtol, atol, max_steps, dt_out):
     """Integrate a whole flight in its two phases with DOPRI5, output every ``dt_out`` seconds.
 

@@ -18,6 +18,7 @@ import logging
 import math
 import warnings
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -36,8 +37,11 @@ FLOAT_KEYS = tuple(
 )
 STRING_KEYS = ("end_reason", "model", "error")
 
-#: Flights per task when ``chunk_size`` is not given: ≥ 100 ms of work per task.
-DEFAULT_CHUNK = {"paper": 100, "bet": 8}
+#: Flights per task when ``chunk_size`` is not given: ≥ 100 ms of work per task (a default paper
+#: flight costs ~0.65 ms on one core; a returning 6-DOF flight ~0.2 s). The ``"parallel"``
+#: backend flies paper chunks on every thread: its chunks are that many times larger, so that
+#: the per-chunk table work stays below ~10 % of the time.
+DEFAULT_CHUNK = {"paper": 200, "bet": 8}
 
 Case = tuple[int, dict[str, Any]]
 Progress = Callable[[int, int], None]
@@ -77,53 +81,127 @@ def flight_row(flight: Flight) -> dict[str, Any]:
 
 
 def _simulate_row(config: Config) -> dict[str, Any]:
+    """The row of ``simulate(config)``; warnings must already be silenced by the caller (a
+    ``catch_warnings`` per thread would race on the global filter list)."""
     from boomsim.simulate import simulate
 
     try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            flight = simulate(config)
+        flight = simulate(config)
     except Exception as exc:  # a case never kills the study
         return _empty_row(_error_text(exc))
     return flight_row(flight)
 
 
-def _paper_rows(configs: list[Config], parallel: bool) -> list[dict[str, Any]]:
-    """Rows of paper-model configs, flown by the compiled batch."""
-    from boomsim._paper_model import end_reason, params_and_state
+def _simulate_rows(configs: Sequence[Config], parallel: bool) -> list[dict[str, Any]]:
+    """Rows of cases flown by ``simulate`` (6-DOF): with ``parallel``, on a thread per core.
+
+    The compiled 6-DOF flight releases the GIL, so threads overlap it (the Python set-up and
+    summary of each flight still take turns). Each case is computed alone, so the rows are the
+    same as one after the other.
+    """
+    import numba
+
+    threads = numba.get_num_threads() if parallel else 1
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        if threads < 2 or len(configs) < 2:
+            return [_simulate_row(c) for c in configs]
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(max_workers=threads, thread_name_prefix="boomsim") as pool:
+            return list(pool.map(_simulate_row, configs))
+
+
+@dataclass
+class _Batch:
+    """One chunk's cases made ready for the compiled batch (:func:`_prepare`).
+
+    ``rows`` holds the rows already known (errors, and cases of models flown by ``simulate``);
+    ``paper`` indexes the rows the compiled batch will fill, from ``arrays``.
+    """
+
+    rows: list[dict[str, Any] | None]
+    paper: list[int] = field(default_factory=list)
+    cl0s: list[float] = field(default_factory=list)
+    arrays: tuple[np.ndarray, ...] = ()
+
+
+def _prepare(base: Config, changes: Sequence[dict[str, Any]], parallel: bool = False) -> _Batch:
+    """Validate every case; fly the non-paper ones; stack the paper ones' kernel inputs."""
+    from boomsim._paper_model import params_and_state
     from boomsim.studies import _kernel as kb
 
-    rows: list[dict[str, Any] | None] = [None] * len(configs)
-    ok: list[int] = []
-    p_rows, y_rows, s_rows, cl0s = [], [], [], []
-    for j, config in enumerate(configs):
+    batch = _Batch(rows=[None] * len(changes))
+    p_rows, y_rows, s_rows = [], [], []
+    others: list[tuple[int, Config]] = []
+    for j, change in enumerate(changes):
         try:
+            config = override(base, change) if change else base
+            if config.model.name != "paper":
+                others.append((j, config))
+                continue
             p, y0, cl0 = params_and_state(config)
-        except Exception as exc:
-            rows[j] = _empty_row(_error_text(exc))
+        except Exception as exc:  # a case never kills the study
+            batch.rows[j] = _empty_row(_error_text(exc))
             continue
         s = config.solver
         rtol, atol = s.tolerances("paper")
         sign = 1.0 if config.throw.handedness == "right" else -1.0
-        ok.append(j)
+        batch.paper.append(j)
         p_rows.append(p)
         y_rows.append(y0)
         s_rows.append([s.max_time_s, rtol, atol, float(s.max_steps), s.output_step_s, sign])
-        cl0s.append(cl0)
-    if ok:
-        n = len(ok)
+        batch.cl0s.append(cl0)
+    rows = _simulate_rows([c for _, c in others], parallel)
+    for (j, _), row in zip(others, rows, strict=True):
+        batch.rows[j] = row
+    if batch.paper:
+        n = len(batch.paper)
         outs = np.full((n, kb.N_OUT), np.nan)
         codes = np.zeros((n, kb.N_CODES), dtype=np.int64)
-        batch = kb.fly_batch_parallel if parallel and n > 1 else kb.fly_batch
-        batch(np.array(y_rows), np.array(p_rows), np.array(s_rows), outs, codes)
-        for k, j in enumerate(ok):
+        batch.arrays = (np.array(y_rows), np.array(p_rows), np.array(s_rows), outs, codes)
+    return batch
+
+
+def _fly(batch: _Batch, parallel: bool) -> None:
+    """Run the compiled batch of ``batch`` (releases the GIL while it flies).
+
+    In parallel, cases are handed to the threads one at a time: flight costs differ by case (a
+    long flight, a quick crash), and numba's default static split leaves a core idle at the end
+    of each chunk (measured 2,300 → 3,200 flights/s on 2 cores). Results do not depend on it.
+    """
+    import numba
+
+    from boomsim.studies import _kernel as kb
+
+    if not batch.paper:
+        return
+    if not (parallel and len(batch.paper) > 1):
+        kb.fly_batch(*batch.arrays)
+        return
+    previous = numba.set_parallel_chunksize(1)
+    try:
+        kb.fly_batch_parallel(*batch.arrays)
+    finally:
+        numba.set_parallel_chunksize(previous)
+
+
+def _finish(batch: _Batch) -> list[dict[str, Any]]:
+    """Every row of a flown ``batch``: the compiled outputs turned into summary rows."""
+    from boomsim._paper_model import end_reason
+    from boomsim.studies import _kernel as kb
+
+    rows = batch.rows
+    if batch.paper:
+        outs, codes = batch.arrays[3], batch.arrays[4]
+        for k, j in enumerate(batch.paper):
             o, c = outs[k], codes[k]
-            status, event, returned = int(c[kb.C_STATUS]), int(c[kb.C_EVENT]), bool(c[2])
-            reason = end_reason(returned, status, event)
+            status, event = int(c[kb.C_STATUS]), int(c[kb.C_EVENT])
+            returned = bool(c[kb.C_RETURNED])
             rows[j] = {
                 "returned": returned,
                 "flight_time_s": _clean(o[kb.O_FLIGHT_TIME]),
-                "end_reason": reason,
+                "end_reason": end_reason(returned, status, event),
                 "miss_distance_m": _clean(o[kb.O_MISS]),
                 "theta_return_deg": _clean(o[kb.O_THETA_RETURN]),
                 "speed_return_mps": _clean(o[kb.O_SPEED_RETURN]),
@@ -134,7 +212,7 @@ def _paper_rows(configs: list[Config], parallel: bool) -> list[dict[str, Any]]:
                 "x_min_m": _clean(o[kb.O_X_MIN]),
                 "y_max_m": _clean(o[kb.O_Y_MAX]),
                 "y_min_m": _clean(o[kb.O_Y_MIN]),
-                "cl0_plus_used": _clean(cl0s[k]),
+                "cl0_plus_used": _clean(batch.cl0s[k]),
                 "max_misalignment_deg": _clean(o[kb.O_MISALIGNMENT]),
                 "model": "paper",
                 "x_return_m": _clean(o[kb.O_X_RETURN]),
@@ -148,47 +226,49 @@ def case_rows(
     base: Config, changes: Sequence[dict[str, Any]], parallel: bool = False
 ) -> list[dict[str, Any]]:
     """Summary rows (no keys, no case index) of ``override(base, c)`` for each ``c``."""
-    rows: list[dict[str, Any] | None] = [None] * len(changes)
-    paper: list[tuple[int, Config]] = []
-    for j, change in enumerate(changes):
-        try:
-            config = override(base, change) if change else base
-        except Exception as exc:
-            rows[j] = _empty_row(_error_text(exc))
-            continue
-        if config.model.name == "paper":
-            paper.append((j, config))
-        else:
-            rows[j] = _simulate_row(config)
-    if paper:
-        for (j, _), row in zip(paper, _paper_rows([c for _, c in paper], parallel), strict=True):
-            rows[j] = row
-    return rows  # type: ignore[return-value]
+    batch = _prepare(base, changes, parallel)
+    _fly(batch, parallel)
+    return _finish(batch)
 
 
 def normalize(frame: pd.DataFrame, keys: Sequence[str]) -> pd.DataFrame:
     """Fixed column order and dtypes, rows sorted by case (the same whatever the backend)."""
-    frame = frame.reindex(columns=result_columns(keys))
-    frame["case"] = frame["case"].astype("int64")
-    for key in FLOAT_KEYS:
-        frame[key] = frame[key].astype("float64")
-    frame["returned"] = frame["returned"].astype("boolean")
-    for key in STRING_KEYS:
-        frame[key] = frame[key].astype("string")  # None stays missing on pandas 2 and 3
-    return frame.sort_values("case", kind="stable").reset_index(drop=True)
+    columns = result_columns(keys)
+    if list(frame.columns) != columns:
+        frame = frame.reindex(columns=columns)
+    dtypes = {"case": "int64", "returned": "boolean"}
+    dtypes.update(dict.fromkeys(FLOAT_KEYS, "float64"))
+    dtypes.update(dict.fromkeys(STRING_KEYS, "string"))  # None stays missing on pandas 2 and 3
+    have = frame.dtypes.astype(str)
+    casts = {k: v for k, v in dtypes.items() if have[k] != v}
+    if casts:  # a cast per column that needs one (most come right from the records)
+        frame = frame.astype(casts)
+    if not frame["case"].is_monotonic_increasing:
+        frame = frame.sort_values("case", kind="stable")
+    return frame.reset_index(drop=True)
 
 
 def run_chunk(
     base: Config, cases: Sequence[Case], keys: Sequence[str], parallel: bool = False
 ) -> pd.DataFrame:
     """The table rows of one chunk of cases (the unit of work of every backend)."""
-    rows = case_rows(base, [changes for _, changes in cases], parallel)
-    records = []
-    for (index, changes), row in zip(cases, rows, strict=True):
-        record = {"case": index, **{k: changes.get(k) for k in keys}}
-        record.update(row)
-        records.append(record)
-    return normalize(pd.DataFrame.from_records(records, columns=result_columns(keys)), keys)
+    return _frame(cases, keys, case_rows(base, [changes for _, changes in cases], parallel))
+
+
+def _frame(
+    cases: Sequence[Case], keys: Sequence[str], rows: Sequence[dict[str, Any]]
+) -> pd.DataFrame:
+    """The normalized table of ``rows``, built column by column (a record-wise build and cast
+    cost ~80 µs per case, a quarter of a paper flight)."""
+    columns: dict[str, Any] = {"case": np.array([index for index, _ in cases], dtype=np.int64)}
+    for key in keys:
+        columns[key] = [changes.get(key) for _, changes in cases]
+    for key in FLOAT_KEYS:  # None becomes NaN
+        columns[key] = np.array([row[key] for row in rows], dtype=np.float64)
+    columns["returned"] = pd.array([row["returned"] for row in rows], dtype="boolean")
+    for key in STRING_KEYS:
+        columns[key] = pd.array([row[key] for row in rows], dtype="string")
+    return normalize(pd.DataFrame(columns), keys)
 
 
 def chunked(cases: Sequence[Case], size: int) -> list[list[Case]]:
@@ -196,9 +276,14 @@ def chunked(cases: Sequence[Case], size: int) -> list[list[Case]]:
     return [list(cases[i : i + size]) for i in range(0, len(cases), size)]
 
 
-def default_chunk_size(base: Config) -> int:
-    """Cases per task: about 100–400 ms of work for the base config's model."""
-    return DEFAULT_CHUNK.get(base.model.name, 8)
+def default_chunk_size(base: Config, backend: str = "serial") -> int:
+    """Cases per task: about 100–400 ms of work for the base config's model on one core."""
+    size = DEFAULT_CHUNK.get(base.model.name, 8)
+    if backend == "parallel" and base.model.name == "paper":
+        import numba
+
+        size *= numba.get_num_threads()
+    return size
 
 
 def _dask_client(workers: int | None, scheduler: Any):
@@ -239,9 +324,13 @@ def execute(
     written and counted), so an interrupted run keeps every finished chunk.
     """
     chunks = chunked(pending, chunk_size)
-    if backend in ("serial", "parallel"):
+    if backend == "serial":
         for chunk in chunks:
-            on_chunk(run_chunk(base, chunk, keys, parallel=backend == "parallel"))
+            on_chunk(run_chunk(base, chunk, keys))
+        return
+    if backend == "parallel":
+        for chunk in chunks:
+            on_chunk(run_chunk(base, chunk, keys, parallel=True))
         return
     if backend != "dask":
         raise ValueError(f"backend = {backend!r}: allowed 'serial', 'parallel' or 'dask'")

@@ -139,14 +139,14 @@ def fly_case(y0, p, sol, out, codes):
     codes[C_NFEV] = nfev
 
 
-@jit
+@jit(nogil=True)
 def fly_batch(y0s, ps, sols, outs, codes):
     """Fly every row of ``y0s``/``ps``/``sols`` one after the other (one core)."""
     for k in range(y0s.shape[0]):
         fly_case(y0s[k], ps[k], sols[k], outs[k], codes[k])
 
 
-@jit(parallel=True)
+@jit(parallel=True, nogil=True)
 def fly_batch_parallel(y0s, ps, sols, outs, codes):
     """As :func:`fly_batch`, the cases spread over the cores (numba ``prange``)."""
     for k in prange(y0s.shape[0]):

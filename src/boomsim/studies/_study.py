@@ -91,7 +91,7 @@ def run_study(
     if not cases:
         raise ValueError(f"{kind}: no cases to run")
     backend = resolve_backend(backend, workers, scheduler)
-    size = default_chunk_size(base) if chunk_size is None else int(chunk_size)
+    size = default_chunk_size(base, backend) if chunk_size is None else int(chunk_size)
     if size < 1:
         raise ValueError(f"chunk_size = {chunk_size}: at least 1")
     keys = list(keys)
