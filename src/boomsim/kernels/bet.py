@@ -106,7 +106,12 @@ def rotation_matrix(q0, q1, q2, q3):
 
 @jit
 def _interp(table, a):
-    """Linear interpolation of (cl, cd) at incidence ``a`` [rad], wrapped into [−π, π)."""
+    """Linear interpolation of (cl, cd) at incidence ``a`` [rad], wrapped into [−π, π).
+
+    The bracketing interval ``xs[lo] ≤ a < xs[lo + 1]`` is unique, so it is found from a guess
+    that is exact on a uniform grid (the shipped tables are 1° grids) and walked to the right
+    interval otherwise: the same interval, hence the same number, as a binary search.
+    """
     a = a - 2.0 * math.pi * math.floor((a + math.pi) / (2.0 * math.pi))
     xs = table[0]
     m = xs.size
@@ -114,13 +119,13 @@ def _interp(table, a):
         return table[1, 0], table[2, 0]
     if a >= xs[m - 1]:
         return table[1, m - 1], table[2, m - 1]
-    lo, hi = 0, m - 1
-    while hi - lo > 1:
-        mid = (lo + hi) >> 1
-        if xs[mid] <= a:
-            lo = mid
-        else:
-            hi = mid
+    lo = int((a - xs[0]) * ((m - 1) / (xs[m - 1] - xs[0])))
+    lo = min(max(lo, 0), m - 2)
+    while xs[lo] > a:
+        lo -= 1
+    while xs[lo + 1] <= a:
+        lo += 1
+    hi = lo + 1
     f = (a - xs[lo]) / (xs[hi] - xs[lo])
     return (
         table[1, lo] + f * (table[1, hi] - table[1, lo]),
