@@ -112,7 +112,8 @@ def _interp(table, a):
     that is exact on a uniform grid (the shipped tables are 1° grids) and walked to the right
     interval otherwise: the same interval, hence the same number, as a binary search.
     """
-    a = a - 2.0 * math.pi * math.floor((a + math.pi) / (2.0 * math.pi))
+    if a < -math.pi or a >= math.pi:  # most incidences need no wrapping
+        a = a - 2.0 * math.pi * math.floor((a + math.pi) / (2.0 * math.pi))
     xs = table[0]
     m = xs.size
     if a <= xs[0]:
