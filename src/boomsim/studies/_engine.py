@@ -260,14 +260,19 @@ def _frame(
 ) -> pd.DataFrame:
     """The normalized table of ``rows``, built column by column (a record-wise build and cast
     cost ~80 µs per case, a quarter of a paper flight)."""
-    columns: dict[str, Any] = {"case": np.array([index for index, _ in cases], dtype=np.int64)}
-    for key in keys:
-        columns[key] = [changes.get(key) for _, changes in cases]
-    for key in FLOAT_KEYS:  # None becomes NaN
-        columns[key] = np.array([row[key] for row in rows], dtype=np.float64)
-    columns["returned"] = pd.array([row["returned"] for row in rows], dtype="boolean")
-    for key in STRING_KEYS:
-        columns[key] = pd.array([row[key] for row in rows], dtype="string")
+    floats, strings = set(FLOAT_KEYS), set(STRING_KEYS)
+    columns: dict[str, Any] = {}
+    for name in result_columns(keys):  # in table order: no reindexing afterwards
+        if name == "case":
+            columns[name] = np.array([index for index, _ in cases], dtype=np.int64)
+        elif name in floats:  # None becomes NaN
+            columns[name] = np.array([row[name] for row in rows], dtype=np.float64)
+        elif name == "returned":
+            columns[name] = pd.array([row[name] for row in rows], dtype="boolean")
+        elif name in strings:
+            columns[name] = pd.array([row[name] for row in rows], dtype="string")
+        else:  # a varied key
+            columns[name] = [changes.get(name) for _, changes in cases]
     return normalize(pd.DataFrame(columns), keys)
 
 
