@@ -47,3 +47,9 @@ def test_lookup_equals_numpy_interpolation(table):
         else:  # on a grid point: the value there (from the interval it starts)
             k = int(np.nonzero(xs == w)[0][-1])
             assert cl == pytest.approx(table[1, k], abs=1e-13)
+
+
+def test_nan_incidence_gives_nan_loads():
+    table = next(_tables())
+    cl, cd = _interp(table, math.nan)
+    assert math.isnan(cl) and math.isnan(cd)

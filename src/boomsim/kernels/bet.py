@@ -114,6 +114,8 @@ def _interp(table, a):
     """
     if a < -math.pi or a >= math.pi:  # most incidences need no wrapping
         a = a - 2.0 * math.pi * math.floor((a + math.pi) / (2.0 * math.pi))
+    if math.isnan(a):  # a NaN state: NaN loads (the integrator reports the failure)
+        return a, a
     xs = table[0]
     m = xs.size
     if a <= xs[0]:
