@@ -9,10 +9,10 @@ on every core (``"parallel"``, numba prange), the same on a Dask LocalCluster of
 
 from __future__ import annotations
 
-import os
 import time
 import warnings
 
+import numba
 import numpy as np
 
 import boomsim
@@ -69,7 +69,7 @@ def run():
     from distributed import Client, LocalCluster
 
     rows = []
-    cores = os.cpu_count()
+    cores = numba.get_num_threads()
     warm_up()
     for label, base in (
         ("default rtol 1e-6", boomsim.default_config()),
@@ -138,7 +138,7 @@ def _bet_rows(client):
             boomsim.simulate(bet)
     except boomsim.ConfigError:
         return []
-    cores = os.cpu_count()
+    cores = numba.get_num_threads()
     vary = {
         "throw.speed_mps": [float(v) for v in np.linspace(18.0, 22.0, N_BET // 4)],
         "throw.spin_hz": [9.0, 10.0, 11.0, 12.0],

@@ -123,38 +123,39 @@ def test_tolerance_refinement_converges():
 def test_default_tolerance_is_far_below_what_a_throw_can_resolve():
     """The default rtol 1e-6 / atol 1e-8 against rtol 1e-12, over the Table 1 launch ranges.
 
-    Random throws (speed, spin, launch angle, k0, pitching-moment scale); every flight that
-    returns must return at both tolerances with its summary within a micrometre-scale bound
-    (measured over 300 such throws: miss 4e-8 m, flight time 6e-7 s, θ 1.7e-4°).
+    Random throws (speed, spin, launch angle, k0, pitching-moment scale up to ×2, where some no
+    longer return). Both tolerances must agree on which throws return, and every returning
+    one's summary must agree within 10–25 times the worst difference measured over 300 such
+    throws (miss 4.2e-8 m, catch point 4.4e-6 m, flight time 6.1e-7 s, θ 2e-4°).
     """
     from boomsim.studies._engine import case_rows
 
     rng = np.random.default_rng(7)
-    n = 24
+    n = 30
     changes = [
         {
             "throw.speed_mps": float(rng.uniform(15.0, 30.0)),
             "throw.spin_hz": float(rng.uniform(5.0, 15.0)),
             "throw.launch_angle_deg": float(rng.uniform(45.0, 85.0)),
             "section.k0": float(rng.uniform(-1.0, 1.0)),
-            "model.pitching_moment_scale": float(rng.uniform(0.0, 1.5)),
+            "model.pitching_moment_scale": float(rng.uniform(0.0, 2.0)),
         }
         for _ in range(n)
     ]
     default = case_rows(default_config(), changes)
     tight = override(default_config(), {"solver.rtol": 1e-12, "solver.atol": 1e-14})
-    ref = case_rows(tight, changes)
-    both = [(a, b) for a, b in zip(default, ref, strict=True) if a["returned"] and b["returned"]]
-    assert len(both) >= 18
-    assert all(a["returned"] == b["returned"] for a, b in zip(default, ref, strict=True))
+    ref = case_rows(tight, changes, parallel=True)
+    assert [a["returned"] for a in default] == [b["returned"] for b in ref]
+    both = [(a, b) for a, b in zip(default, ref, strict=True) if a["returned"]]
+    assert 20 <= len(both) < n  # mostly returning, not all
     bounds = {
         "miss_distance_m": 1e-6,
-        "x_return_m": 1e-4,
-        "y_return_m": 1e-4,
+        "x_return_m": 5e-5,
+        "y_return_m": 5e-5,
         "flight_time_s": 1e-5,
-        "theta_return_deg": 1e-2,
-        "speed_return_mps": 1e-4,
-        "max_range_m": 1e-6,
+        "theta_return_deg": 2e-3,
+        "speed_return_mps": 2e-5,
+        "max_range_m": 1e-7,
         "max_misalignment_deg": 1e-2,
     }
     for key, bound in bounds.items():

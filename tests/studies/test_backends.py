@@ -38,18 +38,20 @@ def test_sweep_identical_on_every_backend(client):
     pd.testing.assert_frame_equal(serial, dask, check_exact=True)
 
 
-def test_parallel_backend_restores_numba_scheduling_and_default_chunks():
-    """The parallel batch hands out one case at a time, then puts numba's setting back; its
-    default chunk is one serial chunk per thread; the table equals the serial one."""
+def test_parallel_default_chunks_and_interleaved_threads_equal_serial():
+    """The parallel batch (every T-th case per thread, one serial chunk per thread and chunk)
+    gives the serial table; a key column's dtype does not depend on where chunks are cut (a
+    chunk of only ``None`` would be ``object``, one with numbers ``float64``)."""
     import numba
 
     from boomsim.studies._engine import DEFAULT_CHUNK, default_chunk_size
 
-    before = numba.get_parallel_chunksize()
-    parallel = sweep(BASE, VARY, backend="parallel").table
-    assert numba.get_parallel_chunksize() == before
-    serial = sweep(BASE, VARY, backend="serial").table
+    vary = {**VARY, "solver.rtol": [None, 1e-7]}
+    parallel = sweep(BASE, vary, backend="parallel").table
+    serial = sweep(BASE, vary, backend="serial", chunk_size=1).table
     pd.testing.assert_frame_equal(serial, parallel, check_exact=True)
+    assert str(serial["solver.rtol"].dtype) == "float64"
+    assert serial["solver.rtol"].isna().sum() == 30
     threads = numba.get_num_threads()
     assert default_chunk_size(BASE, "parallel") == DEFAULT_CHUNK["paper"] * threads
     bet = boomsim.override(BASE, {"model.name": "bet"})

@@ -48,6 +48,18 @@ def test_a_different_study_on_the_same_output_is_refused(tmp_path):
         sweep(BASE, {"throw.speed_mps": [18.0, 21.0]}, out=out)
 
 
+def test_parts_flown_at_other_default_tolerances_are_not_resumed(tmp_path, monkeypatch):
+    """The config says ``rtol = None`` (the model's default): a changed default is another study."""
+    from boomsim.config import Solver
+
+    out = tmp_path / "r.parquet"
+    sweep(BASE, {"throw.speed_mps": [18.0, 20.0]}, out=out)
+    old = {**Solver.DEFAULT_TOLERANCES, "paper": (1e-8, 1e-10)}
+    monkeypatch.setattr(Solver, "DEFAULT_TOLERANCES", old)
+    with pytest.raises(ValueError, match="different study"):
+        sweep(BASE, {"throw.speed_mps": [18.0, 20.0]}, out=out)
+
+
 def test_csv_output_and_columns(tmp_path):
     out = tmp_path / "r.csv"
     result = sweep(

@@ -38,7 +38,7 @@ FLOAT_KEYS = tuple(
 STRING_KEYS = ("end_reason", "model", "error")
 
 #: Flights per task when ``chunk_size`` is not given: ≥ 100 ms of work per task (a default paper
-#: flight costs ~0.65 ms on one core; a returning 6-DOF flight ~0.2 s). The ``"parallel"``
+#: flight costs ~0.65 ms on one core; a returning 6-DOF flight ~70 ms). The ``"parallel"``
 #: backend flies paper chunks on every thread: its chunks are that many times larger, so that
 #: the per-chunk table work stays below ~10 % of the time.
 DEFAULT_CHUNK = {"paper": 200, "bet": 8}
@@ -164,26 +164,17 @@ def _prepare(base: Config, changes: Sequence[dict[str, Any]], parallel: bool = F
 
 
 def _fly(batch: _Batch, parallel: bool) -> None:
-    """Run the compiled batch of ``batch`` (releases the GIL while it flies).
-
-    In parallel, cases are handed to the threads one at a time: flight costs differ by case (a
-    long flight, a quick crash), and numba's default static split leaves a core idle at the end
-    of each chunk (measured 2,300 → 3,200 flights/s on 2 cores). Results do not depend on it.
-    """
-    import numba
-
+    """Run the compiled batch of ``batch`` (it releases the GIL while it flies)."""
     from boomsim.studies import _kernel as kb
 
     if not batch.paper:
         return
-    if not (parallel and len(batch.paper) > 1):
+    if parallel and len(batch.paper) > 1:
+        import numba
+
+        kb.fly_batch_parallel(*batch.arrays, numba.get_num_threads())
+    else:
         kb.fly_batch(*batch.arrays)
-        return
-    previous = numba.set_parallel_chunksize(1)
-    try:
-        kb.fly_batch_parallel(*batch.arrays)
-    finally:
-        numba.set_parallel_chunksize(previous)
 
 
 def _finish(batch: _Batch) -> list[dict[str, Any]]:
@@ -231,11 +222,18 @@ def case_rows(
     return _finish(batch)
 
 
-def normalize(frame: pd.DataFrame, keys: Sequence[str]) -> pd.DataFrame:
-    """Fixed column order and dtypes, rows sorted by case (the same whatever the backend)."""
+def normalize(frame: pd.DataFrame, keys: Sequence[str], whole: bool = False) -> pd.DataFrame:
+    """Fixed column order and dtypes, rows sorted by case (the same whatever the backend).
+
+    The dtype of a varied key's column is inferred from its values (a chunk of ``None`` only is
+    ``object``, one with numbers ``float64``); ``whole=True`` (the finished table) infers it again
+    over every row, so that it does not depend on where the chunks were cut.
+    """
     columns = result_columns(keys)
     if list(frame.columns) != columns:
         frame = frame.reindex(columns=columns)
+    if whole:
+        frame = frame.assign(**{k: pd.Series(frame[k].tolist(), index=frame.index) for k in keys})
     dtypes = {"case": "int64", "returned": "boolean"}
     dtypes.update(dict.fromkeys(FLOAT_KEYS, "float64"))
     dtypes.update(dict.fromkeys(STRING_KEYS, "string"))  # None stays missing on pandas 2 and 3

@@ -7,7 +7,7 @@ same floating-point operations as ``_paper_model.simulate_paper`` and ``Flight.s
 batch equals ``simulate(config).summary()`` bit for bit (tested in ``tests/studies``).
 
 :func:`fly_batch` runs the cases one after the other, :func:`fly_batch_parallel` spreads them over
-the cores with ``prange``; both call :func:`fly_case`, so their results are identical.
+the cores with ``prange`` (interleaved); both call :func:`fly_case`, so their results are identical.
 """
 
 from __future__ import annotations
@@ -147,7 +147,16 @@ def fly_batch(y0s, ps, sols, outs, codes):
 
 
 @jit(parallel=True, nogil=True)
-def fly_batch_parallel(y0s, ps, sols, outs, codes):
-    """As :func:`fly_batch`, the cases spread over the cores (numba ``prange``)."""
-    for k in prange(y0s.shape[0]):
-        fly_case(y0s[k], ps[k], sols[k], outs[k], codes[k])
+def fly_batch_parallel(y0s, ps, sols, outs, codes, threads):
+    """As :func:`fly_batch`, the cases spread over ``threads`` threads (numba ``prange``; pass
+    ``numba.get_num_threads()``: read inside, it would keep numba from caching this function).
+
+    Each thread takes every T-th case (T threads), not a contiguous block: numba splits a
+    ``prange`` statically, and neighbouring cases of a grid cost about the same while its two
+    halves may not (a 20 × 20 grid of 15–30 m/s, 6–14 Hz: 2,360 flights/s in blocks, 2,970/s
+    interleaved, 1,590/s on one core).
+    """
+    n = y0s.shape[0]
+    for w in prange(threads):
+        for k in range(w, n, threads):
+            fly_case(y0s[k], ps[k], sols[k], outs[k], codes[k])

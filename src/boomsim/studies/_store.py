@@ -34,9 +34,21 @@ def check_out(out: str | Path) -> Path:
 
 
 def fingerprint(kind: str, base_config: dict[str, Any], cases: Sequence[dict[str, Any]]) -> str:
-    """A hash of what a study computes (not how: backend and chunking do not change results)."""
+    """A hash of what a study computes (not how: backend and chunking do not change results).
+
+    The config leaves ``solver.rtol/atol`` as ``None`` (the model's default), so the defaults
+    themselves are part of the hash: parts flown at other default tolerances are not resumed.
+    """
+    from boomsim.config import Solver
+
     text = json.dumps(
-        {"kind": kind, "version": __version__, "config": base_config, "cases": list(cases)},
+        {
+            "kind": kind,
+            "version": __version__,
+            "config": base_config,
+            "cases": list(cases),
+            "default_tolerances": Solver.DEFAULT_TOLERANCES,
+        },
         sort_keys=True,
         default=repr,
     )

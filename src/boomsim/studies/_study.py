@@ -132,6 +132,6 @@ def run_study(
             scheduler=scheduler,
             on_chunk=on_chunk,
         )
-    table = normalize(pd.concat(frames, ignore_index=True), keys)
+    table = normalize(pd.concat(frames, ignore_index=True), keys, whole=True)
     written = store.write_table(table) if store is not None else None
     return table, len(pending), len(done), written

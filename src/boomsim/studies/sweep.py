@@ -139,9 +139,11 @@ def sweep(
         Run on an existing Dask cluster (its address, or a client).
     backend : {"serial", "parallel", "dask"}, optional
         Default ``"dask"`` with workers/scheduler, else ``"parallel"`` (paper-model flights spread
-        over this machine's cores; other models one core). Results never depend on it.
+        over this machine's cores, 6-DOF flights on a thread per core). Results never depend on
+        it.
     chunk_size : int, optional
-        Cases per task (default 100 paper-model or 8 BET flights: ≥ 100 ms of work).
+        Cases per task (default 200 paper-model flights, times the thread count on
+        ``"parallel"``, or 8 BET flights: ≥ 100 ms of work).
     out : str or Path, optional
         Write the table here (``.parquet`` or ``.csv``), with finished chunks kept in
         ``<out>.parts/``; a rerun with the same ``out`` skips the cases already there.
