@@ -5,8 +5,10 @@ Choices the paper leaves open (documented in docs/model.md, tested in tests/phys
 * **Trim** (``model.trim``, default on): Cl0+ is set at launch so that the precession rate that
   the rolling moment drives (Eq. 25 in steady state) equals the turn rate of the level flight,
   ``φ̇ = g·tanθ/V``: ``N·½ρV²R²C·Cl0+·C_MX0(χ) = I_z·ω·φ̇·sinθ − I·φ̇²·sinθ·cosθ``.
-* **Release in steady precession**: ``φ̇(0) = g·tanθ/V`` and ``θ̇(0)`` from Eq. 26 with ``φ̈ = 0``,
-  so the disc starts without a nutation wobble (an untrimmed launch still wobbles).
+* **Release on the slow precession manifold** (trimmed): steady precession, ``φ̇(0) = g·tanθ/V``
+  and ``θ̇(0)`` from Eq. 26 with ``φ̈ = 0``, then one first-order correction for the slow drift
+  of V, θ and ω (:func:`boomsim.kernels.paper_rhs.slow_release`), so the disc starts without a
+  nutation wobble. An untrimmed launch starts in the zeroth-order state and wobbles.
 * **Disc angle of attack α = 0** (the velocity lies in the disc plane, as the paper assumes).
 * **Left-handed** throws are the mirror image (``y → −y``) of the right-handed flight.
 """
@@ -29,6 +31,8 @@ from boomsim.kernels.dopri5 import STATUS_EVENT, STATUS_MAX_STEPS, STATUS_T_END
 SPEED_MIN_MPS = 1.0
 SPIN_MIN_HZ = 0.1
 THETA_MIN_DEG = 1.0
+#: Time step of the central difference that gives the slow accelerations at release [s].
+SLOW_RELEASE_EPS_S = 1e-4
 
 
 class MisalignmentWarning(UserWarning):
@@ -170,6 +174,8 @@ def params_and_state(config: Config) -> tuple[np.ndarray, np.ndarray, float]:
     y0[kp.S_PHI] = heading
     y0[kp.S_PHI_DOT] = phi_dot
     y0[kp.S_OMEGA] = omega
+    if model.trim:  # on the slow manifold: no nutation wobble from the drift of V, θ and ω
+        y0[kp.S_THETA_DOT], y0[kp.S_PHI_DOT] = kp.slow_release(y0, p, SLOW_RELEASE_EPS_S)
     return p, y0, cl0
 
 

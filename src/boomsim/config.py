@@ -292,8 +292,8 @@ class Solver(_Node):
 
     #: Default tolerances by model (docs/model.md, "Tolerances"). Paper model: over 300 throws
     #: across the Table 1 ranges, a returning flight's summary stays within 4e-8 m (miss), 4e-6 m
-    #: (catch point), 6e-7 s and 1e-3° of rtol 1e-12 (tested on 24 throws), at less than half
-    #: the cost of 1e-8. 6-DOF: its return point moves by ~2 cm against 1e-8, at 1/6 of the cost.
+    #: (catch point), 6e-7 s and 1e-3° of rtol 1e-12 (tested on 30 throws), at 0.6 of the cost
+    #: of 1e-8. 6-DOF: its return point moves by ~2 cm against 1e-8, at 1/6 of the cost.
     DEFAULT_TOLERANCES: ClassVar[dict[str, tuple[float, float]]] = {
         "paper": (1e-6, 1e-8),
         "bet": (1e-6, 1e-8),

@@ -182,3 +182,39 @@ def test_inputs_only_the_6dof_model_uses_are_flagged():
     with pytest.warns(IgnoredInputWarning, match="air.wind_mps"):
         flight = fly({"air.wind_mps": [3.0, 0.0, 0.0]})
     assert any("ignores" in w for w in flight.warnings)
+
+
+def _wobble(y0, p, seconds=1.5):
+    """Largest deviation of θ̇ from a smooth (degree-8) fit: the nutation amplitude [rad/s]."""
+    from boomsim.kernels import paper_flight
+    from boomsim.kernels import paper_rhs as kp
+
+    t, y, *_ = paper_flight.fly(y0, p, seconds, 1e-11, 1e-13, 10_000_000, 1e-3)
+    keep = t < seconds - 1e-9  # the flight continues: drop the final sample
+    t, theta_dot = t[keep], y[keep, kp.S_THETA_DOT]
+    fit = np.polynomial.Chebyshev.fit(t, theta_dot, 8)
+    return float(np.max(np.abs(theta_dot - fit(t))))
+
+
+def test_release_on_the_slow_manifold_starts_without_a_nutation_wobble():
+    """Steady precession (θ̈ = φ̈ = 0) ignores the drift of V, θ and ω and starts a nutation of
+    6.6e-4 rad/s in θ̇ (period 0.07 s) for the default throw; the first-order slow release
+    leaves 2.7e-6 rad/s (measured), the bound is 1/50. An untrimmed launch keeps the
+    zeroth-order (steady) state."""
+    from boomsim._paper_model import params_and_state
+    from boomsim.kernels import paper_rhs as kp
+
+    config = default_config()
+    p, y0, _ = params_and_state(config)
+    steady = y0.copy()
+    theta = config.throw.theta_rad
+    steady[kp.S_PHI_DOT] = config.air.gravity_mps2 * math.tan(theta) / config.throw.speed_mps
+    steady[kp.S_THETA_DOT] = kp._precession_rates(steady, p, 0.0, 0.0)[0]
+    assert steady[kp.S_PHI_DOT] == pytest.approx(kp._precession_rates(steady, p, 0.0, 0.0)[1])
+    slow, old = _wobble(y0, p), _wobble(steady, p)
+    assert old > 5e-4
+    assert slow < old / 50
+    untrimmed = override(config, {"model.trim": False, "section.cl0_plus": 0.381})
+    _, y_untrimmed, _ = params_and_state(untrimmed)
+    assert y_untrimmed[kp.S_PHI_DOT] == steady[kp.S_PHI_DOT]
+    np.testing.assert_allclose(y_untrimmed[kp.S_THETA_DOT], steady[kp.S_THETA_DOT], rtol=1e-3)

@@ -130,3 +130,63 @@ def events(t, y, p):
     g[EV_SPEED_LOW] = y[S_V] - p[P_V_MIN]
     g[EV_SPIN_LOW] = y[S_OMEGA] - p[P_OMEGA_MIN]
     return g
+
+
+@jit
+def _precession_rates(y, p, theta_ddot, phi_ddot):
+    """``(θ̇, φ̇)`` that solve Eqs 25–26 for given ``θ̈, φ̈`` at the slow state of ``y``.
+
+    Eq. 25 is a quadratic in ``φ̇``; its root that vanishes with ``M_X`` is the slow
+    precession (the other is the fast nutation branch). Eq. 26 then gives ``θ̇``. NaNs where
+    there is no real root.
+    """
+    speed = y[S_V]
+    theta = y[S_THETA]
+    omega = y[S_OMEGA]
+    ix = p[P_IX]
+    iz = p[P_IZ]
+    q_r = p[P_BLADES] * 0.5 * p[P_RHO] * speed * speed * p[P_RADIUS] * p[P_CHORD]
+    m_x, m_y, _, _ = loads(p[P_RADIUS] * max(omega, 0.0) / speed, q_r, p)
+    s = math.sin(theta)
+    c = math.cos(theta)
+    # I·s·c·φ̇² − I_z·ω·s·φ̇ + (M_X − I·θ̈) = 0, slow root in the cancellation-free form
+    b = iz * omega * s
+    disc = b * b - 4.0 * ix * s * c * (m_x - ix * theta_ddot)
+    if disc < 0.0:
+        return np.nan, np.nan
+    phi_dot = 2.0 * (m_x - ix * theta_ddot) / (b + math.sqrt(disc))
+    theta_dot = (ix * s * phi_ddot - m_y) / (iz * omega - 2.0 * ix * phi_dot * c)
+    return theta_dot, phi_dot
+
+
+@jit
+def slow_release(y0, p, eps):
+    """The release rates ``(θ̇, φ̇)`` on the slow (precession) manifold, to first order.
+
+    Steady precession (``θ̈ = φ̈ = 0``) is the zeroth order. But the slow state (V, θ, ω)
+    drifts, so the precession rates must change at their own slow rate, and a release with
+    zero accelerations starts a nutation of amplitude ~ (slow acceleration)/(nutation frequency)
+    (6.6e-4 rad/s in θ̇ for the default throw). The first order takes the accelerations as the
+    rate of change of the zeroth-order rates along the flow (a central difference over ``±eps``
+    seconds) and solves Eqs 25–26 again with them. That leaves 2.7e-6 rad/s, 1/250 of the
+    wobble, and the integrator takes steps about twice as long (2,266 evaluations instead of
+    4,258 for the default flight at rtol 1e-6). Falls back to steady precession where the
+    corrected rates do not exist.
+    """
+    y = y0.copy()
+    theta_dot, phi_dot = _precession_rates(y, p, 0.0, 0.0)
+    if not (math.isfinite(theta_dot) and math.isfinite(phi_dot)):
+        return y0[S_THETA_DOT], y0[S_PHI_DOT]
+    y[S_THETA_DOT] = theta_dot
+    y[S_PHI_DOT] = phi_dot
+    dy = rhs(0.0, y, p)
+    ahead = y + eps * dy
+    behind = y - eps * dy
+    td_a, pd_a = _precession_rates(ahead, p, 0.0, 0.0)
+    td_b, pd_b = _precession_rates(behind, p, 0.0, 0.0)
+    theta_ddot = (td_a - td_b) / (2.0 * eps)
+    phi_ddot = (pd_a - pd_b) / (2.0 * eps)
+    theta_dot1, phi_dot1 = _precession_rates(y, p, theta_ddot, phi_ddot)
+    if not (math.isfinite(theta_dot1) and math.isfinite(phi_dot1)):
+        return theta_dot, phi_dot
+    return theta_dot1, phi_dot1
