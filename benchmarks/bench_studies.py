@@ -81,8 +81,8 @@ def run():
         vary = _paper_grid(N_PAPER)
         n = _n_cases(vary)
         base_s = _baseline(base, vary)
-        serial = _timed(lambda b=base, v=vary: sweep(b, v, backend="serial"))
-        parallel = _timed(lambda b=base, v=vary: sweep(b, v, backend="parallel"))
+        serial = _timed(lambda b=base, v=vary: sweep(b, v, backend="serial"), repeat=5)
+        parallel = _timed(lambda b=base, v=vary: sweep(b, v, backend="parallel"), repeat=5)
         rows.append((f"paper {label}: {n} flights, 1 core ({_rate(n, serial)})", serial, base_s))
         rows.append(
             (f"paper {label}: {n} flights, {cores} cores ({_rate(n, parallel)})", parallel, base_s)
