@@ -85,6 +85,7 @@ def _case():
 def run():
     """``make bench`` section: the 5 s linear-section flight, and a real returning flight."""
     import boomsim
+    from boomsim.presets import returning_throw
     from run import best_of
 
     params, y0 = _case()
@@ -93,18 +94,7 @@ def run():
     base = best_of(
         lambda: solve_ivp(numpy_rhs, (0.0, T_END), y0, rtol=RTOL, atol=ATOL, args=(params,)), 1
     )
-    v120 = boomsim.override(
-        boomsim.default_config(),
-        {
-            "model.name": "bet",
-            "boomerang.preset": "paper-v120",
-            "throw.speed_mps": 31.4,
-            "throw.spin_hz": 16.2,
-            "throw.launch_angle_deg": 69.9,
-            "throw.elevation_deg": 3.9,
-            "throw.disc_aoa_deg": 1.5,
-        },
-    )
+    v120 = boomsim.override(boomsim.default_config(), returning_throw("paper-v120"))
     boomsim.simulate(v120)
     real = best_of(lambda: boomsim.simulate(v120), 3)
     return [

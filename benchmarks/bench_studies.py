@@ -16,6 +16,7 @@ import numba
 import numpy as np
 
 import boomsim
+from boomsim.presets import returning_throw
 from boomsim.studies import sweep
 from boomsim.studies._engine import warm_up
 
@@ -118,18 +119,6 @@ def run():
     return rows
 
 
-#: A real 6-DOF return (docs/model.md): the paper's blades as a 120° two-blader, 5.7 s flight.
-V120_THROW = {
-    "model.name": "bet",
-    "boomerang.preset": "paper-v120",
-    "throw.speed_mps": 31.4,
-    "throw.spin_hz": 16.2,
-    "throw.launch_angle_deg": 69.9,
-    "throw.elevation_deg": 3.9,
-    "throw.disc_aoa_deg": 1.5,
-}
-
-
 def _bet_rows(client):
     bet = boomsim.override(boomsim.default_config(), {"model.name": "bet"})
     try:
@@ -154,7 +143,7 @@ def _bet_rows(client):
         (f"bet default throw: {n} flights, {cores} threads ({_rate(n, threads)})", threads, base_s),
         (f"bet default throw: {n} flights, Dask 2 workers ({_rate(n, dask)})", dask, base_s),
     ]
-    v120 = boomsim.override(boomsim.default_config(), V120_THROW)
+    v120 = boomsim.override(boomsim.default_config(), returning_throw("paper-v120"))
     speeds = {"throw.speed_mps": [31.0, 31.2, 31.4, 31.6]}
     n = len(speeds["throw.speed_mps"])
     base_s = _timed(lambda: _baseline_cases(v120, speeds), repeat=2)

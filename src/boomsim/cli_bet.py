@@ -25,25 +25,46 @@ def presets_command(
     """List the reference boomerangs (use one with --preset NAME)."""
     from rich.table import Table
 
-    from boomsim.presets import preset_boomerang, presets
+    from boomsim.presets import RETURNING_THROWS, preset_boomerang, presets
 
-    rows = {name: {"description": d, **preset_boomerang(name)} for name, d in presets().items()}
+    rows = {
+        name: {
+            "description": d,
+            **preset_boomerang(name),
+            "returning_throw": RETURNING_THROWS.get(name),
+        }
+        for name, d in presets().items()
+    }
     if json_out:
         _print_json(rows)
         return
     table = Table(title="boomsim presets", header_style="bold")
-    for column in ("name", "blades", "radius_m", "chord_m", "mass_kg", "description"):
+    columns = ("name", "blades", "radius_m", "chord_m", "mass_kg", "6-DOF return", "description")
+    for column in columns:
         table.add_column(column)
     for name, row in rows.items():
+        throw = row["returning_throw"]
+        known = "—"
+        if throw:
+            known = (
+                f"{throw['speed_mps']:g} m/s, {throw['spin_hz']:g} Hz, "
+                f"θ {throw['launch_angle_deg']:g}°, el {throw['elevation_deg']:g}°, "
+                f"aoa {throw['disc_aoa_deg']:g}°"
+            )
         table.add_row(
             name,
             str(row["blades"]),
             f"{row['radius_m']:.3f}",
             f"{row['chord_m']:.4f}",
             f"{row['mass_kg']:.4f}",
+            known,
             row["description"],
         )
     out.print(table)
+    for name, throw in RETURNING_THROWS.items():
+        sets = " ".join(f"--set throw.{k}={v:g}" for k, v in throw.items())
+        out.print(f"fly a known 6-DOF return: boomsim fly --preset {name} --model bet {sets}")
+        break
 
 
 def check_averaging_command(

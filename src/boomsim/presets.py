@@ -6,7 +6,28 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["preset_boomerang", "preset_inertia", "presets"]
+__all__ = ["RETURNING_THROWS", "preset_boomerang", "preset_inertia", "presets", "returning_throw"]
+
+#: Thrower's launches that bring a preset back to the thrower in the 6-DOF model (default
+#: tolerances, 360° polars of the standard section), found with :func:`boomsim.studies.tune`
+#: over speed, spin, launch angle, elevation and disc incidence (docs/model.md). Values are
+#: rounded as printed; each returns within 0.5 m (tested).
+RETURNING_THROWS: dict[str, dict[str, float]] = {
+    "paper-v120": {
+        "speed_mps": 31.4,
+        "spin_hz": 16.2,
+        "launch_angle_deg": 69.9,
+        "elevation_deg": 3.9,
+        "disc_aoa_deg": 1.5,
+    },
+    "azuma-120": {
+        "speed_mps": 31.6,
+        "spin_hz": 5.9,
+        "launch_angle_deg": 69.8,
+        "elevation_deg": 10.5,
+        "disc_aoa_deg": 4.3,
+    },
+}
 
 
 def presets() -> dict[str, str]:
@@ -52,3 +73,18 @@ def preset_inertia(name: str) -> tuple[float, float]:
 
     inertia = mass_properties(PRESETS[name]).inertia_b
     return float(inertia[2, 2]), float(0.5 * (inertia[0, 0] + inertia[1, 1]))
+
+
+def returning_throw(name: str) -> dict[str, Any]:
+    """The dotted-key changes of a preset's known returning 6-DOF throw (``RETURNING_THROWS``).
+
+    ``boomsim.override(boomsim.default_config(), returning_throw("paper-v120"))`` is the flight
+    that docs/model.md describes.
+    """
+    if name not in RETURNING_THROWS:
+        raise ValueError(
+            f"preset {name!r}: no known returning 6-DOF throw "
+            f"(known for: {', '.join(RETURNING_THROWS)})"
+        )
+    throw = {f"throw.{key}": value for key, value in RETURNING_THROWS[name].items()}
+    return {"model.name": "bet", "boomerang.preset": name, **throw}

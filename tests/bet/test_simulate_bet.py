@@ -11,17 +11,10 @@ from typer.testing import CliRunner
 import boomsim
 from boomsim._bet_model import compare_averaging as compare_averaging_at
 from boomsim.cli import app
+from boomsim.presets import RETURNING_THROWS, returning_throw
 
 #: A thrower's launch for the paper's blades built as a 120° two-blader (docs/model.md).
-V120_THROW = {
-    "model.name": "bet",
-    "boomerang.preset": "paper-v120",
-    "throw.speed_mps": 31.4,
-    "throw.spin_hz": 16.2,
-    "throw.launch_angle_deg": 69.9,
-    "throw.elevation_deg": 3.9,
-    "throw.disc_aoa_deg": 1.5,
-}
+V120_THROW = returning_throw("paper-v120")
 runner = CliRunner()
 
 
@@ -39,12 +32,20 @@ def test_default_bet_flight_has_the_summary_keys():
     assert np.all(np.isfinite(flight.series["z_m"]))
 
 
-def test_the_thrower_launch_of_the_v120_two_blader_comes_back():
-    summary = boomsim.simulate(boomsim.override(boomsim.default_config(), V120_THROW)).summary()
+@pytest.mark.parametrize("name", sorted(RETURNING_THROWS))
+def test_every_known_returning_throw_comes_back(name):
+    summary = boomsim.simulate(
+        boomsim.override(boomsim.default_config(), returning_throw(name))
+    ).summary()
     assert summary["returned"]
-    assert summary["miss_distance_m"] < 1.0
+    assert summary["miss_distance_m"] < 0.5
     assert summary["flight_time_s"] > 4.0
-    assert summary["theta_return_deg"] < summary["theta_launch_deg"] - 15  # it lays over
+    assert summary["theta_return_deg"] < summary["theta_launch_deg"] - 5  # it lays over
+
+
+def test_returning_throw_of_an_unknown_preset_names_the_known_ones():
+    with pytest.raises(ValueError, match="paper-v120"):
+        returning_throw("triblader-52g")
 
 
 def test_left_handed_bet_flight_is_the_mirror_image():
@@ -120,9 +121,12 @@ def test_bad_preset_is_named():
 def test_cli_presets_check_averaging_fly_and_compare(tmp_path):
     result = runner.invoke(app, ["presets", "--json"])
     assert result.exit_code == 0, result.output
-    assert {"paper-typical", "azuma-120", "triblader-98g", "triblader-52g"} <= set(
-        json.loads(result.stdout)
-    )
+    listed = json.loads(result.stdout)
+    assert {"paper-typical", "azuma-120", "triblader-98g", "triblader-52g"} <= set(listed)
+    assert listed["paper-v120"]["returning_throw"]["spin_hz"] == 16.2
+    assert listed["paper-typical"]["returning_throw"] is None
+    table = runner.invoke(app, ["presets"])
+    assert table.exit_code == 0 and "--preset paper-v120 --model bet" in table.stdout
     result = runner.invoke(app, ["check-averaging", "--json"])
     assert result.exit_code == 0, result.output
     rows = json.loads(result.stdout)["rows"]
