@@ -218,3 +218,34 @@ def test_release_on_the_slow_manifold_starts_without_a_nutation_wobble():
     _, y_untrimmed, _ = params_and_state(untrimmed)
     assert y_untrimmed[kp.S_PHI_DOT] == steady[kp.S_PHI_DOT]
     np.testing.assert_allclose(y_untrimmed[kp.S_THETA_DOT], steady[kp.S_THETA_DOT], rtol=1e-3)
+
+
+def test_slow_release_keeps_steady_precession_without_scale_separation():
+    """A slow, steep, k0 = 1.4 throw: the first-order change would be ~39 % of φ̇, no longer a
+    perturbation, so the release stays in steady precession (the zeroth order)."""
+    from boomsim._paper_model import SLOW_RELEASE_EPS_S, params_and_state
+    from boomsim.kernels import paper_rhs as kp
+
+    config = override(
+        default_config(),
+        {
+            "throw.speed_mps": 30.0,
+            "throw.spin_hz": 3.75,
+            "throw.launch_angle_deg": 85.0,
+            "section.k0": 1.376,
+            "section.cd0": 0.13,
+        },
+    )
+    p, y0, _ = params_and_state(config)
+    theta_dot, phi_dot = kp._precession_rates(y0, p, 0.0, 0.0)
+    assert (y0[kp.S_THETA_DOT], y0[kp.S_PHI_DOT]) == (theta_dot, phi_dot)
+    # ... while the unguarded correction would have been large
+    z = y0.copy()
+    dy = kp.rhs(0.0, z, p)
+    eps = SLOW_RELEASE_EPS_S
+    ahead = kp._precession_rates(z + eps * dy, p, 0.0, 0.0)
+    behind = kp._precession_rates(z - eps * dy, p, 0.0, 0.0)
+    acc = [(a - b) / (2 * eps) for a, b in zip(ahead, behind, strict=True)]
+    corrected = kp._precession_rates(z, p, acc[0], acc[1])
+    change = max(abs(corrected[0] - theta_dot), abs(corrected[1] - phi_dot)) / abs(phi_dot)
+    assert change > kp.SLOW_RELEASE_MAX_CHANGE

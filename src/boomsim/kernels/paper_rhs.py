@@ -132,6 +132,10 @@ def events(t, y, p):
     return g
 
 
+#: Largest change of θ̇ or φ̇, as a fraction of φ̇, that :func:`slow_release` accepts.
+SLOW_RELEASE_MAX_CHANGE = 0.05
+
+
 @jit
 def _precession_rates(y, p, theta_ddot, phi_ddot):
     """``(θ̇, φ̇)`` that solve Eqs 25–26 for given ``θ̈, φ̈`` at the slow state of ``y``.
@@ -170,8 +174,11 @@ def slow_release(y0, p, eps):
     rate of change of the zeroth-order rates along the flow (a central difference over ``±eps``
     seconds) and solves Eqs 25–26 again with them. That leaves 2.7e-6 rad/s, 1/250 of the
     wobble, and the integrator takes steps about twice as long (2,266 evaluations instead of
-    4,258 for the default flight at rtol 1e-6). Falls back to steady precession where the
-    corrected rates do not exist.
+    4,258 for the default flight at rtol 1e-6).
+
+    The correction is a perturbation in (slow rate)/(nutation frequency). Where it is not small
+    (it changes a rate by more than ``SLOW_RELEASE_MAX_CHANGE`` of φ̇, which never happens inside
+    Table 1's ranges, at most 3 %) or does not exist, the release stays in steady precession.
     """
     y = y0.copy()
     theta_dot, phi_dot = _precession_rates(y, p, 0.0, 0.0)
@@ -188,5 +195,8 @@ def slow_release(y0, p, eps):
     phi_ddot = (pd_a - pd_b) / (2.0 * eps)
     theta_dot1, phi_dot1 = _precession_rates(y, p, theta_ddot, phi_ddot)
     if not (math.isfinite(theta_dot1) and math.isfinite(phi_dot1)):
+        return theta_dot, phi_dot
+    change = max(abs(theta_dot1 - theta_dot), abs(phi_dot1 - phi_dot))
+    if change > SLOW_RELEASE_MAX_CHANGE * abs(phi_dot):  # no scale separation: keep order 0
         return theta_dot, phi_dot
     return theta_dot1, phi_dot1
