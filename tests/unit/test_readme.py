@@ -1,0 +1,19 @@
+"""The README's Python example runs as printed (a user's first contact must not be stale)."""
+
+import re
+import warnings
+from pathlib import Path
+
+README = Path(__file__).resolve().parents[2] / "README.md"
+
+
+def test_readme_python_example_runs(capsys, tmp_path, monkeypatch):
+    blocks = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
+    assert blocks, "README has a ```python example"
+    monkeypatch.chdir(tmp_path)  # in case the example writes a file
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for block in blocks:
+            exec(compile(block, "README.md", "exec"), {})
+    printed = capsys.readouterr().out.split("\n")
+    assert float(printed[1]) < 0.05  # the 6-DOF return of paper-v120, "0.01 m"
