@@ -290,10 +290,10 @@ class Solver(_Node):
         0.01, gt=0.0, le=1.0, description="time between output samples [s]", allow_inf_nan=False
     )
 
-    #: Default tolerances by model (docs/model.md, "Tolerances"). Paper model: over 300 throws
-    #: across the Table 1 ranges, a returning flight's summary stays within 4e-8 m (miss), 4e-6 m
-    #: (catch point), 6e-7 s and 1e-3° of rtol 1e-12 (tested on 30 throws), at 0.6 of the cost
-    #: of 1e-8. 6-DOF: its return point moves by ~2 cm against 1e-8, at 1/6 of the cost.
+    #: Default tolerances by model (docs/model.md, "Tolerances"). Paper model: over 1,200 throws
+    #: in the central Table 1 ranges, a returning flight's summary stays within 7e-8 m (miss),
+    #: 1.1e-5 m (catch point), 1.4e-6 s and 2e-4° of rtol 1e-12 (tested on 30 throws), at 0.6
+    #: of the cost of 1e-8. 6-DOF: its return point moves by ~2 cm against 1e-8, at 1/6 of the cost.
     DEFAULT_TOLERANCES: ClassVar[dict[str, tuple[float, float]]] = {
         "paper": (1e-6, 1e-8),
         "bet": (1e-6, 1e-8),

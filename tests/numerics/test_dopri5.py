@@ -97,3 +97,16 @@ def test_step_limit_is_reported():
         oscillator, never, 0.0, np.array([1.0, 0.0]), p, 100.0, 1e-10, 1e-12, 5, 1e300
     )
     assert status == STATUS_MAX_STEPS
+
+
+def test_a_nan_state_fails_instead_of_looping():
+    """A NaN initial state gives a NaN first step; the step-size check must catch it (every
+    comparison with NaN is false, so a plain ``h < h_min`` never would)."""
+    from boomsim.kernels import dop853
+    from boomsim.kernels.dopri5 import STATUS_FAILED
+
+    p = np.array([1.0, 0.0])
+    y0 = np.array([math.nan, 0.0])
+    for integrate in (dopri5, dop853.dop853):
+        _, _, status, _, _ = integrate(oscillator, never, 0.0, y0, p, 10.0, 1e-6, 1e-8, 1000, 1e300)
+        assert status == STATUS_FAILED

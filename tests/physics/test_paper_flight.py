@@ -121,12 +121,13 @@ def test_tolerance_refinement_converges():
 
 
 def test_default_tolerance_is_far_below_what_a_throw_can_resolve():
-    """The default rtol 1e-6 / atol 1e-8 against rtol 1e-12, over the Table 1 launch ranges.
+    """The default rtol 1e-6 / atol 1e-8 against rtol 1e-12, over the central part of Table 1
+    (15–30 m/s, 5–15 Hz, 45–85°).
 
     Random throws (speed, spin, launch angle, k0, pitching-moment scale up to ×2, where some no
     longer return). Both tolerances must agree on which throws return, and every returning
-    one's summary must agree within 10–25 times the worst difference measured over 300 such
-    throws (miss 4.2e-8 m, catch point 4.4e-6 m, flight time 6.1e-7 s, θ 2e-4°).
+    one's summary must agree within 5–15 times the worst difference measured over 1,200 such
+    throws (miss 7.3e-8 m, catch point 1.1e-5 m, flight time 1.4e-6 s, θ 1.8e-4°).
     """
     from boomsim.studies._engine import case_rows
 
@@ -198,7 +199,7 @@ def _wobble(y0, p, seconds=1.5):
 
 def test_release_on_the_slow_manifold_starts_without_a_nutation_wobble():
     """Steady precession (θ̈ = φ̈ = 0) ignores the drift of V, θ and ω and starts a nutation of
-    6.6e-4 rad/s in θ̇ (period 0.07 s) for the default throw; the first-order slow release
+    6.6e-4 rad/s in θ̇ (period 0.05 s) for the default throw; the first-order slow release
     leaves 2.7e-6 rad/s (measured), the bound is 1/50. An untrimmed launch keeps the
     zeroth-order (steady) state."""
     from boomsim._paper_model import params_and_state
@@ -221,8 +222,9 @@ def test_release_on_the_slow_manifold_starts_without_a_nutation_wobble():
 
 
 def test_slow_release_keeps_steady_precession_without_scale_separation():
-    """A slow, steep, k0 = 1.4 throw: the first-order change would be ~39 % of φ̇, no longer a
-    perturbation, so the release stays in steady precession (the zeroth order)."""
+    """The guard's mechanics: at a slow, steep, k0 = 1.4 throw the first-order change would be
+    ~39 % of φ̇ (beyond twice the 5 % bound: no scale separation), so the release is steady
+    precession (the zeroth order). Between 1× and 2× the bound it fades linearly."""
     from boomsim._paper_model import SLOW_RELEASE_EPS_S, params_and_state
     from boomsim.kernels import paper_rhs as kp
 

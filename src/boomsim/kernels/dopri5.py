@@ -204,7 +204,7 @@ def dopri5(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_
             break
         h = min(h, t_end - t)
         last = h >= t_end - t  # this step would reach t_end: land on it exactly
-        if h < 1e-14 * max(1.0, abs(t)):
+        if not h >= 1e-14 * max(1.0, abs(t)):  # also a NaN step (a NaN state): fail, never spin
             status = STATUS_FAILED
             break
         # FSAL: k[6] of the last accepted step is f(t, y); k[0] holds it from the start

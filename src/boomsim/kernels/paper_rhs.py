@@ -132,7 +132,8 @@ def events(t, y, p):
     return g
 
 
-#: Largest change of θ̇ or φ̇, as a fraction of φ̇, that :func:`slow_release` accepts.
+#: Change of θ̇ or φ̇, as a fraction of φ̇, up to which :func:`slow_release` applies its full
+#: correction (faded out to none at twice this).
 SLOW_RELEASE_MAX_CHANGE = 0.05
 
 
@@ -176,9 +177,11 @@ def slow_release(y0, p, eps):
     wobble, and the integrator takes steps about twice as long (2,266 evaluations instead of
     4,258 for the default flight at rtol 1e-6).
 
-    The correction is a perturbation in (slow rate)/(nutation frequency). Where it is not small
-    (it changes a rate by more than ``SLOW_RELEASE_MAX_CHANGE`` of φ̇, which never happens inside
-    Table 1's ranges, at most 3 %) or does not exist, the release stays in steady precession.
+    The correction is a perturbation in (slow rate)/(nutation frequency). It is applied in full
+    while it changes θ̇ and φ̇ by at most ``SLOW_RELEASE_MAX_CHANGE`` (5 %) of φ̇, faded out
+    linearly up to twice that, and not at all beyond, or where it does not exist. Inside Table 1
+    the median change is 0.02 %; the corners (10 m/s, 5 rev/s, θ near 89.5°) reach 20 %, where
+    the slow and fast time scales are no longer apart and the release is steady precession.
     """
     y = y0.copy()
     theta_dot, phi_dot = _precession_rates(y, p, 0.0, 0.0)
@@ -196,7 +199,11 @@ def slow_release(y0, p, eps):
     theta_dot1, phi_dot1 = _precession_rates(y, p, theta_ddot, phi_ddot)
     if not (math.isfinite(theta_dot1) and math.isfinite(phi_dot1)):
         return theta_dot, phi_dot
-    change = max(abs(theta_dot1 - theta_dot), abs(phi_dot1 - phi_dot))
-    if change > SLOW_RELEASE_MAX_CHANGE * abs(phi_dot):  # no scale separation: keep order 0
-        return theta_dot, phi_dot
-    return theta_dot1, phi_dot1
+    # Full correction while it is a small one; faded out linearly between 1× and 2× the bound
+    # (no jump in the release across the bound); steady precession beyond.
+    change = max(abs(theta_dot1 - theta_dot), abs(phi_dot1 - phi_dot)) / abs(phi_dot)
+    weight = min(1.0, max(0.0, 2.0 - change / SLOW_RELEASE_MAX_CHANGE))
+    return (
+        theta_dot + weight * (theta_dot1 - theta_dot),
+        phi_dot + weight * (phi_dot1 - phi_dot),
+    )
