@@ -7,6 +7,7 @@ Results go to stdout (tables or ``--json``), progress and notes to stderr. Regis
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Annotated, Any
@@ -132,12 +133,7 @@ def sweep(
     if not vary:
         raise ValueError("--vary: give at least one key=start:stop:n or key=a,b,c")
     config = build_config(config_path, model, sets, preset)
-    grid: dict[str, list] = {}
-    for item in vary:
-        key, values = parse_vary(item)
-        if key in grid:
-            raise ValueError(f"--vary {key}: given twice")
-        grid[key] = values
+    grid = _keyed(vary, parse_vary, "--vary")
     _check_out(out_path)
     if plot is not None:
         _check_metric(plot)
@@ -177,6 +173,18 @@ def sweep(
     out.print(str(result.out), highlight=False)
     if png is not None:
         out.print(str(png), highlight=False)
+
+
+def _keyed(items: list[str], parse: Callable[[str], tuple[str, Any]], option: str) -> dict:
+    """``{key: value}`` of repeated ``option`` items parsed by ``parse``; a key given twice is an
+    error."""
+    parsed: dict[str, Any] = {}
+    for item in items:
+        key, value = parse(item)
+        if key in parsed:
+            raise ValueError(f"{option} {key}: given twice")
+        parsed[key] = value
+    return parsed
 
 
 def _check_metric(metric: str) -> None:
@@ -220,12 +228,7 @@ def montecarlo(
     if n < 1:
         raise ValueError(f"--n {n}: at least 1 throw")
     config = build_config(config_path, model, sets, preset)
-    dists = {}
-    for item in disperse:
-        key, dist = parse_disperse(item)
-        if key in dists:
-            raise ValueError(f"--disperse {key}: given twice")
-        dists[key] = dist
+    dists = _keyed(disperse, parse_disperse, "--disperse")
     _check_out(out_path)
     with _progress_bar("montecarlo", not no_progress) as progress:
         result = run_mc(

@@ -66,6 +66,17 @@ def test_tune_json_has_the_summary_and_the_tuned_values():
         (["montecarlo", "--disperse", "throw.speed_mps=gauss(1,2)"], "gauss"),
         (["montecarlo", "--disperse", "throw.speed_mps=normal(1,-2)"], "sd"),
         (["montecarlo", "--disperse", "throw.spin=normal(1,2)"], "throw.spin"),
+        (["sweep", "--vary", "throw.spin_hz=9,10", "--vary", "throw.spin_hz=11"], "given twice"),
+        (
+            [
+                "montecarlo",
+                "--disperse",
+                "throw.spin_hz=normal(10,1)",
+                "--disperse",
+                "throw.spin_hz=uniform(9,11)",
+            ],
+            "given twice",
+        ),
         (["tune", "--free", "throw.elevation_deg"], "no bounds"),
         (["tune", "--bounds", "throw.speed_mps=10"], "low:high"),
     ],

@@ -30,6 +30,7 @@ from boomsim.airfoil import (
     compute_polar,
     standard_section,
 )
+from boomsim.paper._save import save_figure
 
 __all__ = [
     "FIGURES",
@@ -131,16 +132,10 @@ def _figure(number: int, flow: str, quantity: str, out_dir: Path) -> Path:
         ax.text(0.02, 0.97 - 0.05 * i, note, transform=ax.transAxes, fontsize=7, va="top")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="lower right")
-    out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    png = out_dir / f"fig{number:02d}.png"
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
-    cols = ["source", "flow", "re", "alpha_deg", quantity, "cl", "cd", "confidence"]
-    cols = list(dict.fromkeys(cols))
-    table[cols].to_csv(out_dir / f"fig{number:02d}.csv", index=False)
-    return png
+    cols = list(
+        dict.fromkeys(["source", "flow", "re", "alpha_deg", quantity, "cl", "cd", "confidence"])
+    )
+    return save_figure(fig, table[cols], out_dir, number)
 
 
 def make_fig08(out_dir: Path) -> Path:

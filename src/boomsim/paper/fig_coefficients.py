@@ -11,6 +11,7 @@ import pandas as pd
 
 from boomsim import plotting  # noqa: F401  (selects the Agg backend)
 from boomsim.aero.averaged import averaged_coefficients
+from boomsim.paper._save import save_figure
 
 CHI = np.linspace(0.0, 3.0, 301)
 KS = (1.0, 0.0, -1.0)
@@ -54,7 +55,7 @@ def _coefficient_figure(number: int, out_dir: Path) -> Path:
     ax.set_title(f"Fig. {number}: {title}", fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, ncol=2)
-    return _save(fig, table, out_dir, number)
+    return save_figure(fig, table, out_dir, number)
 
 
 def fig17_table() -> pd.DataFrame:
@@ -88,17 +89,7 @@ def _fig17(out_dir: Path) -> Path:
     )
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, ncol=2, loc="center right")
-    return _save(fig, table, out_dir, 17)
-
-
-def _save(fig, table: pd.DataFrame, out_dir: Path, number: int) -> Path:
-    out_dir.mkdir(parents=True, exist_ok=True)
-    png = out_dir / f"fig{number:02d}.png"
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
-    table.to_csv(out_dir / f"fig{number:02d}.csv", index=False)
-    return png
+    return save_figure(fig, table, out_dir, 17)
 
 
 def _maker(number: int):

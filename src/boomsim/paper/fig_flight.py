@@ -19,6 +19,7 @@ from boomsim import plotting  # noqa: F401  (selects the Agg backend)
 from boomsim._paper_model import MisalignmentWarning, trim_cl0
 from boomsim.config import Config, default_config, override
 from boomsim.flight import Flight
+from boomsim.paper._save import save_figure
 from boomsim.plotting.flight import plot_ground_track, plot_theta
 from boomsim.simulate import simulate
 
@@ -62,23 +63,13 @@ def _series_table(flights: dict[float, Flight], key: str) -> pd.DataFrame:
     return pd.concat(frames, ignore_index=True)
 
 
-def _save(fig, table: pd.DataFrame, out_dir: Path, number: int) -> Path:
-    out_dir.mkdir(parents=True, exist_ok=True)
-    png = out_dir / f"fig{number:02d}.png"
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
-    table.to_csv(out_dir / f"fig{number:02d}.csv", index=False)
-    return png
-
-
 def make_fig22(out_dir: Path) -> Path:
     flights = pitching_moment_flights()
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     labels = [f"M_Y × {s:g}" for s in flights]
     plot_theta(list(flights.values()), labels=labels, ax=ax)
     ax.set_title("Fig. 22: nutation (layover) angle vs time, typical boomerang", fontsize=10)
-    return _save(fig, _series_table(flights, "pitching_moment_scale"), Path(out_dir), 22)
+    return save_figure(fig, _series_table(flights, "pitching_moment_scale"), Path(out_dir), 22)
 
 
 def make_fig23(out_dir: Path) -> Path:
@@ -87,7 +78,7 @@ def make_fig23(out_dir: Path) -> Path:
     labels = [f"M_Y × {s:g}" for s in flights]
     plot_ground_track(list(flights.values()), labels=labels, ax=ax)
     ax.set_title("Fig. 23: ground track with and without pitching moment", fontsize=10)
-    return _save(fig, _series_table(flights, "pitching_moment_scale"), Path(out_dir), 23)
+    return save_figure(fig, _series_table(flights, "pitching_moment_scale"), Path(out_dir), 23)
 
 
 def make_fig24(out_dir: Path) -> Path:
@@ -111,7 +102,7 @@ def make_fig24(out_dir: Path) -> Path:
         ],
         ignore_index=True,
     )
-    return _save(fig, table, Path(out_dir), 24)
+    return save_figure(fig, table, Path(out_dir), 24)
 
 
 FIGURES = {22: make_fig22, 23: make_fig23, 24: make_fig24}

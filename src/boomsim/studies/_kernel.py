@@ -58,7 +58,7 @@ def _wrap(angle):
 
 
 @jit
-def summarize(t, y, returned, heading0, sign, out):
+def summarize(t, y, heading0, sign, out):
     """Write the summary numbers of one flight (state ``y`` at times ``t``) into ``out``.
 
     Positions are rotated into the throw frame exactly as ``simulate_paper`` does; ``sign`` is
@@ -132,7 +132,7 @@ def fly_case(y0, p, sol, out, codes):
         int(sol[SOL_MAX_STEPS]),
         sol[SOL_DT_OUT],
     )
-    summarize(t, y, returned, p[kp.P_BETA0], sol[SOL_SIGN], out)
+    summarize(t, y, p[kp.P_BETA0], sol[SOL_SIGN], out)
     codes[C_STATUS] = status
     codes[C_EVENT] = event
     codes[C_RETURNED] = 1 if returned else 0
