@@ -82,52 +82,6 @@ def _interp(table, a):
 
 
 @jit(inline="always")
-def _coefficients(polar, j, g, a):
-    """``(cl, cd, cm)`` of a polar stack ``(k, 4, m)`` at incidence ``a`` [rad], linear in the
-    incidence and, between Reynolds tables ``j`` and ``j + 1``, linear in log Re (weight ``g``).
-    """
-    lo, f = _bracket(polar[0, 0], a)
-    hi = lo + 1
-    cl = polar[j, 1, lo] + f * (polar[j, 1, hi] - polar[j, 1, lo])
-    cd = polar[j, 2, lo] + f * (polar[j, 2, hi] - polar[j, 2, lo])
-    cm = polar[j, 3, lo] + f * (polar[j, 3, hi] - polar[j, 3, lo])
-    if g != 0.0:
-        k = j + 1
-        cl += g * (polar[k, 1, lo] + f * (polar[k, 1, hi] - polar[k, 1, lo]) - cl)
-        cd += g * (polar[k, 2, lo] + f * (polar[k, 2, hi] - polar[k, 2, lo]) - cd)
-        cm += g * (polar[k, 3, lo] + f * (polar[k, 3, hi] - polar[k, 3, lo]) - cm)
-    return cl, cd, cm
-
-
-@jit(inline="always")
-def _reynolds_weight(log_re, lre):
-    """Table ``j`` and weight ``g`` of ``log Re = lre`` in the ascending ``log_re`` grid (held
-    at the ends: no extrapolation beyond the tables)."""
-    k = log_re.size
-    if k == 1 or lre <= log_re[0]:
-        return 0, 0.0
-    if lre >= log_re[k - 1]:
-        return k - 2, 1.0
-    j = 0
-    while log_re[j + 1] <= lre:
-        j += 1
-    return j, (lre - log_re[j]) / (log_re[j + 1] - log_re[j])
-
-
-@jit(inline="always")
-def _tabulated(polar, j, g, angle, qd, u, vc, w, sgn, chord):
-    """In-plane force ``(F_t, F_n)`` [N] of one polar (lift ⟂ the flow, drag along it) and the
-    section's moment ``½ρU²C²·dr·cm`` [N·m] about the quarter chord of the edge that meets the
-    flow, nose (that edge) up positive."""
-    cl, cd, cm = _coefficients(polar, j, g, angle)
-    return (
-        qd * u * (cl * sgn * w - cd * vc),
-        qd * u * (cl * sgn * vc + cd * w),
-        qd * u * u * chord * cm,
-    )
-
-
-@jit(inline="always")
 def _switch(vc, band):
     """Smoothed sign of ``V_c``: ``±1`` for ``|V_c| ≥ δ``, ``x(3 − x²)/2`` with ``x = V_c/δ`` inside
     (C¹; the weight of the forward-flow description is ``(1 + s)/2``)."""
@@ -137,28 +91,6 @@ def _switch(vc, band):
         return -1.0
     x = vc / band
     return 0.5 * x * (3.0 - x * x)
-
-
-@jit(inline="always")
-def _tabulated_element(polar_fwd, polar_rev, log_re, rho, viscosity, s, pitch, qd, vc, w, chord):
-    """``(F_t, F_n, M_a)`` of a tabulated element: chordwise and normal force [N] and the
-    section moment about ``t × nrm`` [N·m] (``s`` the smoothed edge sign, docs/bet.md; ``ρ``
-    [kg/m³], ``μ`` [Pa·s]). The arrays come unpacked: taking them out of the ``Params`` tuple
-    here, once per element, costs a reference count each and made the element loop 50 % slower."""
-    u = math.sqrt(vc * vc + w * w)
-    if u == 0.0:
-        return 0.0, 0.0, 0.0
-    j, g = 0, 0.0
-    if log_re.size > 1:
-        j, g = _reynolds_weight(log_re, math.log(rho * u * chord / viscosity))
-    if s == 1.0:
-        return _tabulated(polar_fwd, j, g, pitch + atan2(w, vc), qd, u, vc, w, 1.0, chord)
-    ft_r, fn_r, m_r = _tabulated(polar_rev, j, g, -pitch + atan2(w, -vc), qd, u, vc, w, -1.0, chord)
-    if s == -1.0:
-        return ft_r, fn_r, -m_r  # nose up seen from the trailing edge: about −(t × nrm)
-    ft_f, fn_f, m_f = _tabulated(polar_fwd, j, g, pitch + atan2(w, vc), qd, u, vc, w, 1.0, chord)
-    a = 0.5 * (1.0 + s)  # inside the band: both descriptions of the same flow, blended
-    return a * ft_f + (1.0 - a) * ft_r, a * fn_f + (1.0 - a) * fn_r, a * m_f - (1.0 - a) * m_r
 
 
 @jit(inline="always")
@@ -197,9 +129,14 @@ def _element_sum(p, vx, vy, vz, wx, wy, wz, inflow):
     [m/s] (``e_x``, ``e_y`` in-plane unit vectors, body frame, as 2-tuples).
     Returns ``(Fx, Fy, Fz, Mx, My, Mz)`` in the body frame [N, N·m].
     """
-    elements, polar_fwd, polar_rev, log_re = p.elements, p.polar_fwd, p.polar_rev, p.log_re
+    elements, polars, log_re = p.elements, p.polars, p.log_re
     c = p
     rho = c.rho
+    viscosity = c.viscosity
+    m_alpha = polars.shape[2]
+    alpha0 = polars[0, 0, 0]
+    alpha1 = polars[0, 0, m_alpha - 1]
+    alpha_scale = (m_alpha - 1) / (alpha1 - alpha0)  # exact interval on a uniform grid
     fx = fy = fz = mx = my = mz = 0.0
     if rho == 0.0:
         return fx, fy, fz, mx, my, mz
@@ -240,9 +177,75 @@ def _element_sum(p, vx, vy, vz, wx, wy, wz, inflow):
         # there, so the chordwise speed and the paper's loads are unchanged.
         w += 0.25 * chord * s * (wx * ax + wy * ay + wz * az)  # (ω × t)·nrm = ω·(t × nrm)
         if tabulated:
-            ft, fn, m_a = _tabulated_element(
-                polar_fwd, polar_rev, log_re, rho, c.viscosity, s, elements[i, 11], qd, vc, w, chord
-            )
+            # The tabulated element, written out here: any helper that takes the tables makes
+            # numba count references to them (six atomic operations per element, a third of
+            # the element's cost). Same arithmetic as the reference look-up ``_interp``.
+            ft = fn = m_a = 0.0
+            u = math.sqrt(vc * vc + w * w)
+            if u != 0.0:
+                t0 = int(elements[i, 16])  # the section's first table (forward, lowest Re)
+                k_re = int(elements[i, 17])  # its number of Reynolds numbers
+                j, g = t0, 0.0  # table and weight in log Re, held at the section's ends
+                if k_re > 1:
+                    lre = math.log(rho * u * chord / viscosity)
+                    last = t0 + k_re - 1
+                    if lre >= log_re[last]:
+                        j, g = last - 1, 1.0
+                    elif lre > log_re[t0]:
+                        while log_re[j + 1] <= lre:
+                            j += 1
+                        g = (lre - log_re[j]) / (log_re[j + 1] - log_re[j])
+                blend = 0.5 * (1.0 + s)  # weight of the forward-flow description
+                for flow in range(2):  # 0: forward, 1: reversed (tables k_re rows further)
+                    if flow == 0:
+                        if s == -1.0:
+                            continue
+                        sg = 1.0
+                        a = elements[i, 11] + atan2(w, vc)
+                    else:
+                        if s == 1.0:
+                            continue
+                        sg = -1.0
+                        a = -elements[i, 11] + atan2(w, -vc)
+                    # incidence a in the common grid alpha = polars[0, 0]: interval lo, fraction f
+                    if a < -math.pi or a >= math.pi:
+                        a = a - 2.0 * math.pi * math.floor((a + math.pi) / (2.0 * math.pi))
+                    if math.isnan(a):  # a NaN state: NaN loads (the integrator reports it)
+                        lo, f = 0, a
+                    elif a <= alpha0:
+                        lo, f = 0, 0.0
+                    elif a >= alpha1:
+                        lo, f = m_alpha - 2, 1.0
+                    else:
+                        lo = min(max(int((a - alpha0) * alpha_scale), 0), m_alpha - 2)
+                        while polars[0, 0, lo] > a:
+                            lo -= 1
+                        while polars[0, 0, lo + 1] <= a:
+                            lo += 1
+                        f = (a - polars[0, 0, lo]) / (polars[0, 0, lo + 1] - polars[0, 0, lo])
+                    hi = lo + 1
+                    r = j + flow * k_re
+                    cl = polars[r, 1, lo] + f * (polars[r, 1, hi] - polars[r, 1, lo])
+                    cd = polars[r, 2, lo] + f * (polars[r, 2, hi] - polars[r, 2, lo])
+                    cm = polars[r, 3, lo] + f * (polars[r, 3, hi] - polars[r, 3, lo])
+                    if g != 0.0:
+                        r += 1
+                        cl += g * (polars[r, 1, lo] + f * (polars[r, 1, hi] - polars[r, 1, lo]) - cl)
+                        cd += g * (polars[r, 2, lo] + f * (polars[r, 2, hi] - polars[r, 2, lo]) - cd)
+                        cm += g * (polars[r, 3, lo] + f * (polars[r, 3, hi] - polars[r, 3, lo]) - cm)
+                    # lift ⟂ the in-plane flow, drag along it; the section moment about the
+                    # quarter chord of the edge that meets the flow, nose (that edge) up positive
+                    ft_x = qd * u * (cl * sg * w - cd * vc)
+                    fn_x = qd * u * (cl * sg * vc + cd * w)
+                    m_x = qd * u * u * chord * cm
+                    if s == 1.0 or s == -1.0:  # nose up seen from the trailing edge: −(t × nrm)
+                        ft, fn, m_a = ft_x, fn_x, sg * m_x
+                    elif flow == 0:  # inside the band: both descriptions of one flow, blended
+                        ft, fn, m_a = blend * ft_x, blend * fn_x, blend * m_x
+                    else:
+                        ft += (1.0 - blend) * ft_x
+                        fn += (1.0 - blend) * fn_x
+                        m_a -= (1.0 - blend) * m_x
             mx += m_a * ax
             my += m_a * ay
             mz += m_a * az

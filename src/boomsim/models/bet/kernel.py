@@ -104,7 +104,7 @@ def rotation_matrix(q0, q1, q2, q3):
     return r
 
 
-@jit
+@jit(inline="always")
 def body_loads(params, vx, vy, vz, wx, wy, wz):
     """Aerodynamic loads in the body frame, with the induced inflow when it is switched on.
 
@@ -140,18 +140,25 @@ def body_loads(params, vx, vy, vz, wx, wy, wz):
     return loads[0], loads[1], loads[2], loads[3], loads[4], loads[5], v0
 
 
-@jit
-def wind_e(z, params):
-    """Wind velocity at height ``z`` [m], earth frame [m/s]: constant + power law."""
-    c = params
-    wx, wy, wz = c.wind_e
-    ax, ay, az = c.wind_ref_e
+@jit(inline="always")
+def _wind(z, constant, reference, z_ref, z_min, exponent):
+    """Wind at height ``z`` [m] (earth frame [m/s]) from the fields of :func:`wind_e`, which
+    arrive one by one: passing the whole ``Params`` counts references to its arrays."""
+    wx, wy, wz = constant
+    ax, ay, az = reference
     if ax != 0.0 or ay != 0.0 or az != 0.0:
-        f = (max(z, c.wind_z_min) / c.wind_z_ref) ** c.wind_exponent
+        f = (max(z, z_min) / z_ref) ** exponent
         wx += f * ax
         wy += f * ay
         wz += f * az
     return wx, wy, wz
+
+
+@jit
+def wind_e(z, params):
+    """Wind velocity at height ``z`` [m], earth frame [m/s]: constant + power law."""
+    c = params
+    return _wind(z, c.wind_e, c.wind_ref_e, c.wind_z_ref, c.wind_z_min, c.wind_exponent)
 
 
 @jit
@@ -176,7 +183,8 @@ def rhs(t, y, params):
     q0, q1, q2, q3 = y[6], y[7], y[8], y[9]
     wx, wy, wz = y[10], y[11], y[12]
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = _rotation(q0, q1, q2, q3)
-    gx, gy, gz = wind_e(y[2], params)
+    c = params
+    gx, gy, gz = _wind(y[2], c.wind_e, c.wind_ref_e, c.wind_z_ref, c.wind_z_min, c.wind_exponent)
     ax_e = y[3] - gx
     ay_e = y[4] - gy
     az_e = y[5] - gz
@@ -192,11 +200,11 @@ def rhs(t, y, params):
     dy[3] = (r00 * fx + r01 * fy + r02 * fz) * inv_m
     dy[4] = (r10 * fx + r11 * fy + r12 * fz) * inv_m
     dy[5] = (r20 * fx + r21 * fy + r22 * fz) * inv_m - params.gravity
-    c = QUAT_GAIN * (1.0 - (q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3))
-    dy[6] = 0.5 * (-q1 * wx - q2 * wy - q3 * wz) + c * q0
-    dy[7] = 0.5 * (q0 * wx + q2 * wz - q3 * wy) + c * q1
-    dy[8] = 0.5 * (q0 * wy + q3 * wx - q1 * wz) + c * q2
-    dy[9] = 0.5 * (q0 * wz + q1 * wy - q2 * wx) + c * q3
+    k = QUAT_GAIN * (1.0 - (q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3))
+    dy[6] = 0.5 * (-q1 * wx - q2 * wy - q3 * wz) + k * q0
+    dy[7] = 0.5 * (q0 * wx + q2 * wz - q3 * wy) + k * q1
+    dy[8] = 0.5 * (q0 * wy + q3 * wx - q1 * wz) + k * q2
+    dy[9] = 0.5 * (q0 * wz + q1 * wy - q2 * wx) + k * q3
     hx = inertia[0, 0] * wx + inertia[0, 1] * wy + inertia[0, 2] * wz
     hy = inertia[1, 0] * wx + inertia[1, 1] * wy + inertia[1, 2] * wz
     hz = inertia[2, 0] * wx + inertia[2, 1] * wy + inertia[2, 2] * wz
@@ -228,7 +236,8 @@ def events(t, y, params):
         g[:] = 1.0
         return g
     g[0] = y[2]
-    gx, gy, gz = wind_e(y[2], params)
+    c = params
+    gx, gy, gz = _wind(y[2], c.wind_e, c.wind_ref_e, c.wind_z_ref, c.wind_z_min, c.wind_exponent)
     ax, ay, az = y[3] - gx, y[4] - gy, y[5] - gz
     g[1] = math.sqrt(ax * ax + ay * ay + az * az) - params.v_min
     q2 = y[6] * y[6] + y[7] * y[7] + y[8] * y[8] + y[9] * y[9]

@@ -7,7 +7,9 @@ No configuration objects here: the small frozen dataclasses below hold SI number
 
 from __future__ import annotations
 
+import functools
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,7 +18,15 @@ from boomsim import config
 from boomsim.geometry.elements import ElementGeometry, MassProperties
 from boomsim.models.bet.layout import Params
 
-__all__ = ["Air", "BetOptions", "LinearSection", "TabulatedSection", "Wind", "pack_params"]
+__all__ = [
+    "Air",
+    "BetOptions",
+    "LinearSection",
+    "TabulatedSection",
+    "Wind",
+    "pack_params",
+    "stack_sections",
+]
 
 
 #: The config's defaults: one definition of sea-level air and gravity for every path.
@@ -249,10 +259,11 @@ _UNUSED_LINEAR = LinearSection(0.0, 0.0, 0.0, 0.0, 0.0, in_plane_lift=False)
 def pack_params(
     geometry: ElementGeometry,
     mass_props: MassProperties,
-    section: LinearSection | TabulatedSection,
+    section: LinearSection | TabulatedSection | Sequence[TabulatedSection],
     air: Air | None = None,
     wind: Wind | None = None,
     options: BetOptions | None = None,
+    element_sections: Sequence[int] | np.ndarray | None = None,
 ) -> Params:
     """The kernel's :class:`~boomsim.models.bet.layout.Params` of one flight.
 
@@ -262,35 +273,47 @@ def pack_params(
         Elements in the body frame, origin at the centre of mass.
     mass_props : MassProperties
         Mass [kg] and inertia tensor about the centre of mass [kg·m², body].
-    section : LinearSection or TabulatedSection
+    section : LinearSection, TabulatedSection or sequence of TabulatedSection
+        One section for every element, or several tabulated ones, one per element by
+        ``element_sections``.
     air, wind, options : optional
         Defaults: sea-level air and standard gravity, no wind, :class:`BetOptions`.
+    element_sections : sequence of int, optional
+        With several sections: the index into ``section`` of each element (n,).
     """
     air = air or Air()
     wind = wind or Wind()
     options = options or BetOptions()
-    linear = _UNUSED_LINEAR if isinstance(section, TabulatedSection) else section
+    n = geometry.r_b.shape[0]
     if isinstance(section, LinearSection):
-        polar_fwd = polar_rev = np.zeros((1, 4, 2))
-        polar_fwd[0, 0] = (-math.pi, math.pi)
-        log_re = np.zeros(1)
-    elif isinstance(section, TabulatedSection):
-        polar_fwd, polar_rev, log_re = section.tables()
+        linear, tabulated = section, False
+        polars = np.zeros((2, 4, 2))
+        polars[:, 0] = (-math.pi, math.pi)
+        log_re = np.zeros(2)
+        rows = np.zeros((n, 2))
+        rows[:, 1] = 1.0
     else:
-        raise TypeError(f"section must be LinearSection or TabulatedSection, got {section!r}")
+        sections = [section] if isinstance(section, TabulatedSection) else list(section)
+        if not sections or not all(isinstance(s, TabulatedSection) for s in sections):
+            raise TypeError(
+                f"section must be LinearSection, TabulatedSection or a sequence of "
+                f"TabulatedSection, got {section!r}"
+            )
+        index = np.zeros(n, dtype=int) if element_sections is None else element_sections
+        linear, tabulated = _UNUSED_LINEAR, True
+        polars, log_re, rows = stack_sections(sections, index)
     inertia = np.ascontiguousarray(mass_props.inertia_b, dtype=float)
     return Params(
-        elements=_element_table(geometry),
+        elements=_element_table(geometry, rows),
         inertia_b=inertia,
         inertia_inv_b=np.ascontiguousarray(np.linalg.inv(inertia)),
-        polar_fwd=polar_fwd,
-        polar_rev=polar_rev,
+        polars=polars,
         log_re=log_re,
         mass=float(mass_props.mass_kg),
         gravity=float(air.gravity_mps2),
         rho=float(air.density_kgpm3),
         viscosity=float(air.viscosity_pas),
-        tabulated=isinstance(section, TabulatedSection),
+        tabulated=tabulated,
         cl0=float(linear.cl0_plus),
         cla=float(linear.cla_plus_per_rad),
         k0=float(linear.k0),
@@ -321,8 +344,55 @@ def _vector3(values) -> tuple[float, float, float]:
     return x, y, z
 
 
-def _element_table(geometry: ElementGeometry) -> np.ndarray:
-    """The (n, 16) element table of :class:`~boomsim.models.bet.layout.Params`."""
+def stack_sections(
+    sections: Sequence[TabulatedSection], element_sections: Sequence[int] | np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The kernel's tables of several sections: ``(polars, log_re, rows)``.
+
+    ``polars`` (K, 4, m) and ``log_re`` (K,) as :class:`~boomsim.models.bet.layout.Params` has
+    them: each section's forward tables, then its reversed ones, all resampled onto one
+    incidence grid, the union of the sections' grids. A piecewise-linear table resampled at a
+    superset of its breakpoints is the same function, so the interpolated loads do not change
+    (one section whose two flows share a grid keeps its arrays as they are). ``rows`` (n, 2): per
+    element, its section's first table and number of Reynolds numbers (element columns 16, 17).
+    """
+    index = np.asarray(element_sections)
+    if index.ndim != 1 or (index.size and (index.min() < 0 or index.max() >= len(sections))):
+        raise ValueError(f"element_sections must index the {len(sections)} sections")
+    per_section = [s.tables() for s in sections]
+    grids = [t[0, 0] for fwd, rev, _ in per_section for t in (fwd, rev)]
+    grid = grids[0]
+    if any(g.shape != grid.shape or np.any(g != grid) for g in grids[1:]):
+        grid = functools.reduce(np.union1d, grids)
+    blocks, logs, first = [], [], []
+    start = 0
+    for fwd, rev, log_re in per_section:
+        first.append(start)
+        for table in (fwd, rev):
+            blocks.append(_on_grid(table, grid))
+            logs.append(log_re)
+            start += table.shape[0]
+    polars = np.ascontiguousarray(np.concatenate(blocks))
+    counts = np.array([t[0].shape[0] for t in per_section], dtype=float)
+    rows = np.column_stack([np.asarray(first, dtype=float)[index], counts[index]])
+    return polars, np.concatenate(logs), rows
+
+
+def _on_grid(table: np.ndarray, grid: np.ndarray) -> np.ndarray:
+    """``table`` (k, 4, m) resampled onto the incidence ``grid`` (linear, held at the ends)."""
+    if table.shape[2] == grid.size and np.all(table[0, 0] == grid):
+        return table
+    out = np.empty((table.shape[0], 4, grid.size))
+    out[:, 0] = grid
+    for j in range(table.shape[0]):
+        for r in (1, 2, 3):
+            out[j, r] = np.interp(grid, table[j, 0], table[j, r])
+    return out
+
+
+def _element_table(geometry: ElementGeometry, rows: np.ndarray) -> np.ndarray:
+    """The (n, 18) element table of :class:`~boomsim.models.bet.layout.Params` (``rows``: the
+    section columns 16 and 17, :func:`stack_sections`)."""
     return np.ascontiguousarray(
         np.column_stack(
             [
@@ -334,6 +404,7 @@ def _element_table(geometry: ElementGeometry) -> np.ndarray:
                 geometry.pitch,
                 0.5 * geometry.chord * geometry.dr,
                 np.cross(geometry.t_b, geometry.nrm_b),
+                rows,
             ]
         ),
         dtype=float,
