@@ -102,6 +102,23 @@ class Section(_Node):
             raise ValueError("section.source needs section.name (a section to compute polars of)")
         return self
 
+    def of_arm(self, arm_section: str | None) -> tuple[str, str | None]:
+        """``(name, source)`` of the section an arm flies whose ``section`` key is
+        ``arm_section`` (docs/planform.md, "Per-arm sections").
+
+        None, or this section's own ``name`` or ``source``: this section (name default
+        ``"standard"``). A ``.csv`` path: that polar table. Any other name (a preset, ``nacaMPTT``
+        or a ``.dat`` path): that section, its polars from this section's ``source`` unless that
+        is a polar table of its own (then the default source).
+        """
+        own = (self.name or "standard", self.source)
+        if arm_section is None or arm_section in (self.name, self.source):
+            return own
+        if arm_section.lower().endswith(".csv"):
+            return arm_section, arm_section
+        table = self.source is not None and self.source.lower().endswith(".csv")
+        return arm_section, None if table else self.source
+
 
 class Air(_Node):
     """The atmosphere."""
@@ -289,16 +306,26 @@ class Config(_Node):
     model: Model = Model()
     solver: Solver = Solver()
 
+    def arm_sections(self) -> tuple[tuple[str, str | None], ...]:
+        """``(name, source)`` of the section each arm of ``boomerang.arms`` flies (``()``
+        without arms; :meth:`Section.of_arm`)."""
+        return tuple(self.section.of_arm(arm.section) for arm in self.boomerang.arms or ())
+
+    def own_section_arms(self) -> tuple[int, ...]:
+        """Indices of the arms whose ``section`` differs from ``[section]``."""
+        own = self.section.of_arm(None)
+        return tuple(i for i, key in enumerate(self.arm_sections()) if key != own)
+
     @model_validator(mode="after")
-    def _one_section(self) -> Config:
-        # The 6-DOF kernel takes one section for the whole boomerang (docs/planform.md).
-        same = {self.section.name, self.section.source}
-        for i, arm in enumerate(self.boomerang.arms or ()):
-            if arm.section is not None and arm.section not in same:
+    def _arm_sections(self) -> Config:
+        # The linear constants are one set for the whole boomerang (docs/planform.md).
+        if self.section.mode == "constants":
+            for i in self.own_section_arms():
+                section = self.boomerang.arms[i].section  # type: ignore[index]
                 raise ValueError(
-                    f"boomerang.arms[{i}].section = {arm.section!r}: per-arm sections are not "
-                    "supported yet (one section for the whole boomerang: set [section] name or "
-                    "source, and leave the arm's section out or the same)"
+                    f"boomerang.arms[{i}].section = {section!r} with section.mode = "
+                    "'constants': the linear constants are one section for the whole boomerang "
+                    "(leave the arm's section out, or use section.mode = 'auto' or 'polars')"
                 )
         return self
 

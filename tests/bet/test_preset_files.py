@@ -98,10 +98,13 @@ def test_round_trip_leaves_derived_keys_out():
     assert config_from_dict(data) == config
 
 
-def test_per_arm_section_other_than_the_config_section_is_refused():
+def test_per_arm_section_is_kept_through_the_dict():
+    """An arm's own section validates, is the arm's (not [section]'s) and survives to_dict."""
     data = tomllib.loads(preset_text("paper-v120"))
     data["boomerang"]["arms"][0]["section"] = "naca0012"
-    with pytest.raises(ConfigError, match=r"boomerang\.arms\[0\]\.section = 'naca0012'"):
-        config_from_dict(data)
+    config = config_from_dict(data)
+    assert config.arm_sections() == (("naca0012", None), ("standard", None))
+    assert config.own_section_arms() == (0,)
+    assert config_from_dict(config.to_dict()) == config
     data["section"] = {"name": "naca0012"}
-    assert config_from_dict(data).boomerang.arms[0].section == "naca0012"
+    assert config_from_dict(data).own_section_arms() == ()

@@ -363,3 +363,24 @@ def test_new_limits_must_be_positive(field):
 
     with pytest.raises(ValueError, match=field):
         Limits(**{field: 0})
+
+
+def test_arm_section_polar_table_path_is_refused(client):
+    """A polar-table path as an arm's section is a file: refused with the key (no file read)."""
+    config = _example_throw()
+    config["boomerang"]["arms"][1]["section"] = "../polar.csv"
+    response = client.post("/api/fly", json=config)
+    assert response.status_code == 422
+    assert locs(response) == ["boomerang.arms[1].section"]
+    assert "named section only" in response.json()["detail"][0]["msg"]
+
+
+def test_a_named_arm_section_flies_in_6dof(client):
+    """A preset section on one arm is allowed from the web and flies as the library flies it."""
+    config = _example_throw()
+    config["boomerang"]["arms"][1]["section"] = "flat-plate"
+    config["solver"] = {"max_time_s": 1.0}
+    response = client.post("/api/fly", json=config)
+    assert response.status_code == 200, response.json()
+    expected = simulate(config_from_dict(config)).summary()
+    assert response.json()["summary"]["max_range_m"] == pytest.approx(expected["max_range_m"])

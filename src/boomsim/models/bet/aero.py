@@ -100,15 +100,15 @@ def _coefficients(polar, j, g, a):
 
 
 @jit(inline="always")
-def _reynolds_weight(log_re, lre):
-    """Table ``j`` and weight ``g`` of ``log Re = lre`` in the ascending ``log_re`` grid (held
-    at the ends: no extrapolation beyond the tables)."""
-    k = log_re.size
-    if k == 1 or lre <= log_re[0]:
-        return 0, 0.0
-    if lre >= log_re[k - 1]:
-        return k - 2, 1.0
-    j = 0
+def _reynolds_weight(log_re, j0, k, lre):
+    """Table ``j`` and weight ``g`` of ``log Re = lre`` in the ascending grid ``log_re[j0:j0+k]``
+    of one section's ``k`` tables (held at the ends: no extrapolation beyond the tables)."""
+    if k == 1 or lre <= log_re[j0]:
+        return j0, 0.0
+    last = j0 + k - 1
+    if lre >= log_re[last]:
+        return last - 1, 1.0
+    j = j0
     while log_re[j + 1] <= lre:
         j += 1
     return j, (lre - log_re[j]) / (log_re[j + 1] - log_re[j])
@@ -140,17 +140,21 @@ def _switch(vc, band):
 
 
 @jit(inline="always")
-def _tabulated_element(polar_fwd, polar_rev, log_re, rho, viscosity, s, pitch, qd, vc, w, chord):
+def _tabulated_element(
+    polar_fwd, polar_rev, log_re, tables, rho, viscosity, s, pitch, qd, vc, w, chord
+):
     """``(F_t, F_n, M_a)`` of a tabulated element: chordwise and normal force [N] and the
     section moment about ``t × nrm`` [N·m] (``s`` the smoothed edge sign, docs/bet.md; ``ρ``
-    [kg/m³], ``μ`` [Pa·s]). The arrays come unpacked: taking them out of the ``Params`` tuple
-    here, once per element, costs a reference count each and made the element loop 50 % slower."""
+    [kg/m³], ``μ`` [Pa·s]); ``tables = (j0, k)``: its section's tables are ``j0 … j0 + k − 1``
+    of the stacks. The arrays come unpacked: taking them out of the ``Params`` tuple here, once
+    per element, costs a reference count each and made the element loop 50 % slower."""
     u = math.sqrt(vc * vc + w * w)
     if u == 0.0:
         return 0.0, 0.0, 0.0
-    j, g = 0, 0.0
-    if log_re.size > 1:
-        j, g = _reynolds_weight(log_re, math.log(rho * u * chord / viscosity))
+    j, k = tables
+    g = 0.0
+    if k > 1:
+        j, g = _reynolds_weight(log_re, j, k, math.log(rho * u * chord / viscosity))
     if s == 1.0:
         return _tabulated(polar_fwd, j, g, pitch + atan2(w, vc), qd, u, vc, w, 1.0, chord)
     ft_r, fn_r, m_r = _tabulated(polar_rev, j, g, -pitch + atan2(w, -vc), qd, u, vc, w, -1.0, chord)
@@ -240,9 +244,11 @@ def _element_sum(p, vx, vy, vz, wx, wy, wz, inflow):
         # there, so the chordwise speed and the paper's loads are unchanged.
         w += 0.25 * chord * s * (wx * ax + wy * ay + wz * az)  # (ω × t)·nrm = ω·(t × nrm)
         if tabulated:
+            tables = int(elements[i, 16]), int(elements[i, 17])  # the element's section
             ft, fn, m_a = _tabulated_element(
-                polar_fwd, polar_rev, log_re, rho, c.viscosity, s, elements[i, 11], qd, vc, w, chord
-            )
+                polar_fwd, polar_rev, log_re, tables, rho, c.viscosity, s, elements[i, 11], qd, vc,
+                w, chord,
+            )  # fmt: skip
             mx += m_a * ax
             my += m_a * ay
             mz += m_a * az

@@ -21,23 +21,27 @@ class Params(NamedTuple):
     """Kernel parameters of one flight, SI units, radians, body frame with origin at the centre
     of mass (built by :func:`boomsim.models.bet.params.pack_params`).
 
-    ``elements`` (n, 16), one row per element: columns ``0:3`` mid-chord point ``r`` [m],
+    ``elements`` (n, 18), one row per element: columns ``0:3`` mid-chord point ``r`` [m],
     ``3:6`` unit chordwise vector to the leading edge ``t``, ``6:9`` unit section normal
     ``nrm``, ``9`` chord [m], ``10`` span length ``dr`` [m], ``11`` pitch [rad]; derived once:
-    ``12`` ``½·C·dr`` [m²], ``13:16`` ``t × nrm`` (the spanwise unit vector).
+    ``12`` ``½·C·dr`` [m²], ``13:16`` ``t × nrm`` (the spanwise unit vector); ``16`` the first
+    table of the element's section in the stacks below and ``17`` its number of tables (whole
+    numbers stored as floats).
 
-    ``polar_fwd``, ``polar_rev`` (k, 4, m): per Reynolds number, rows incidence [rad, ascending
-    over −π…π], cl, cd, cm, for the forward flow and for the reversed flow (the section seen
-    from its trailing edge); cm about the quarter chord of the edge that meets the flow, nose up
-    positive. ``log_re`` (k,): log of the tables' chord Reynolds numbers (one table: ``[0]``).
+    ``polar_fwd``, ``polar_rev`` (K, 4, m): the tables of every section of the boomerang, one
+    section's Reynolds numbers after the other's; each table rows incidence [rad, ascending over
+    −π…π, one grid for every table of the stack], cl, cd, cm, for the forward flow and for the
+    reversed flow (the section seen from its trailing edge); cm about the quarter chord of the
+    edge that meets the flow, nose up positive. ``log_re`` (K,): log of the tables' chord
+    Reynolds numbers, ascending within a section (a section of one table: ``0``).
     """
 
-    elements: np.ndarray  #: (n, 16) element table (columns above)
+    elements: np.ndarray  #: (n, 18) element table (columns above)
     inertia_b: np.ndarray  #: (3, 3) inertia tensor about the centre of mass [kg·m²]
     inertia_inv_b: np.ndarray  #: (3, 3) its inverse [1/(kg·m²)]
-    polar_fwd: np.ndarray  #: (k, 4, m) forward-flow tables (tabulated section)
-    polar_rev: np.ndarray  #: (k, 4, m) reversed-flow tables (tabulated section)
-    log_re: np.ndarray  #: (k,) log chord Reynolds numbers of the tables
+    polar_fwd: np.ndarray  #: (K, 4, m) forward-flow tables (tabulated sections)
+    polar_rev: np.ndarray  #: (K, 4, m) reversed-flow tables (tabulated sections)
+    log_re: np.ndarray  #: (K,) log chord Reynolds numbers of the tables
     mass: float  #: total mass [kg]
     gravity: float  #: gravitational acceleration [m/s²] along −z_e
     rho: float  #: air density [kg/m³]; 0 switches the aerodynamics off

@@ -10,17 +10,18 @@ Choices (docs/model.md):
   (:func:`boomsim.geometry.boomerang.boomerang_mass`).
 * **Section**: ``section.mode = "auto"`` or ``"polars"`` uses the 360° forward and reversed
   polars of ``section.name`` (default the shipped standard-section table) at the launch Reynolds
-  number; ``"constants"`` uses ``cl0_plus``, ``cla_plus_per_rad``, ``k0``, ``k_alpha``, ``cd0``
-  as a linear section (the paper's small-angle flow; the blade pitch is then in ``cl0_plus``).
+  number, and each arm's own ``section`` where it gives one
+  (:mod:`boomsim.models.bet.sections`); ``"constants"`` uses ``cl0_plus``,
+  ``cla_plus_per_rad``, ``k0``, ``k_alpha``, ``cd0`` as a linear section (the paper's
+  small-angle flow; the blade pitch is then in ``cl0_plus``).
 * **Left-handed** throws are the mirror image of the right-handed twin (``y → −y``).
 * ``model.trim`` and ``model.pitching_moment_scale`` belong to the paper model and are ignored.
 """
 
 from __future__ import annotations
 
-import functools
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -33,6 +34,7 @@ from boomsim.models import common
 from boomsim.models.bet import dynamics as dyn
 from boomsim.models.bet import kernel as kb
 from boomsim.models.bet import params as prm
+from boomsim.models.bet.sections import kernel_section
 
 __all__ = [
     "AveragingComparison",
@@ -87,61 +89,6 @@ def _mass(config: Config, planform: Planform) -> MassProperties:
     return boomerang_mass(config.boomerang, planform)
 
 
-def _reynolds(config: Config, chord_m: float) -> float:
-    air = config.air
-    return air.density_kgpm3 * config.throw.speed_mps * chord_m / air.viscosity_pas
-
-
-def _section(
-    config: Config, chord_m: float
-) -> tuple[prm.LinearSection | prm.TabulatedSection, float]:
-    """The kernel section and the Cl0+ it gives at zero incidence (blade pitch included).
-
-    ``section.reynolds = "element"`` with the shipped standard table: every Re of the table
-    (each element interpolates in log Re); otherwise the polar pair at the launch Re.
-    """
-    sec = config.section
-    if sec.mode == "constants":
-        linear = prm.LinearSection(
-            cl0_plus=sec.cl0_plus,
-            cla_plus_per_rad=sec.cla_plus_per_rad,
-            k0=sec.k0,
-            ka=sec.k_alpha,
-            cd0=sec.cd0,
-            in_plane_lift=sec.in_plane_lift,
-        )
-        return linear, sec.cl0_plus
-    from boomsim.airfoil import section_polar_360
-
-    name = sec.name or "standard"
-    re = _reynolds(config, chord_m)
-    try:
-        forward, reverse = section_polar_360(name, re, source=sec.source)
-    except (ValueError, OSError) as exc:
-        raise ConfigError(f"section.name = {name!r}: {exc}") from None
-    cl0 = float(np.interp(config.boomerang.pitch_deg, forward.alpha_deg, forward.cl))
-    if sec.reynolds == "element" and name == "standard" and sec.source is None:
-        table = _standard_over_re()
-    else:
-        table = prm.TabulatedSection.from_polars(forward, reverse)
-    if not sec.pitching_moment:
-        table = replace(table, forward_cm=None, reversed_cm=None)
-    return table, cl0
-
-
-@functools.lru_cache(maxsize=1)
-def _standard_over_re() -> prm.TabulatedSection:
-    """The shipped standard section at all its Reynolds numbers (one kernel table stack)."""
-    from boomsim.airfoil.table import load_standard_polar
-
-    polars = load_standard_polar()
-    res = sorted({p.re for p in polars if p.re is not None})
-    pick = {(p.flow, p.re): p for p in polars}
-    return prm.TabulatedSection.from_polar_sets(
-        [pick["forward", r] for r in res], [pick["reversed", r] for r in res], reynolds=res
-    )
-
-
 def _params(config: Config, n_elements: int | None = None):
     planform = planform_of(config)
     placement = config.model.element_placement if n_elements is None else "midpoint"
@@ -149,7 +96,7 @@ def _params(config: Config, n_elements: int | None = None):
     geometry = discretize(
         planform, n_elements or config.model.elements_per_blade, placement, mass.com_b
     )
-    section, cl0 = _section(config, float(np.mean(geometry.chord)))
+    section, cl0 = kernel_section(config, geometry)
     air = config.air
     # the right-handed twin flies in the mirrored wind
     wind_sign = np.array([1.0, common.handedness_sign(config.throw), 1.0])
@@ -269,9 +216,15 @@ def simulate_bet(config: Config) -> Flight:
 
 
 def _constant_params(config: Config, n_elements: int):
-    """Params of the config with its section as linear constants (for the comparisons)."""
-    from boomsim.config import override
+    """Params of the config with its section as linear constants (for the comparisons; the
+    constants are one section for the whole boomerang: per-arm sections are left out)."""
+    from boomsim.config import config_from_dict, override
 
+    if config.own_section_arms():
+        data = config.to_dict()
+        for arm in data["boomerang"]["arms"]:
+            arm.pop("section", None)
+        config = config_from_dict(data)
     linear = override(config, {"section.mode": "constants"})
     return _params(linear, n_elements)
 

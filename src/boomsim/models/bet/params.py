@@ -16,7 +16,17 @@ from boomsim import config
 from boomsim.geometry.elements import ElementGeometry, MassProperties
 from boomsim.models.bet.layout import Params
 
-__all__ = ["Air", "BetOptions", "LinearSection", "TabulatedSection", "Wind", "pack_params"]
+__all__ = [
+    "Air",
+    "BetOptions",
+    "LinearSection",
+    "TabulatedSection",
+    "Wind",
+    "pack_params",
+    "resample",
+    "stack_sections",
+    "union_grid",
+]
 
 
 #: The config's defaults: one definition of sea-level air and gravity for every path.
@@ -246,10 +256,79 @@ class BetOptions:
 _UNUSED_LINEAR = LinearSection(0.0, 0.0, 0.0, 0.0, 0.0, in_plane_lift=False)
 
 
+def union_grid(grids) -> np.ndarray:
+    """The ascending union of incidence grids [rad]: one grid, returned as it is."""
+    grids = [np.asarray(g, dtype=float) for g in grids]
+    return grids[0] if len(grids) == 1 else np.unique(np.concatenate(grids))
+
+
+def resample(table: np.ndarray, grid: np.ndarray) -> np.ndarray:
+    """A (k, 4, m) table stack on the incidence ``grid`` [rad], a superset of its own.
+
+    Linear interpolation between a table's breakpoints, evaluated at a superset of them, leaves
+    the interpolant unchanged (each new point lies on the segment it splits), and beyond the
+    table's ends the kernel holds the end values as :func:`numpy.interp` does: the stack on
+    ``grid`` interpolates to the same coefficients at every incidence, to rounding.
+    """
+    out = np.empty((table.shape[0], 4, grid.size))
+    out[:, 0] = grid
+    for j in range(table.shape[0]):
+        for row in (1, 2, 3):
+            out[j, row] = np.interp(grid, table[j, 0], table[j, row])
+    return out
+
+
+def stack_sections(sections) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The kernel tables of several tabulated sections in one stack per flow.
+
+    Each section's Reynolds tables follow the previous section's along axis 0, all on one
+    incidence grid per flow (the union of the sections' grids, :func:`resample`). Returns
+    ``(polar_fwd, polar_rev, log_re, ranges)``: two (K, 4, m) stacks, the (K,) log Reynolds
+    numbers, and (len(sections), 2) the first table and the table count of each section. One
+    section: its own :meth:`TabulatedSection.tables`, unchanged.
+    """
+    tables = [section.tables() for section in sections]
+    counts = [t[2].size for t in tables]
+    ranges = np.column_stack([np.cumsum([0, *counts[:-1]]), counts]).astype(float)
+    if len(tables) == 1:
+        return (*tables[0], ranges)
+    stacks = []
+    for flow in (0, 1):
+        grid = union_grid(t[flow][0, 0] for t in tables)
+        stacks.append(
+            np.ascontiguousarray(np.concatenate([resample(t[flow], grid) for t in tables]))
+        )
+    return stacks[0], stacks[1], np.concatenate([t[2] for t in tables]), ranges
+
+
+def _kernel_tables(section, geometry: ElementGeometry):
+    """``(polar_fwd, polar_rev, log_re, element_ranges)`` of :func:`pack_params`'s section."""
+    if isinstance(section, LinearSection):
+        polar_fwd = polar_rev = np.zeros((1, 4, 2))
+        polar_fwd[0, 0] = (-math.pi, math.pi)
+        return polar_fwd, polar_rev, np.zeros(1), np.tile([0.0, 1.0], (geometry.n_elements, 1))
+    if isinstance(section, TabulatedSection):
+        section = (section,) * len(geometry.arm_azimuth_rad)
+    if not isinstance(section, tuple) or not all(isinstance(s, TabulatedSection) for s in section):
+        raise TypeError(
+            "section must be LinearSection, TabulatedSection or a tuple of TabulatedSection "
+            f"(one per arm), got {section!r}"
+        )
+    if len(section) != len(geometry.arm_azimuth_rad):
+        raise ValueError(f"{len(section)} sections for {len(geometry.arm_azimuth_rad)} arms")
+    distinct: list[TabulatedSection] = []
+    for s in section:  # one table range per distinct object, in order of first use
+        if not any(s is d for d in distinct):
+            distinct.append(s)
+    of_arm = [next(i for i, d in enumerate(distinct) if s is d) for s in section]
+    polar_fwd, polar_rev, log_re, ranges = stack_sections(distinct)
+    return polar_fwd, polar_rev, log_re, ranges[np.asarray(of_arm)[geometry.arm]]
+
+
 def pack_params(
     geometry: ElementGeometry,
     mass_props: MassProperties,
-    section: LinearSection | TabulatedSection,
+    section: LinearSection | TabulatedSection | tuple[TabulatedSection, ...],
     air: Air | None = None,
     wind: Wind | None = None,
     options: BetOptions | None = None,
@@ -262,25 +341,20 @@ def pack_params(
         Elements in the body frame, origin at the centre of mass.
     mass_props : MassProperties
         Mass [kg] and inertia tensor about the centre of mass [kg·m², body].
-    section : LinearSection or TabulatedSection
+    section : LinearSection, TabulatedSection or tuple of TabulatedSection
+        One section for every element, or one tabulated section per arm (``geometry.arm``
+        maps the elements to the arms; the same object on several arms is stacked once).
     air, wind, options : optional
         Defaults: sea-level air and standard gravity, no wind, :class:`BetOptions`.
     """
     air = air or Air()
     wind = wind or Wind()
     options = options or BetOptions()
-    linear = _UNUSED_LINEAR if isinstance(section, TabulatedSection) else section
-    if isinstance(section, LinearSection):
-        polar_fwd = polar_rev = np.zeros((1, 4, 2))
-        polar_fwd[0, 0] = (-math.pi, math.pi)
-        log_re = np.zeros(1)
-    elif isinstance(section, TabulatedSection):
-        polar_fwd, polar_rev, log_re = section.tables()
-    else:
-        raise TypeError(f"section must be LinearSection or TabulatedSection, got {section!r}")
+    linear = section if isinstance(section, LinearSection) else _UNUSED_LINEAR
+    polar_fwd, polar_rev, log_re, ranges = _kernel_tables(section, geometry)
     inertia = np.ascontiguousarray(mass_props.inertia_b, dtype=float)
     return Params(
-        elements=_element_table(geometry),
+        elements=_element_table(geometry, ranges),
         inertia_b=inertia,
         inertia_inv_b=np.ascontiguousarray(np.linalg.inv(inertia)),
         polar_fwd=polar_fwd,
@@ -290,7 +364,7 @@ def pack_params(
         gravity=float(air.gravity_mps2),
         rho=float(air.density_kgpm3),
         viscosity=float(air.viscosity_pas),
-        tabulated=isinstance(section, TabulatedSection),
+        tabulated=not isinstance(section, LinearSection),
         cl0=float(linear.cl0_plus),
         cla=float(linear.cla_plus_per_rad),
         k0=float(linear.k0),
@@ -321,8 +395,9 @@ def _vector3(values) -> tuple[float, float, float]:
     return x, y, z
 
 
-def _element_table(geometry: ElementGeometry) -> np.ndarray:
-    """The (n, 16) element table of :class:`~boomsim.models.bet.layout.Params`."""
+def _element_table(geometry: ElementGeometry, ranges: np.ndarray) -> np.ndarray:
+    """The (n, 18) element table of :class:`~boomsim.models.bet.layout.Params` (``ranges``
+    (n, 2): each element's first table and table count)."""
     return np.ascontiguousarray(
         np.column_stack(
             [
@@ -334,6 +409,7 @@ def _element_table(geometry: ElementGeometry) -> np.ndarray:
                 geometry.pitch,
                 0.5 * geometry.chord * geometry.dr,
                 np.cross(geometry.t_b, geometry.nrm_b),
+                ranges,
             ]
         ),
         dtype=float,

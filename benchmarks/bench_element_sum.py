@@ -1,0 +1,78 @@
+"""Cost of the 6-DOF element-load sum (``models.bet.aero._element_sum``), one call per state.
+
+A plain script (``python benchmarks/bench_element_sum.py``, or a section of ``make bench``): it
+prints, it asserts nothing about time. A compiled loop calls ``_element_sum`` 200,000 times at
+states that change from call to call (no call can be hoisted); best of 5. Cases: the returning
+``paper-v120`` throw (one section, the standard table over three Reynolds numbers) and the same
+boomerang with its second arm on a different section (two sections in one stack: the per-element
+table ranges of docs/bet.md). To compare two checkouts, run this script from each with its own
+``src`` first on ``PYTHONPATH``, interleaved (the baseline ``run()`` entry is the one-section case).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numba
+
+from boomsim.config import config_from_dict, default_config, override
+from boomsim.geometry.planform import preset_table
+from boomsim.models.bet import aero
+from boomsim.models.bet.model import _params
+from boomsim.presets import returning_throw
+
+CALLS = 200_000
+
+
+@numba.njit(cache=False)
+def _loop(p, n):
+    """Sum of ``n`` element sums at slowly varying body velocities and rates [N, N·m]."""
+    acc = 0.0
+    inflow = (0.0, 0.0, 0.0, (1.0, 0.0), (0.0, 1.0), 1.0)
+    for i in range(n):
+        d = 1e-6 * i
+        f = aero._element_sum(p, 25.0 + d, 1.0 - d, 0.5, 0.1, -0.2, 60.0 + d, inflow)
+        acc += f[0] + f[2] + f[5]
+    return acc
+
+
+def _config(two_sections: bool):
+    config = override(default_config(), returning_throw("paper-v120"))
+    if not two_sections:
+        return config
+    boomerang = preset_table("paper-v120")
+    boomerang["arms"][1]["section"] = "flat-plate"
+    data = config.to_dict()
+    data["boomerang"] = boomerang
+    return config_from_dict(data)
+
+
+def _best(p, repeat: int = 5) -> float:
+    _loop(p, 10)  # compile
+    best = float("inf")
+    for _ in range(repeat):
+        start = time.perf_counter()
+        _loop(p, CALLS)
+        best = min(best, time.perf_counter() - start)
+    return best / CALLS
+
+
+def run(repeat: int = 5) -> list[tuple[str, float, float]]:
+    """``(label, seconds per call two sections, seconds per call one section)``."""
+    one = _params(_config(False))[0]
+    try:
+        two = _params(_config(True))[0]
+    except Exception:  # a checkout without per-arm sections: time the one-section case only
+        two = None
+    t_one = t_two = float("inf")
+    for _ in range(repeat):  # interleaved
+        t_one = min(t_one, _best(one, 1))
+        if two is not None:
+            t_two = min(t_two, _best(two, 1))
+    n = one.elements.shape[0]
+    return [(f"element sum, {n} elements: two sections vs one", t_two, t_one)]
+
+
+if __name__ == "__main__":
+    for label, t_two, t_one in run():
+        print(f"{label}: {t_one * 1e9:.0f} ns per call one section, {t_two * 1e9:.0f} ns two")

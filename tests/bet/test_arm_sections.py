@@ -1,0 +1,226 @@
+"""Per-arm sections in the 6-DOF model (issue 13: ``boomerang.arms[i].section``).
+
+Oracles, per test: bit-identity with the same config written without per-arm keys (an arm that
+names ``[section]`` flies ``[section]``); the element sum is a sum over elements, so the loads of
+a boomerang whose arms fly two sections equal the sum of each arm's loads computed with its own
+one-section parameters; a piecewise-linear table resampled at a superset of its breakpoints
+interpolates to the same values (exact up to rounding); the error messages name the key, the
+value and what is allowed.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+from boomsim.config import ConfigError, config_from_dict, default_config
+from boomsim.geometry.planform import preset_table
+from boomsim.models.bet import aero
+from boomsim.models.bet.model import _params, blade_element_loads
+from boomsim.models.bet.params import TabulatedSection, pack_params, resample, stack_sections
+from boomsim.models.bet.sections import kernel_section
+from boomsim.presets import returning_throw
+from boomsim.simulate import simulate
+
+RNG = np.random.default_rng(13)
+
+
+def _data(sections=(None, None), section=None, **changes) -> dict:
+    """The returning ``paper-v120`` throw with its arms written out, ``sections`` per arm."""
+    data = default_config().to_dict()
+    for key, value in returning_throw("paper-v120").items():
+        if key.startswith("throw."):
+            data["throw"][key.split(".", 1)[1]] = value
+    data["model"]["name"] = "bet"
+    data["boomerang"] = copy.deepcopy(preset_table("paper-v120"))
+    for arm, name in zip(data["boomerang"]["arms"], sections, strict=True):
+        if name is not None:
+            arm["section"] = name
+    if section is not None:
+        data["section"] = section
+    data["solver"]["max_time_s"] = 1.0
+    for key, value in changes.items():
+        data[key].update(value)
+    return data
+
+
+def _odd_section(scale: float) -> TabulatedSection:
+    """A section on a non-uniform incidence grid of its own (not the shipped 1° grid)."""
+    a = np.sort(np.concatenate([[-math.pi, math.pi], RNG.uniform(-math.pi, math.pi, 57)]))
+    cl = scale * np.sin(2.0 * a) + 0.1 * np.cos(3.0 * a)
+    cd = 0.05 + np.sin(a) ** 2
+    cm = -0.1 * np.sin(a)
+    return TabulatedSection(a, cl, cd, a[::-1] * -1.0, 0.8 * cl[::-1], cd[::-1], cm, cm[::-1])
+
+
+# --------------------------------------------------------------------------------------------
+# (a) an arm naming [section] flies [section], to the last bit
+
+
+@pytest.mark.parametrize(
+    ("sections", "section"),
+    [
+        (("standard", "standard"), None),
+        (("standard", None), {"name": "standard"}),
+        (("naca0012", "naca0012"), {"name": "naca0012"}),
+    ],
+    ids=["default-standard", "one-arm-named", "naca0012"],
+)
+def test_arms_naming_the_config_section_fly_bit_identically(sections, section):
+    named = simulate(config_from_dict(_data(sections, section)))
+    plain = simulate(config_from_dict(_data((None, None), section)))
+    assert np.array_equal(named.state, plain.state)
+    assert repr(named.summary()) == repr(plain.summary())  # NaN-safe, bit for bit
+
+
+def test_one_section_params_are_the_one_section_tables():
+    """With every arm on [section] the kernel gets one section: its own tables, unchanged."""
+    config = config_from_dict(_data(("standard", "standard")))
+    params, geometry, _ = _params(config)
+    section, _ = kernel_section(config, geometry)
+    assert isinstance(section, TabulatedSection)
+    fwd, rev, log_re = section.tables()
+    assert np.array_equal(params.polar_fwd, fwd) and np.array_equal(params.polar_rev, rev)
+    assert np.array_equal(params.log_re, log_re)
+    assert np.array_equal(params.elements[:, 16:18], np.tile([0.0, log_re.size], (16, 1)))
+
+
+# --------------------------------------------------------------------------------------------
+# (b) mixing: two sections' loads are the sum of each arm's one-section loads
+
+
+def _with_section(params, geometry, config, section):
+    """``params`` with the tables (and element table) that ``section`` gives."""
+    own = pack_params(geometry, _mass(config), section)
+    return params._replace(
+        elements=own.elements, polar_fwd=own.polar_fwd, polar_rev=own.polar_rev, log_re=own.log_re
+    )
+
+
+def _mass(config):
+    from boomsim.models.bet.model import _mass, planform_of
+
+    return _mass(config, planform_of(config))
+
+
+@pytest.mark.parametrize("odd", [False, True], ids=["standard+flat-plate", "union-grid"])
+def test_two_sections_load_as_the_sum_of_the_arms(odd):
+    """The element sum is a sum over elements: with arm 0 on the standard table (three Re) and
+    arm 1 on a flat plate (one table), or on a section with a grid of its own (the stack on the
+    union grid), the loads are those of arm 0 alone plus arm 1 alone, each with its own
+    one-section parameters. Zero spin, then spinning, tilted inflow (1e-14 of the largest
+    load: the order of the sum and the resampling round differently, measured 1.4e-16)."""
+    config = config_from_dict(_data((None, "flat-plate")))
+    mixed, geometry, _ = _params(config)
+    sections, _ = kernel_section(config, geometry)
+    assert isinstance(sections, tuple) and sections[0] is not sections[1]
+    if odd:
+        sections = (sections[0], _odd_section(1.2))
+        mixed = _with_section(mixed, geometry, config, sections)
+    arms = []
+    for i in (0, 1):  # arm i alone, its section alone
+        own = _with_section(mixed, geometry, config, sections[i])
+        arms.append(own._replace(elements=np.ascontiguousarray(own.elements[geometry.arm == i])))
+    inflow = (0.7, 0.3, 0.0, (1.0, 0.0), (0.0, 1.0), 0.2)
+    for state in [(24.0, 3.0, -4.0, 0.0, 0.0, 0.0), (20.0, -2.0, 3.0, 0.4, -0.3, 60.0)]:
+        total = np.array(aero._element_sum(mixed, *state, inflow))
+        parts = sum(np.array(aero._element_sum(p, *state, inflow)) for p in arms)
+        assert np.abs(total).max() > 0.1  # loads to compare, not zeros
+        np.testing.assert_allclose(total, parts, rtol=0, atol=1e-14 * np.abs(total).max())
+
+
+def test_elements_point_at_their_arm_section_tables():
+    """Arm 0 (standard, 3 Re tables) uses tables 0–2, arm 1 (flat plate, 1 table) table 3."""
+    config = config_from_dict(_data((None, "flat-plate")))
+    params, geometry, _ = _params(config)
+    ranges = params.elements[:, 16:18]
+    assert np.array_equal(ranges[geometry.arm == 0], np.tile([0.0, 3.0], (8, 1)))
+    assert np.array_equal(ranges[geometry.arm == 1], np.tile([3.0, 1.0], (8, 1)))
+    assert params.log_re.size == 4 and params.log_re[3] == 0.0
+
+
+def test_a_flat_plate_arm_changes_the_flight():
+    """The per-arm section reaches the kernel: the flat-plate arm lifts less than the standard
+    section's cambered one (a flat plate has no lift from camber: less lift at the same incidence
+    while the flow is attached), and the flight differs."""
+    mixed = config_from_dict(_data((None, "flat-plate")))
+    plain = config_from_dict(_data())
+    lift_mixed = blade_element_loads(mixed, 25.0, 10.0, 0.0).lift_n
+    lift_plain = blade_element_loads(plain, 25.0, 10.0, 0.0).lift_n
+    assert 0.0 < lift_mixed < lift_plain
+    assert simulate(mixed).summary()["max_range_m"] != simulate(plain).summary()["max_range_m"]
+
+
+# --------------------------------------------------------------------------------------------
+# (c) the union grid resamples exactly
+
+
+def test_resampling_at_the_union_grid_is_exact():
+    """Each section's tables interpolated on the stack's union grid equal its own tables
+    interpolated on its own grid, at random incidences over and beyond ±π (1e-15, measured
+    2.2e-16; the kernel's own look-up, and numpy's)."""
+    standard = kernel_section(config_from_dict(_data()), _params(config_from_dict(_data()))[1])[0]
+    sections = [standard, _odd_section(1.0), _odd_section(0.5)]
+    fwd, rev, _, ranges = stack_sections(sections)
+    a = np.concatenate([RNG.uniform(-math.pi, math.pi, 400), [-math.pi, math.pi, 3.5, -3.3]])
+    for section, (j0, k) in zip(sections, ranges.astype(int), strict=True):
+        own_fwd, own_rev = section.tables()[:2]
+        for stack, own in ((fwd, own_fwd), (rev, own_rev)):
+            for j in range(k):
+                for row in (1, 2, 3):
+                    got = np.interp(a, stack[0, 0], stack[j0 + j, row])
+                    want = np.interp(a, own[j, 0], own[j, row])
+                    np.testing.assert_allclose(got, want, rtol=0, atol=1e-15)
+                for x in a[::20]:
+                    got_k = aero._coefficients(stack, j0 + j, 0.0, x)
+                    want_k = aero._coefficients(own, j, 0.0, x)
+                    np.testing.assert_allclose(got_k, want_k, rtol=0, atol=1e-15)
+
+
+def test_resample_keeps_a_table_on_its_own_grid():
+    table = _odd_section(1.0).tables()[0]
+    assert np.array_equal(resample(table, table[0, 0]), table)
+
+
+# --------------------------------------------------------------------------------------------
+# (d) errors and the paper model
+
+
+def test_a_bad_arm_section_names_the_arm_key_and_the_allowed_sections():
+    config = config_from_dict(_data((None, "naca00x2")))
+    with pytest.raises(ConfigError) as info:
+        simulate(config)
+    text = str(info.value)
+    assert text.startswith("boomerang.arms[1].section = 'naca00x2': ")
+    assert "standard, flat-plate, naca0012, nacaMPTT" in text
+
+
+def test_a_missing_polar_table_names_the_arm_key(tmp_path):
+    path = str(tmp_path / "missing.csv")
+    with pytest.raises(ConfigError, match=r"^boomerang\.arms\[0\]\.section = '.*missing\.csv': "):
+        simulate(config_from_dict(_data((path, None))))
+
+
+def test_linear_constants_with_a_per_arm_section_are_refused():
+    data = _data((None, "flat-plate"), {"mode": "constants"})
+    with pytest.raises(ConfigError) as info:
+        config_from_dict(data)
+    assert "boomerang.arms[1].section = 'flat-plate' with section.mode = 'constants'" in str(
+        info.value
+    )
+    data["boomerang"]["arms"][1]["section"] = "standard"  # the config's own: allowed
+    assert config_from_dict(data).section.mode == "constants"
+
+
+def test_the_paper_model_says_it_ignores_per_arm_sections():
+    config = config_from_dict(_data((None, "flat-plate"), model={"name": "paper"}))
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        flight = simulate(config)
+    text = " ".join(str(w.message) for w in caught)
+    assert "level-flight model ignores" in text and "boomerang.arms[1].section" in text
+    assert any("boomerang.arms[1].section" in w for w in flight.warnings)
