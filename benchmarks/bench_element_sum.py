@@ -5,8 +5,7 @@ prints, it asserts nothing about time. A compiled loop calls ``_element_sum`` 20
 states that change from call to call (no call can be hoisted); best of 5. Cases: the returning
 ``paper-v120`` throw (one section, the standard table over three Reynolds numbers) and the same
 boomerang with its second arm on a different section (two sections in one stack: the per-element
-table ranges of docs/bet.md). To compare two checkouts, run this script from each with its own
-``src`` first on ``PYTHONPATH``, interleaved (the baseline ``run()`` entry is the one-section case).
+table ranges of docs/bet.md); the one-section case is the baseline.
 """
 
 from __future__ import annotations
@@ -48,31 +47,32 @@ def _config(two_sections: bool):
 
 
 def _best(p, repeat: int = 5) -> float:
+    """Best time of ``CALLS`` element sums [s]."""
     _loop(p, 10)  # compile
     best = float("inf")
     for _ in range(repeat):
         start = time.perf_counter()
         _loop(p, CALLS)
         best = min(best, time.perf_counter() - start)
-    return best / CALLS
+    return best
 
 
 def run(repeat: int = 5) -> list[tuple[str, float, float]]:
-    """``(label, seconds per call two sections, seconds per call one section)``."""
+    """``(label, seconds two sections, seconds one section)`` of ``CALLS`` element sums, best of
+    ``repeat``, the two cases interleaved."""
     one = _params(_config(False))[0]
-    try:
-        two = _params(_config(True))[0]
-    except Exception:  # a checkout without per-arm sections: time the one-section case only
-        two = None
+    two = _params(_config(True))[0]
     t_one = t_two = float("inf")
-    for _ in range(repeat):  # interleaved
+    for _ in range(repeat):
         t_one = min(t_one, _best(one, 1))
-        if two is not None:
-            t_two = min(t_two, _best(two, 1))
+        t_two = min(t_two, _best(two, 1))
     n = one.elements.shape[0]
-    return [(f"element sum, {n} elements: two sections vs one", t_two, t_one)]
+    return [(f"200k element sums, {n} elements: two sections vs one", t_two, t_one)]
 
 
 if __name__ == "__main__":
     for label, t_two, t_one in run():
-        print(f"{label}: {t_one * 1e9:.0f} ns per call one section, {t_two * 1e9:.0f} ns two")
+        print(
+            f"{label}: {t_one / CALLS * 1e9:.0f} ns per sum one section, "
+            f"{t_two / CALLS * 1e9:.0f} ns two"
+        )

@@ -19,6 +19,7 @@ SECTIONS = [
     "bench_paper_flight",
     "bench_dop853",
     "bench_bet",
+    "bench_element_sum",
     "measure_bet",
     "bench_studies",
     "bench_fit",

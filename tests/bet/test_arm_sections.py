@@ -12,7 +12,9 @@ from __future__ import annotations
 
 import copy
 import math
+import tomllib
 import warnings
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -27,6 +29,7 @@ from boomsim.presets import returning_throw
 from boomsim.simulate import simulate
 
 RNG = np.random.default_rng(13)
+EXAMPLES = Path(__file__).parents[2] / "examples"
 
 
 def _data(sections=(None, None), section=None, **changes) -> dict:
@@ -224,3 +227,23 @@ def test_the_paper_model_says_it_ignores_per_arm_sections():
     text = " ".join(str(w.message) for w in caught)
     assert "level-flight model ignores" in text and "boomerang.arms[1].section" in text
     assert any("boomerang.arms[1].section" in w for w in flight.warnings)
+
+
+def _example(arm0_section):
+    data = tomllib.loads((EXAMPLES / "classic-two-blader.toml").read_text())
+    data["boomerang"]["arms"][0]["section"] = arm0_section
+    return simulate(config_from_dict(data))
+
+
+def test_the_documented_example_returns():
+    """docs/planform.md: the classic two-blader with a symmetric NACA 0012 first arm returns
+    (a regression pin of the documented numbers, 0.2 m, 3.8 s, 20.3 m, to their rounding); and
+    thin-airfoil theory sees only the camber line, so a flat plate flies it to the last bit (an
+    oracle: the two symmetric sections have the same thin-airfoil polars)."""
+    naca, plate = _example("naca0012"), _example("flat-plate")
+    s = naca.summary()
+    assert s["returned"] is True
+    assert s["miss_distance_m"] == pytest.approx(0.2, abs=0.05)
+    assert s["flight_time_s"] == pytest.approx(3.8, abs=0.05)
+    assert s["max_range_m"] == pytest.approx(20.3, abs=0.05)
+    assert np.array_equal(naca.state, plate.state)

@@ -384,3 +384,13 @@ def test_a_named_arm_section_flies_in_6dof(client):
     assert response.status_code == 200, response.json()
     expected = simulate(config_from_dict(config)).summary()
     assert response.json()["summary"]["max_range_m"] == pytest.approx(expected["max_range_m"])
+
+
+def test_planform_refuses_a_file_path_arm_section(client):
+    """The drawing needs no section, but the arms table checks it as a flight would: a path is
+    refused with the arm's key, the user's text repeated as typed."""
+    response = client.post("/api/planform", json=_one_arm(section="<b>x</b>.dat"))
+    assert response.status_code == 422
+    assert locs(response) == ["boomerang.arms[0].section"]
+    assert "'<b>x</b>.dat'" in response.json()["detail"][0]["msg"]
+    assert client.post("/api/planform", json=_one_arm(section="naca2412")).status_code == 200

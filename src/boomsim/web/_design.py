@@ -25,7 +25,7 @@ from starlette.concurrency import run_in_threadpool
 
 from boomsim.config import ConfigError
 from boomsim.web._errors import ApiError, config_error_details
-from boomsim.web._limits import Limits
+from boomsim.web._limits import Limits, section_name_errors
 from boomsim.web._requests import read_body, read_json_object, validated_config
 
 __all__ = ["DENSITY_RANGE_KGPM3", "OUTLINE_PARAMS", "add_design_routes", "preset_planform"]
@@ -70,6 +70,9 @@ def _report(boomerang: Any, handedness: str, density_kgpm3: float | None) -> dic
         boomerang = {**boomerang, "mass_kg": 0.05}  # a stand-in: the area does not depend on it
     throw = {"handedness": handedness}
     config = validated_config({"boomerang": boomerang, "throw": throw}, None)
+    named = section_name_errors(config)  # the drawing needs no section, a flight would refuse it
+    if named:
+        raise ApiError(422, [{"loc": loc, "msg": msg} for loc, msg in named])
     if config.boomerang.arms is None and config.boomerang.preset is None:
         raise ApiError.one(
             422,

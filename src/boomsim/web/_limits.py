@@ -132,7 +132,14 @@ def limit_errors(config: Config, limits: Limits) -> list[tuple[str, str]]:
                 f"(allowed: {allowed})",
             )
         )
-    named = [("section.name", section.name)]
+    return errors + section_name_errors(config)
+
+
+def section_name_errors(config: Config) -> list[tuple[str, str]]:
+    """The ``(dotted key, message)`` of ``section.name`` and each arm's ``section`` that is not a
+    named section (a file path: this server reads no files)."""
+    errors: list[tuple[str, str]] = []
+    named = [("section.name", config.section.name)]
     arms = config.boomerang.arms or ()
     named += [(f"boomerang.arms[{i}].section", arm.section) for i, arm in enumerate(arms)]
     names = _section_names()

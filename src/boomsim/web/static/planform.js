@@ -18,7 +18,7 @@
     ["root_pitch_deg", "pitch at the root, leading edge up [deg]"],
     ["tip_pitch_deg", "pitch at the tip [deg] (blank: the root pitch)"],
     ["root_offset_m", "root of the reference line (x, y) [m]"],
-    ["section", "section (blank: the [section] table; one section per boomerang)"],
+    ["section", "this arm's section, a named one (blank: the [section] table; 6-DOF model)"],
   ];
   const OWN_KEYS = { mass_kg: "#pf-mass", thickness_m: "#pf-thickness", description: "#pf-description" };
   const KEPT = ["com_m", "inertia_kgm2", "outline_m"]; // carried as given (an outline's plate)
