@@ -247,3 +247,14 @@ def test_the_documented_example_returns():
     assert s["flight_time_s"] == pytest.approx(3.8, abs=0.05)
     assert s["max_range_m"] == pytest.approx(20.3, abs=0.05)
     assert np.array_equal(naca.state, plate.state)
+
+
+def test_the_averaging_proof_drops_per_arm_sections():
+    """compare_averaging flies the config's linear constants, one section for the whole
+    boomerang: a per-arm section changes nothing (the same loads, to the last bit)."""
+    from boomsim.models.bet.model import compare_averaging
+
+    kw = dict(n_elements=50, n_azimuth=90)
+    mixed = compare_averaging(config_from_dict(_data((None, "flat-plate"))), 25.0, 10.0, **kw)
+    plain = compare_averaging(config_from_dict(_data()), 25.0, 10.0, **kw)
+    assert mixed.instantaneous == plain.instantaneous

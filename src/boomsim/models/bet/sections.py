@@ -22,7 +22,7 @@ from boomsim.models.bet import params as prm
 
 __all__ = ["kernel_section"]
 
-Section = prm.LinearSection | prm.TabulatedSection | tuple[prm.TabulatedSection, ...]
+KernelSection = prm.LinearSection | prm.TabulatedSection | tuple[prm.TabulatedSection, ...]
 
 
 def _reynolds(config: Config, chord_m: float) -> float:
@@ -30,7 +30,7 @@ def _reynolds(config: Config, chord_m: float) -> float:
     return air.density_kgpm3 * config.throw.speed_mps * chord_m / air.viscosity_pas
 
 
-def kernel_section(config: Config, geometry: ElementGeometry) -> tuple[Section, float]:
+def kernel_section(config: Config, geometry: ElementGeometry) -> tuple[KernelSection, float]:
     """The kernel section(s) of ``config`` and the Cl0+ at zero incidence (blade pitch included)
     of the section of arm 0 (blade 1).
 
