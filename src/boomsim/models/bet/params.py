@@ -7,9 +7,7 @@ No configuration objects here: the small frozen dataclasses below hold SI number
 
 from __future__ import annotations
 
-import functools
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -25,7 +23,9 @@ __all__ = [
     "TabulatedSection",
     "Wind",
     "pack_params",
+    "resample",
     "stack_sections",
+    "union_grid",
 ]
 
 
@@ -256,14 +256,88 @@ class BetOptions:
 _UNUSED_LINEAR = LinearSection(0.0, 0.0, 0.0, 0.0, 0.0, in_plane_lift=False)
 
 
+def union_grid(grids) -> np.ndarray:
+    """The ascending union of incidence grids [rad]; equal grids give the first as it is."""
+    grids = [np.asarray(g, dtype=float) for g in grids]
+    first = grids[0]
+    if all(g.shape == first.shape and np.all(g == first) for g in grids[1:]):
+        return first
+    return np.unique(np.concatenate(grids))
+
+
+def resample(table: np.ndarray, grid: np.ndarray) -> np.ndarray:
+    """A (k, 4, m) table stack on the incidence ``grid`` [rad], a superset of its own.
+
+    Linear interpolation between a table's breakpoints, evaluated at a superset of them, leaves
+    the interpolant unchanged (each new point lies on the segment it splits), and beyond the
+    table's ends the kernel holds the end values as :func:`numpy.interp` does: the stack on
+    ``grid`` interpolates to the same coefficients at every incidence, to rounding.
+    """
+    out = np.empty((table.shape[0], 4, grid.size))
+    out[:, 0] = grid
+    for j in range(table.shape[0]):
+        for row in (1, 2, 3):
+            out[j, row] = np.interp(grid, table[j, 0], table[j, row])
+    return out
+
+
+def stack_sections(sections) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The kernel tables of several tabulated sections in one stack.
+
+    Each section holds ``2k`` consecutive tables of the stack: its ``k`` forward tables by
+    ascending Reynolds number, then its ``k`` reversed ones, all on one incidence grid (the union
+    of the sections' grids of both flows, :func:`resample`). Returns ``(polars, log_re,
+    ranges)``: the (K, 4, m) stack, the (K,) log Reynolds numbers, and (len(sections), 2) the
+    first table and the number of Reynolds numbers ``k`` of each section. A section whose two
+    flows share a grid with the others keeps its tables' values as they are.
+    """
+    tables = [section.tables() for section in sections]
+    grid = union_grid(t[flow][0, 0] for t in tables for flow in (0, 1))
+    blocks, logs, first = [], [], []
+    start = 0
+    for fwd, rev, log_re in tables:
+        first.append(start)
+        for table in (fwd, rev):
+            same = table.shape[2] == grid.size and np.all(table[0, 0] == grid)
+            blocks.append(table if same else resample(table, grid))
+            logs.append(log_re)
+            start += table.shape[0]
+    counts = [t[2].size for t in tables]
+    ranges = np.column_stack([first, counts]).astype(float)
+    return np.ascontiguousarray(np.concatenate(blocks)), np.concatenate(logs), ranges
+
+
+def _kernel_tables(section, geometry: ElementGeometry):
+    """``(polars, log_re, element_ranges)`` of :func:`pack_params`'s section."""
+    if isinstance(section, LinearSection):
+        polars = np.zeros((2, 4, 2))
+        polars[:, 0] = (-math.pi, math.pi)
+        return polars, np.zeros(2), np.tile([0.0, 1.0], (geometry.n_elements, 1))
+    if isinstance(section, TabulatedSection):
+        section = (section,) * len(geometry.arm_azimuth_rad)
+    if not isinstance(section, tuple) or not all(isinstance(s, TabulatedSection) for s in section):
+        raise TypeError(
+            "section must be LinearSection, TabulatedSection or a tuple of TabulatedSection "
+            f"(one per arm), got {section!r}"
+        )
+    if len(section) != len(geometry.arm_azimuth_rad):
+        raise ValueError(f"{len(section)} sections for {len(geometry.arm_azimuth_rad)} arms")
+    distinct: list[TabulatedSection] = []
+    for s in section:  # one table range per distinct object, in order of first use
+        if not any(s is d for d in distinct):
+            distinct.append(s)
+    of_arm = [next(i for i, d in enumerate(distinct) if s is d) for s in section]
+    polars, log_re, ranges = stack_sections(distinct)
+    return polars, log_re, ranges[np.asarray(of_arm)[geometry.arm]]
+
+
 def pack_params(
     geometry: ElementGeometry,
     mass_props: MassProperties,
-    section: LinearSection | TabulatedSection | Sequence[TabulatedSection],
+    section: LinearSection | TabulatedSection | tuple[TabulatedSection, ...],
     air: Air | None = None,
     wind: Wind | None = None,
     options: BetOptions | None = None,
-    element_sections: Sequence[int] | np.ndarray | None = None,
 ) -> Params:
     """The kernel's :class:`~boomsim.models.bet.layout.Params` of one flight.
 
@@ -273,38 +347,20 @@ def pack_params(
         Elements in the body frame, origin at the centre of mass.
     mass_props : MassProperties
         Mass [kg] and inertia tensor about the centre of mass [kg·m², body].
-    section : LinearSection, TabulatedSection or sequence of TabulatedSection
-        One section for every element, or several tabulated ones, one per element by
-        ``element_sections``.
+    section : LinearSection, TabulatedSection or tuple of TabulatedSection
+        One section for every element, or one tabulated section per arm (``geometry.arm``
+        maps the elements to the arms; the same object on several arms is stacked once).
     air, wind, options : optional
         Defaults: sea-level air and standard gravity, no wind, :class:`BetOptions`.
-    element_sections : sequence of int, optional
-        With several sections: the index into ``section`` of each element (n,).
     """
     air = air or Air()
     wind = wind or Wind()
     options = options or BetOptions()
-    n = geometry.r_b.shape[0]
-    if isinstance(section, LinearSection):
-        linear, tabulated = section, False
-        polars = np.zeros((2, 4, 2))
-        polars[:, 0] = (-math.pi, math.pi)
-        log_re = np.zeros(2)
-        rows = np.zeros((n, 2))
-        rows[:, 1] = 1.0
-    else:
-        sections = [section] if isinstance(section, TabulatedSection) else list(section)
-        if not sections or not all(isinstance(s, TabulatedSection) for s in sections):
-            raise TypeError(
-                f"section must be LinearSection, TabulatedSection or a sequence of "
-                f"TabulatedSection, got {section!r}"
-            )
-        index = np.zeros(n, dtype=int) if element_sections is None else element_sections
-        linear, tabulated = _UNUSED_LINEAR, True
-        polars, log_re, rows = stack_sections(sections, index)
+    linear = section if isinstance(section, LinearSection) else _UNUSED_LINEAR
+    polars, log_re, ranges = _kernel_tables(section, geometry)
     inertia = np.ascontiguousarray(mass_props.inertia_b, dtype=float)
     return Params(
-        elements=_element_table(geometry, rows),
+        elements=_element_table(geometry, ranges),
         inertia_b=inertia,
         inertia_inv_b=np.ascontiguousarray(np.linalg.inv(inertia)),
         polars=polars,
@@ -313,7 +369,7 @@ def pack_params(
         gravity=float(air.gravity_mps2),
         rho=float(air.density_kgpm3),
         viscosity=float(air.viscosity_pas),
-        tabulated=tabulated,
+        tabulated=not isinstance(section, LinearSection),
         cl0=float(linear.cl0_plus),
         cla=float(linear.cla_plus_per_rad),
         k0=float(linear.k0),
@@ -344,55 +400,9 @@ def _vector3(values) -> tuple[float, float, float]:
     return x, y, z
 
 
-def stack_sections(
-    sections: Sequence[TabulatedSection], element_sections: Sequence[int] | np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The kernel's tables of several sections: ``(polars, log_re, rows)``.
-
-    ``polars`` (K, 4, m) and ``log_re`` (K,) as :class:`~boomsim.models.bet.layout.Params` has
-    them: each section's forward tables, then its reversed ones, all resampled onto one
-    incidence grid, the union of the sections' grids. A piecewise-linear table resampled at a
-    superset of its breakpoints is the same function, so the interpolated loads do not change
-    (one section whose two flows share a grid keeps its arrays as they are). ``rows`` (n, 2): per
-    element, its section's first table and number of Reynolds numbers (element columns 16, 17).
-    """
-    index = np.asarray(element_sections)
-    if index.ndim != 1 or (index.size and (index.min() < 0 or index.max() >= len(sections))):
-        raise ValueError(f"element_sections must index the {len(sections)} sections")
-    per_section = [s.tables() for s in sections]
-    grids = [t[0, 0] for fwd, rev, _ in per_section for t in (fwd, rev)]
-    grid = grids[0]
-    if any(g.shape != grid.shape or np.any(g != grid) for g in grids[1:]):
-        grid = functools.reduce(np.union1d, grids)
-    blocks, logs, first = [], [], []
-    start = 0
-    for fwd, rev, log_re in per_section:
-        first.append(start)
-        for table in (fwd, rev):
-            blocks.append(_on_grid(table, grid))
-            logs.append(log_re)
-            start += table.shape[0]
-    polars = np.ascontiguousarray(np.concatenate(blocks))
-    counts = np.array([t[0].shape[0] for t in per_section], dtype=float)
-    rows = np.column_stack([np.asarray(first, dtype=float)[index], counts[index]])
-    return polars, np.concatenate(logs), rows
-
-
-def _on_grid(table: np.ndarray, grid: np.ndarray) -> np.ndarray:
-    """``table`` (k, 4, m) resampled onto the incidence ``grid`` (linear, held at the ends)."""
-    if table.shape[2] == grid.size and np.all(table[0, 0] == grid):
-        return table
-    out = np.empty((table.shape[0], 4, grid.size))
-    out[:, 0] = grid
-    for j in range(table.shape[0]):
-        for r in (1, 2, 3):
-            out[j, r] = np.interp(grid, table[j, 0], table[j, r])
-    return out
-
-
-def _element_table(geometry: ElementGeometry, rows: np.ndarray) -> np.ndarray:
-    """The (n, 18) element table of :class:`~boomsim.models.bet.layout.Params` (``rows``: the
-    section columns 16 and 17, :func:`stack_sections`)."""
+def _element_table(geometry: ElementGeometry, ranges: np.ndarray) -> np.ndarray:
+    """The (n, 18) element table of :class:`~boomsim.models.bet.layout.Params` (``ranges``
+    (n, 2): each element's first table and table count)."""
     return np.ascontiguousarray(
         np.column_stack(
             [
@@ -404,7 +414,7 @@ def _element_table(geometry: ElementGeometry, rows: np.ndarray) -> np.ndarray:
                 geometry.pitch,
                 0.5 * geometry.chord * geometry.dr,
                 np.cross(geometry.t_b, geometry.nrm_b),
-                rows,
+                ranges,
             ]
         ),
         dtype=float,
