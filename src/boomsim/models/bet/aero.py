@@ -230,9 +230,15 @@ def _element_sum(p, vx, vy, vz, wx, wy, wz, inflow):
                     cm = polars[r, 3, lo] + f * (polars[r, 3, hi] - polars[r, 3, lo])
                     if g != 0.0:
                         r += 1
-                        cl += g * (polars[r, 1, lo] + f * (polars[r, 1, hi] - polars[r, 1, lo]) - cl)
-                        cd += g * (polars[r, 2, lo] + f * (polars[r, 2, hi] - polars[r, 2, lo]) - cd)
-                        cm += g * (polars[r, 3, lo] + f * (polars[r, 3, hi] - polars[r, 3, lo]) - cm)
+                        cl += g * (
+                            polars[r, 1, lo] + f * (polars[r, 1, hi] - polars[r, 1, lo]) - cl
+                        )
+                        cd += g * (
+                            polars[r, 2, lo] + f * (polars[r, 2, hi] - polars[r, 2, lo]) - cd
+                        )
+                        cm += g * (
+                            polars[r, 3, lo] + f * (polars[r, 3, hi] - polars[r, 3, lo]) - cm
+                        )
                     # lift ⟂ the in-plane flow, drag along it; the section moment about the
                     # quarter chord of the edge that meets the flow, nose (that edge) up positive
                     ft_x = qd * u * (cl * sg * w - cd * vc)
