@@ -55,7 +55,7 @@ def test_parallel_default_chunks_and_interleaved_threads_equal_serial():
     threads = numba.get_num_threads()
     assert default_chunk_size(BASE, "parallel") == DEFAULT_CHUNK["paper"] * threads
     bet = boomsim.override(BASE, {"model.name": "bet"})
-    assert default_chunk_size(bet, "parallel") == DEFAULT_CHUNK["bet"]
+    assert default_chunk_size(bet, "parallel") == DEFAULT_CHUNK["bet"] * threads * 2
 
 
 def test_montecarlo_identical_on_dask_and_resumable(client, tmp_path):
@@ -79,4 +79,17 @@ def test_bet_cases_on_threads_equal_the_serial_ones():
     serial = sweep(bet, vary, backend="serial").table
     parallel = sweep(bet, vary, backend="parallel", chunk_size=8).table
     assert serial["error"].notna().sum() == 2 and (serial["model"] == "bet").sum() == 6
+    pd.testing.assert_frame_equal(serial, parallel, check_exact=True)
+
+
+def test_a_study_that_varies_the_model_equals_serial():
+    """Cases whose change sets ``model.name`` are built where their model is flown (6-DOF
+    configs on the worker threads, paper ones for the compiled batch): the same rows as one
+    after the other, bad values as error rows in both models."""
+    base = boomsim.override(BASE, {"solver.max_time_s": 0.3})
+    vary = {"model.name": ["paper", "bet"], "throw.speed_mps": [20.0, -1.0, 22.0]}
+    serial = sweep(base, vary, backend="serial", chunk_size=1).table
+    parallel = sweep(base, vary, backend="parallel").table
+    assert list(serial["model"].fillna("-")) == ["paper", "-", "paper", "bet", "-", "bet"]
+    assert serial["error"].notna().sum() == 2
     pd.testing.assert_frame_equal(serial, parallel, check_exact=True)

@@ -93,36 +93,53 @@ def _with_catch_point(
     return summary
 
 
-def _simulate_row(config: Config) -> dict[str, Any]:
-    """The row of ``simulate(config)``; warnings must already be silenced by the caller (a
-    ``catch_warnings`` per thread would race on the global filter list)."""
+def _simulate_row(base: Config, change: dict[str, Any] | Config) -> dict[str, Any]:
+    """The row of ``simulate(override(base, change))`` (``change`` may be the case's config
+    itself); warnings must already be silenced by the caller (a ``catch_warnings`` per thread
+    would race on the global filter list)."""
     from boomsim.simulate import simulate
 
     try:
+        if isinstance(change, Config):
+            config = change
+        else:
+            config = override(base, change) if change else base
         flight = simulate(config)
     except Exception as exc:  # a case never kills the study
         return _empty_row(_error_text(exc))
     return flight_row(flight)
 
 
-def _simulate_rows(configs: Sequence[Config], parallel: bool) -> list[dict[str, Any]]:
+def _simulate_rows(
+    base: Config, changes: Sequence[dict[str, Any] | Config], parallel: bool
+) -> list[dict[str, Any]]:
     """Rows of cases flown by ``simulate`` (6-DOF): with ``parallel``, on a thread per core.
 
-    The compiled 6-DOF flight releases the GIL, so threads overlap it (the Python set-up and
-    summary of each flight still take turns). Each case is computed alone, so the rows are the
-    same as one after the other.
+    Each thread builds its case's config and flies it: the compiled 6-DOF flight releases the
+    GIL, so one thread's Python set-up and summary overlap the other's flight (built in the
+    calling thread, the configs were a serial part of every chunk). Each case is computed
+    alone, so the rows are the same as one after the other.
     """
     import numba
 
     threads = numba.get_num_threads() if parallel else 1
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        if threads < 2 or len(configs) < 2:
-            return [_simulate_row(c) for c in configs]
+        if threads < 2 or len(changes) < 2:
+            return [_simulate_row(base, c) for c in changes]
         from concurrent.futures import ThreadPoolExecutor
 
         with ThreadPoolExecutor(max_workers=threads, thread_name_prefix="boomsim") as pool:
-            return list(pool.map(_simulate_row, configs))
+            return list(pool.map(_simulate_row, [base] * len(changes), changes))
+
+
+def _model_name(base: Config, change: dict[str, Any]) -> str | None:
+    """The model of a case read from its change and the base, or None when the change sets the
+    model in a way only its config tells (a ``model`` table)."""
+    if "model.name" in change:
+        name = change["model.name"]
+        return name if isinstance(name, str) else None
+    return None if "model" in change else base.model.name
 
 
 @dataclass
@@ -148,8 +165,11 @@ def _prepare(base: Config, changes: Sequence[dict[str, Any]], parallel: bool = F
 
     batch = _Batch(rows=[None] * len(changes))
     p_rows, y_rows, s_rows = [], [], []
-    others: list[tuple[int, Config]] = []
+    others: list[tuple[int, dict[str, Any] | Config]] = []
     for j, change in enumerate(changes):
+        if _model_name(base, change) not in (None, "paper"):
+            others.append((j, change))  # built and flown by a worker (_simulate_rows)
+            continue
         try:
             config = override(base, change) if change else base
             if config.model.name != "paper":
@@ -169,7 +189,7 @@ def _prepare(base: Config, changes: Sequence[dict[str, Any]], parallel: bool = F
         s_rows.append([s.max_time_s, rtol, atol, float(s.max_steps), s.output_step_s, sign, bound])
         batch.configs.append(config)
         batch.cl0s.append(cl0)
-    rows = _simulate_rows([c for _, c in others], parallel)
+    rows = _simulate_rows(base, [c for _, c in others], parallel)
     for (j, _), row in zip(others, rows, strict=True):
         batch.rows[j] = row
     if batch.paper:
@@ -306,10 +326,13 @@ def chunked(cases: Sequence[Case], size: int) -> Iterator[list[Case]]:
 def default_chunk_size(base: Config, backend: str = "serial") -> int:
     """Cases per task: about 100–400 ms of work for the base config's model on one core."""
     size = DEFAULT_CHUNK.get(base.model.name, 8)
-    if backend == "parallel" and base.model.name == "paper":
+    if backend == "parallel":
         import numba
 
-        size *= numba.get_num_threads()
+        # paper: the compiled batch flies each chunk on every thread; 6-DOF: one flight per
+        # thread at a time, and a thread idles at the end of each chunk until the last flight
+        # is done (about half a flight per thread per chunk: 3 % with 16 flights per thread)
+        size *= numba.get_num_threads() * (1 if base.model.name == "paper" else 2)
     return size
 
 
