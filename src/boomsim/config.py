@@ -229,7 +229,7 @@ class Model(_Node):
         description="warn when heading and φ drift apart [deg]",
         allow_inf_nan=False,
     )
-    elements_per_blade: int = Field(8, ge=2, le=200, description="6-DOF blade elements")
+    elements_per_blade: int = Field(6, ge=2, le=200, description="6-DOF blade elements")
     element_placement: Literal["gauss", "midpoint"] = Field(
         "gauss", description="6-DOF span rule: Gauss-Legendre stations or equal intervals"
     )

@@ -89,7 +89,9 @@ def test_one_section_params_are_the_one_section_tables():
     fwd, rev, log_re = section.tables()
     assert np.array_equal(params.polars, np.concatenate([fwd, rev]))
     assert np.array_equal(params.log_re, np.concatenate([log_re, log_re]))
-    assert np.array_equal(params.elements[:, 16:18], np.tile([0.0, log_re.size], (16, 1)))
+    assert np.array_equal(
+        params.elements[:, 16:18], np.tile([0.0, log_re.size], (params.elements.shape[0], 1))
+    )
 
 
 # --------------------------------------------------------------------------------------------
@@ -140,8 +142,9 @@ def test_elements_point_at_their_arm_section_tables():
     config = config_from_dict(_data((None, "flat-plate")))
     params, geometry, _ = _params(config)
     ranges = params.elements[:, 16:18]
-    assert np.array_equal(ranges[geometry.arm == 0], np.tile([0.0, 3.0], (8, 1)))
-    assert np.array_equal(ranges[geometry.arm == 1], np.tile([6.0, 1.0], (8, 1)))
+    per_arm = (int(np.sum(geometry.arm == 0)), 1)
+    assert np.array_equal(ranges[geometry.arm == 0], np.tile([0.0, 3.0], per_arm))
+    assert np.array_equal(ranges[geometry.arm == 1], np.tile([6.0, 1.0], per_arm))
     assert params.log_re.size == 8 and params.log_re[6] == params.log_re[7] == 0.0
     assert np.array_equal(params.log_re[:3], params.log_re[3:6])
 
@@ -239,7 +242,7 @@ def _example(arm0_section):
 
 def test_the_documented_example_returns():
     """docs/planform.md: the classic two-blader with a symmetric NACA 0012 first arm returns
-    (a regression pin of the documented numbers, 0.2 m, 3.8 s, 20.3 m, to their rounding); and
+    (a regression pin of the documented numbers, 0.2 m, 3.8 s, 20.4 m, to their rounding); and
     thin-airfoil theory sees only the camber line, so a flat plate flies it to the last bit (an
     oracle: the two symmetric sections have the same thin-airfoil polars)."""
     naca, plate = _example("naca0012"), _example("flat-plate")
@@ -247,7 +250,7 @@ def test_the_documented_example_returns():
     assert s["returned"] is True
     assert s["miss_distance_m"] == pytest.approx(0.2, abs=0.05)
     assert s["flight_time_s"] == pytest.approx(3.8, abs=0.05)
-    assert s["max_range_m"] == pytest.approx(20.3, abs=0.05)
+    assert s["max_range_m"] == pytest.approx(20.4, abs=0.05)
     assert np.array_equal(naca.state, plate.state)
 
 

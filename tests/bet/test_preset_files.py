@@ -9,8 +9,9 @@ derives the rest; the summaries must be equal to the last bit.
 The paper-model entries are still the old code's numbers. The 6-DOF entries (``|bet``) were equal
 to the last bit when the presets moved, and were re-recorded once afterwards, when issue 14
 changed the 6-DOF physics on purpose (Gauss stations, section moment, Reynolds number, in-plane
-lift, docs/bet.md) and so every 6-DOF number: from then on they pin that the TOML presets keep
-flying as they do now.
+lift, docs/bet.md) and so every 6-DOF number, and once more when the default went from 8 to 6
+Gauss stations per blade (docs/bet.md, "Span rule"): from then on they pin that the TOML presets
+keep flying as they do now.
 """
 
 from __future__ import annotations

@@ -160,3 +160,31 @@ def test_linear_in_plane_lift_is_the_lift_perpendicular_to_the_flow():
         lift = la[:3] @ el[6:9]
         chordwise = (lb[:3] - la[:3]) @ el[3:6]
         assert chordwise == pytest.approx(lift * np.sign(vc) * w / abs(vc), rel=1e-12)
+
+
+@pytest.mark.parametrize("vc", [23.0, -17.0])
+def test_element_loop_reads_the_tables_as_numpy_interpolates(vc):
+    """The element loop reads the tables itself (docs/bet.md, "Element loop written out"): its
+    forces equal lift ⟂ the flow and drag along it with cl, cd from ``np.interp`` of a
+    non-uniform random table at the element's incidence (an independent evaluation; the
+    incidence from the kernel's documented polynomial atan2), to rounding (measured 4e-16)."""
+    rng = np.random.default_rng(7)
+    grid = np.sort(np.concatenate([[-math.pi, math.pi], rng.uniform(-math.pi, math.pi, 60)]))
+    cl, cd = rng.uniform(-1.5, 1.5, grid.size), rng.uniform(0.01, 1.2, grid.size)
+    section = TabulatedSection(grid, cl, cd, grid, cl[::-1], cd[::-1])
+    params = _one_element(section)
+    el = params.elements[0]
+    pitch, qd = el[11], Air().density_kgpm3 * el[12]
+    for w in (-9.0, 0.3, 4.0, 11.0):
+        # w at the three-quarter chord is w: no rotation
+        u = math.hypot(vc, w)
+        if vc > 0:
+            a, sg, c_l, c_d = pitch + kernel.atan2(w, vc), 1.0, cl, cd
+        else:
+            a, sg, c_l, c_d = -pitch + kernel.atan2(w, -vc), -1.0, cl[::-1], cd[::-1]
+        lift, drag = np.interp(a, grid, c_l), np.interp(a, grid, c_d)
+        ft = qd * u * (lift * sg * w - drag * vc)
+        fn = qd * u * (lift * sg * vc + drag * w)
+        force = ft * el[3:6] + fn * el[6:9]
+        loads = _element_flow(params, vc, w)
+        np.testing.assert_allclose(loads[:3], force, rtol=0, atol=1e-14 * np.abs(force).max())
