@@ -106,8 +106,9 @@ def measure_returns(repeat: int = 5) -> list[dict]:
     return rows
 
 
-def measure_montecarlo(n: int) -> dict[str, float]:
-    """End-to-end Monte Carlo of the paper-v120 return: flights/s and the returned fraction."""
+def measure_montecarlo(n: int, repeat: int = 1) -> dict[str, float]:
+    """End-to-end Monte Carlo of the paper-v120 return: flights/s (the best of ``repeat`` runs of
+    ``n`` throws, and each run's), and the returned fraction."""
     import tempfile
 
     import boomsim
@@ -117,12 +118,22 @@ def measure_montecarlo(n: int) -> dict[str, float]:
     config = boomsim.override(boomsim.default_config(), returning_throw("paper-v120"))
     disperse = dispersion("paper-v120")
     montecarlo(config, disperse, n=4, seed=1)  # warm-up (compile or cache load)
+    rates = []
     with tempfile.TemporaryDirectory() as tmp:
-        start = time.perf_counter()
-        result = montecarlo(config, disperse, n=n, seed=0, out=Path(tmp) / "mc.parquet")
-        wall = time.perf_counter() - start
+        for k in range(repeat):
+            start = time.perf_counter()
+            out = Path(tmp) / f"mc{k}.parquet"
+            result = montecarlo(config, disperse, n=n, seed=0, out=out)
+            rates.append(n / (time.perf_counter() - start))
     returned = float(result.table["returned"].fillna(False).astype(bool).mean())
-    return {"n": n, "wall_s": wall, "flights_per_s": n / wall, "returned_fraction": returned}
+    best = max(rates)
+    return {
+        "n": n,
+        "wall_s": n / best,
+        "flights_per_s": best,
+        "runs": rates,
+        "returned_fraction": returned,
+    }
 
 
 def run():
@@ -134,10 +145,11 @@ def run():
             f"{row['ratio']:.0f}x paper (<= 40x)"
         )
         out.append((label, row["bet_ms"] / 1e3, row["paper_ms"] / 1e3))
-    mc = measure_montecarlo(200)
+    mc = measure_montecarlo(200, repeat=5)
     out.append(
         (
-            f"6-DOF Monte Carlo paper-v120, {mc['flights_per_s']:.1f} flights/s (target >= 60)",
+            f"6-DOF Monte Carlo paper-v120, best of 5: {mc['flights_per_s']:.1f} flights/s "
+            "(target >= 60)",
             1.0 / mc["flights_per_s"],
             1.0 / 60.0,
         )
@@ -160,10 +172,12 @@ def main() -> None:
             f"{row['bet_cpu_ms'] / row['paper_cpu_ms']:.0f}x)"
         )
     if args.mc:
-        mc = measure_montecarlo(args.mc)
+        mc = measure_montecarlo(args.mc, args.repeat)
+        runs = ", ".join(f"{r:.1f}" for r in mc["runs"])
         print(
-            f"montecarlo paper-v120 n={mc['n']}: {mc['wall_s']:.2f} s, "
-            f"{mc['flights_per_s']:.1f} flights/s, returned {100 * mc['returned_fraction']:.0f} %"
+            f"montecarlo paper-v120 n={mc['n']}: best {mc['wall_s']:.2f} s, "
+            f"{mc['flights_per_s']:.1f} flights/s (runs: {runs}), "
+            f"returned {100 * mc['returned_fraction']:.0f} %"
         )
 
 
