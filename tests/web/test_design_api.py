@@ -282,12 +282,16 @@ def test_body_without_content_length_is_bounded(make_client):
     assert response.status_code == 413 and locs(response) == ["body"]
 
 
-def test_arm_sections_are_named_only(client):
+@pytest.mark.parametrize("arm, path", [(0, "/etc/passwd.dat"), (1, "../polar.csv")])
+def test_arm_section_paths_are_refused(client, arm, path):
+    """A Selig file or a polar table as an arm's section is a file: refused with the arm's key,
+    no file read (the server takes named sections only)."""
     config = _example_throw()
-    config["boomerang"]["arms"][0]["section"] = "/etc/passwd.dat"
+    config["boomerang"]["arms"][arm]["section"] = path
     response = client.post("/api/fly", json=config)
     assert response.status_code == 422
-    assert locs(response) == ["boomerang.arms[0].section"]
+    assert locs(response) == [f"boomerang.arms[{arm}].section"]
+    assert "named section only" in response.json()["detail"][0]["msg"]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -370,16 +374,6 @@ def test_new_limits_must_be_positive(field):
 
     with pytest.raises(ValueError, match=field):
         Limits(**{field: 0})
-
-
-def test_arm_section_polar_table_path_is_refused(client):
-    """A polar-table path as an arm's section is a file: refused with the key (no file read)."""
-    config = _example_throw()
-    config["boomerang"]["arms"][1]["section"] = "../polar.csv"
-    response = client.post("/api/fly", json=config)
-    assert response.status_code == 422
-    assert locs(response) == ["boomerang.arms[1].section"]
-    assert "named section only" in response.json()["detail"][0]["msg"]
 
 
 def test_a_named_arm_section_flies_in_6dof(client):
