@@ -5,7 +5,9 @@ prints, it asserts nothing about time. A compiled loop calls ``_element_sum`` 20
 states that change from call to call (no call can be hoisted); best of 5. Cases: the returning
 ``paper-v120`` throw (one section, the standard table over three Reynolds numbers) and the same
 boomerang with its second arm on a different section (two sections in one stack: the per-element
-table ranges of docs/bet.md); the one-section case is the baseline.
+table ranges of docs/bet.md); the one-section case is the baseline. The second section is the
+flat plate, one table: its arm skips the Reynolds interpolation, so the two-section case is the
+cheaper one; what it shows is that the table ranges add no cost of their own.
 """
 
 from __future__ import annotations

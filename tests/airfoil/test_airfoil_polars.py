@@ -65,6 +65,29 @@ def test_forward_only_360_table_gives_the_reversed_flow_exactly(tmp_path):
     assert rev.meta["derived"] == "forward-360"
 
 
+def test_the_6dof_model_takes_a_forward_only_table_too(tmp_path):
+    """``section_polar_360`` (the 6-DOF model's polars) derives the reversed flow of a
+    forward-only table as ``compute_polar`` does. Oracles: a 360° forward table's reversed flow
+    is the shipped reversed rows (the identity above, to the file's 6 decimals); without 180° − α
+    it is thin theory on ``name`` (flat plate: Cl = 2π·α); a table that is its own section (an
+    arm's ``section = "x.csv"``) with neither is refused, naming the file."""
+    tables = af.load_standard_polar()
+    path = tmp_path / "forward_only.csv"
+    af.write_polar_csv([t for t in tables if t.flow == "forward"], path)
+    a = np.arange(-15.0, 15.5, 1.0)
+    with pytest.warns(af.DerivedReversedFlowWarning, match="forward data at 180 deg - alpha"):
+        _, rev = af.section_polar_360(str(path), 5e4, source=str(path))
+    ref = next(t for t in tables if t.flow == "reversed" and t.re == 5e4)
+    np.testing.assert_allclose(rev.at(a)[0], ref.at(a)[0], atol=2e-6)
+    small = tmp_path / "pol.csv"
+    small.write_text(GOOD)
+    with pytest.warns(af.DerivedReversedFlowWarning, match="thin-airfoil theory.*'flat-plate'"):
+        _, rev = af.section_polar_360("flat-plate", 5e4, source=str(small))
+    np.testing.assert_allclose(rev.at([2.0])[0], [2.0 * np.pi * np.deg2rad(2.0)], rtol=1e-12)
+    with pytest.raises(af.AirfoilInputError, match=r"^pol\.csv: no rows with flow = 'reversed'"):
+        af.section_polar_360(str(small), 5e4, source=str(small))
+
+
 @pytest.mark.parametrize(
     ("text", "match"),
     [

@@ -110,14 +110,19 @@ def _mass(config):
     return _mass(config, planform_of(config))
 
 
-@pytest.mark.parametrize("odd", [False, True], ids=["standard+flat-plate", "union-grid"])
-def test_two_sections_load_as_the_sum_of_the_arms(odd):
-    """The element sum is a sum over elements: with arm 0 on the standard table (three Re) and
-    arm 1 on a flat plate (one table), or on a section with a grid of its own (the stack on the
+@pytest.mark.parametrize(
+    ("arms", "odd"),
+    [((None, "flat-plate"), False), (("flat-plate", None), False), ((None, "flat-plate"), True)],
+    ids=["standard+flat-plate", "flat-plate+standard", "union-grid"],
+)
+def test_two_sections_load_as_the_sum_of_the_arms(arms, odd):
+    """The element sum is a sum over elements: with one arm on the standard table (three Re) and
+    the other on a flat plate (one table), in either order (the three-Re section first or after
+    the flat plate's two tables), or on a section with a grid of its own (the stack on the
     union grid), the loads are those of arm 0 alone plus arm 1 alone, each with its own
     one-section parameters. Zero spin, then spinning, tilted inflow (1e-14 of the largest
     load: the order of the sum and the resampling round differently, measured 1.4e-16)."""
-    config = config_from_dict(_data((None, "flat-plate")))
+    config = config_from_dict(_data(arms))
     mixed, geometry, _ = _params(config)
     sections, _ = kernel_section(config, geometry)
     assert isinstance(sections, tuple) and sections[0] is not sections[1]
@@ -134,6 +139,49 @@ def test_two_sections_load_as_the_sum_of_the_arms(odd):
         parts = sum(np.array(aero._element_sum(p, *state, inflow)) for p in arms)
         assert np.abs(total).max() > 0.1  # loads to compare, not zeros
         np.testing.assert_allclose(total, parts, rtol=0, atol=1e-14 * np.abs(total).max())
+
+
+def _write_table(path: Path, section: TabulatedSection) -> None:
+    """``section`` (one Re) as a polar CSV with both flows, every float written in full."""
+    rows = ["flow,alpha_deg,cl,cd,cm"]
+    for flow, a, cl, cd, cm in (
+        ("forward", section.forward_alpha_rad, section.forward_cl, section.forward_cd,
+         section.forward_cm),
+        ("reversed", section.reversed_alpha_rad, section.reversed_cl, section.reversed_cd,
+         section.reversed_cm),
+    ):  # fmt: skip
+        for values in zip(np.degrees(a), *(np.ravel(v) for v in (cl, cd, cm)), strict=True):
+            rows.append(",".join([flow, *(repr(float(v)) for v in values)]))
+    path.write_text("\n".join(rows) + "\n")
+
+
+def _write_symmetric_dat(path: Path) -> None:
+    """NACA 0012 coordinates (Selig order): a symmetric section, camber line zero."""
+    x = 0.5 * (1.0 - np.cos(np.linspace(0.0, math.pi, 41)))
+    t = 0.6 * (0.2969 * np.sqrt(x) - 0.126 * x - 0.3516 * x**2 + 0.2843 * x**3 - 0.1036 * x**4)
+    upper = [f"{a:.8f} {b:.8f}" for a, b in zip(x[::-1], t[::-1], strict=True)]
+    lower = [f"{a:.8f} {-b:.8f}" for a, b in zip(x[1:], t[1:], strict=True)]
+    path.write_text("naca0012 written out\n" + "\n".join(upper + lower) + "\n")
+
+
+def test_an_arm_flies_a_polar_table_or_a_selig_file(tmp_path):
+    """An arm's ``section`` may be a polar CSV or a ``.dat`` file. Oracles: the flat plate's own
+    polars written as a table fly as the ``flat-plate`` arm (to the degree ↔ radian round trip:
+    1e-15 of the largest load, measured 2e-19); a symmetric ``.dat`` is a flat plate to
+    thin-airfoil theory (it sees only the camber line), so its arm flies as ``flat-plate`` too
+    (measured: to the last bit)."""
+    plate = config_from_dict(_data((None, "flat-plate")))
+    want_params, geometry, _ = _params(plate)
+    sections, _ = kernel_section(plate, geometry)
+    _write_table(tmp_path / "plate.csv", sections[1])
+    _write_symmetric_dat(tmp_path / "sym.dat")
+    state = (20.0, -2.0, 3.0, 0.4, -0.3, 60.0)
+    inflow = (0.0, 0.0, 0.0, (1.0, 0.0), (0.0, 1.0), 1.0)
+    want = np.array(aero._element_sum(want_params, *state, inflow))
+    for name, tol in (("plate.csv", 1e-15), ("sym.dat", 1e-15)):
+        params = _params(config_from_dict(_data((None, str(tmp_path / name)))))[0]
+        got = np.array(aero._element_sum(params, *state, inflow))
+        np.testing.assert_allclose(got, want, rtol=0, atol=tol * np.abs(want).max())
 
 
 def test_elements_point_at_their_arm_section_tables():

@@ -109,3 +109,11 @@ def test_per_arm_section_is_kept_through_the_dict():
     assert config_from_dict(config.to_dict()) == config
     data["section"] = {"name": "naca0012"}
     assert config_from_dict(data).own_section_arms() == ()
+
+
+@pytest.mark.parametrize("name", list(presets()))
+def test_no_preset_sets_an_arm_section(name):
+    """A preset names a planform; ``boomerang.preset`` flies the config's sections, so an arm
+    ``section`` in a shipped preset file would be silently ignored: none may have one."""
+    arms = tomllib.loads(preset_text(name))["boomerang"]["arms"]
+    assert all("section" not in arm for arm in arms)

@@ -162,29 +162,52 @@ def test_linear_in_plane_lift_is_the_lift_perpendicular_to_the_flow():
         assert chordwise == pytest.approx(lift * np.sign(vc) * w / abs(vc), rel=1e-12)
 
 
-@pytest.mark.parametrize("vc", [23.0, -17.0])
+@pytest.mark.parametrize("vc", [23.0, -17.0, 0.2, -0.35])
 def test_element_loop_reads_the_tables_as_numpy_interpolates(vc):
     """The element loop reads the tables itself (docs/bet.md, "Element loop written out"): its
-    forces equal lift ⟂ the flow and drag along it with cl, cd from ``np.interp`` of a
-    non-uniform random table at the element's incidence (an independent evaluation; the
-    incidence from the kernel's documented polynomial atan2), to rounding (measured 4e-16)."""
+    loads equal an independent evaluation with cl, cd, cm from ``np.interp`` of a non-uniform
+    random table (lift ⟂ the flow, drag along it, the couple ``q·C·cm`` about the span, the
+    force at the quarter chord of the edge that meets the flow), at incidences all round the
+    circle (w up to 40× V_c: near ±90° and, reversed, near ±180°) and inside the switch band
+    (|V_c| < 0.5 m/s: the two descriptions blended with weight ``(1 + s)/2``), to rounding
+    (1e-14 of the largest load; measured 3e-15). The incidence uses the kernel's polynomial
+    atan2 (2e-8 rad, tested on its own)."""
     rng = np.random.default_rng(7)
     grid = np.sort(np.concatenate([[-math.pi, math.pi], rng.uniform(-math.pi, math.pi, 60)]))
     cl, cd = rng.uniform(-1.5, 1.5, grid.size), rng.uniform(0.01, 1.2, grid.size)
-    section = TabulatedSection(grid, cl, cd, grid, cl[::-1], cd[::-1])
-    params = _one_element(section)
+    cm = rng.uniform(-0.2, 0.2, grid.size)
+    section = TabulatedSection(
+        grid, cl, cd, grid, cl[::-1], cd[::-1], forward_cm=cm, reversed_cm=cm[::-1]
+    )
+    band = BetOptions().switch_band_mps
+    params = _one_element(section, BetOptions())
     el = params.elements[0]
-    pitch, qd = el[11], Air().density_kgpm3 * el[12]
-    for w in (-9.0, 0.3, 4.0, 11.0):
-        # w at the three-quarter chord is w: no rotation
+    r, t, nrm, span = el[0:3], el[3:6], el[6:9], el[13:16]
+    pitch, chord, qd = el[11], el[9], Air().density_kgpm3 * el[12]
+
+    def flow_loads(vc, w, sg, c_l, c_d, c_m):
+        """(F_t, F_n, couple) of one description: sg = +1 forward, −1 reversed."""
+        a = sg * pitch + kernel.atan2(w, sg * vc)
+        a = (a + math.pi) % (2.0 * math.pi) - math.pi
         u = math.hypot(vc, w)
-        if vc > 0:
-            a, sg, c_l, c_d = pitch + kernel.atan2(w, vc), 1.0, cl, cd
-        else:
-            a, sg, c_l, c_d = -pitch + kernel.atan2(w, -vc), -1.0, cl[::-1], cd[::-1]
-        lift, drag = np.interp(a, grid, c_l), np.interp(a, grid, c_d)
-        ft = qd * u * (lift * sg * w - drag * vc)
-        fn = qd * u * (lift * sg * vc + drag * w)
-        force = ft * el[3:6] + fn * el[6:9]
-        loads = _element_flow(params, vc, w)
-        np.testing.assert_allclose(loads[:3], force, rtol=0, atol=1e-14 * np.abs(force).max())
+        lift, drag, mom = (np.interp(a, grid, c) for c in (c_l, c_d, c_m))
+        return (
+            qd * u * (lift * sg * w - drag * vc),
+            qd * u * (lift * sg * vc + drag * w),
+            (qd * u * u * chord * mom),
+        )
+
+    for w in (-9.0, 0.3, 4.0, 11.0, 14.0 * abs(vc) + 8.0):
+        x = max(-1.0, min(1.0, vc / band))
+        s_b = 0.5 * x * (3.0 - x * x)
+        blend = 0.5 * (1.0 + s_b)
+        ft_f, fn_f, m_f = flow_loads(vc, w, 1.0, cl, cd, cm)
+        ft_r, fn_r, m_r = flow_loads(vc, w, -1.0, cl[::-1], cd[::-1], cm[::-1])
+        ft = blend * ft_f + (1.0 - blend) * ft_r
+        fn = blend * fn_f + (1.0 - blend) * fn_r
+        couple = blend * m_f - (1.0 - blend) * m_r
+        force = ft * t + fn * nrm
+        moment = np.cross(r + 0.25 * chord * s_b * t, force) + couple * span
+        want = np.concatenate([force, moment])
+        got = _element_flow(params, vc, w)
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-14 * np.abs(want).max())

@@ -24,12 +24,12 @@ import warnings
 
 import numpy as np
 
-from boomsim.airfoil._errors import DerivedReversedFlowWarning
+from boomsim.airfoil._errors import AirfoilInputError, DerivedReversedFlowWarning
 from boomsim.airfoil.polar import Polar
 from boomsim.airfoil.section import Section
 from boomsim.airfoil.thin import thin_polar
 
-__all__ = ["reversed_from_forward"]
+__all__ = ["covers_reversed", "reversed_from_forward"]
 
 
 def _table_angle_deg(forward: Polar, alpha_m_deg: np.ndarray) -> np.ndarray:
@@ -40,7 +40,8 @@ def _table_angle_deg(forward: Polar, alpha_m_deg: np.ndarray) -> np.ndarray:
     return np.where((a == 180.0) & (forward.alpha_deg[-1] < 180.0), -180.0, a)
 
 
-def _covers(forward: Polar, alpha_m_deg: np.ndarray) -> bool:
+def covers_reversed(forward: Polar, alpha_m_deg: np.ndarray) -> bool:
+    """Whether the forward table reaches ``180° − α_m`` for every ``α_m`` [deg] (case 1)."""
     a = _table_angle_deg(forward, alpha_m_deg)
     return bool(np.all((a >= forward.alpha_deg[0]) & (a <= forward.alpha_deg[-1])))
 
@@ -64,7 +65,7 @@ def _from_360(forward: Polar, alpha_m_deg: np.ndarray, name: str) -> Polar:
 
 
 def reversed_from_forward(
-    forward: Polar, section: Section, alpha_deg: np.ndarray, name: str
+    forward: Polar, section: Section | None, alpha_deg: np.ndarray, name: str
 ) -> Polar:
     """The reversed-flow polar of a forward-only table (module docstring), with a warning.
 
@@ -72,9 +73,9 @@ def reversed_from_forward(
     ----------
     forward : Polar
         The table's forward polar (of the Reynolds number selected).
-    section : Section
+    section : Section or None
         The section the table belongs to, in its forward frame; used only when the table does
-        not cover ``180° − α``.
+        not cover ``180° − α`` (None: then an :class:`AirfoilInputError`).
     alpha_deg : numpy.ndarray
         Incidences [deg] in the mirrored frame, strictly increasing, within [−180, 180].
     name : str
@@ -85,7 +86,7 @@ def reversed_from_forward(
     Polar
         ``flow="reversed"``; ``meta["derived"]`` is ``"forward-360"`` or ``"thin"``.
     """
-    if _covers(forward, alpha_deg):
+    if covers_reversed(forward, alpha_deg):
         warnings.warn(
             f"{name} has no reversed-flow rows; the reversed flow is its forward data at "
             "180 deg - alpha (the same section seen from the trailing edge)",
@@ -93,6 +94,11 @@ def reversed_from_forward(
             stacklevel=3,
         )
         return _from_360(forward, alpha_deg, name)
+    if section is None:
+        raise AirfoilInputError(
+            f"{name}: no rows with flow = 'reversed', and its forward data do not reach "
+            "180 deg - alpha to derive them from; add rows with flow = reversed"
+        )
     warnings.warn(
         f"{name} has no reversed-flow rows and does not reach 180 deg - alpha; the reversed flow "
         f"is thin-airfoil theory on the mirrored section {section.name!r} (--section); add rows "

@@ -230,7 +230,10 @@ def section_polar_360(
     if source is not None and str(source).lower().endswith(".csv"):
         tables = read_polar_csv(source)
         fwd = select_polar(tables, "forward", re, str(source))
-        rev = select_polar(tables, "reversed", re, str(source))
+        if all(p.flow == "forward" for p in tables):
+            rev = _derived_reversed(fwd, name, str(source))
+        else:
+            rev = select_polar(tables, "reversed", re, str(source))
         return _data_then_extension(fwd, rev, cd_max), _data_then_extension(rev, fwd, cd_max)
     src = source or "thin"
     span = 8.0 if src == "thin" else 12.0
@@ -239,6 +242,19 @@ def section_polar_360(
     fwd = compute_polar(sec, src, re, a, "forward")
     rev = compute_polar(sec, src, re, a, "reversed")
     return extend_360(fwd, cd_max, back=rev), extend_360(rev, cd_max, back=fwd)
+
+
+def _derived_reversed(forward: Polar, name: str, source: str) -> Polar:
+    """The reversed flow of a forward-only table over the incidences of its forward data
+    (:func:`~boomsim.airfoil._reversed.reversed_from_forward`, with its warning): the table's
+    own data at ``180° − α`` where it reaches there, else thin-airfoil theory on the section
+    ``name``. A table that is its own section (an arm's ``section = "x.csv"``) has no section
+    to fall back on: it must reach ``180° − α`` or hold both flows."""
+    try:
+        section = get_section(name)
+    except (ValueError, OSError):
+        section = None
+    return reversed_from_forward(forward, section, forward.alpha_deg, Path(source).name)
 
 
 def _window(polar: Polar) -> Polar:

@@ -40,9 +40,10 @@ STRING_KEYS = ("end_reason", "model", "error", "warnings")
 WARNINGS_SEPARATOR = "; "
 
 #: Flights per task when ``chunk_size`` is not given: ≥ 100 ms of work per task (a default paper
-#: flight costs ~0.65 ms on one core; a returning 6-DOF flight ~70 ms). The ``"parallel"``
-#: backend flies paper chunks on every thread: its chunks are that many times larger, so that
-#: the per-chunk table work stays below ~10 % of the time.
+#: flight costs ~0.65 ms on one core; a returning 6-DOF flight ~25 ms). The ``"parallel"``
+#: backend makes its chunks larger (:func:`default_chunk_size`): paper chunks as many times as
+#: it has threads, so that the per-chunk table work stays below ~10 % of the time, and 6-DOF
+#: chunks twice that, so that a thread idling at a chunk's end costs little.
 DEFAULT_CHUNK = {"paper": 200, "bet": 8}
 
 Case = tuple[int, dict[str, Any]]

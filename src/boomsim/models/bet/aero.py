@@ -128,6 +128,10 @@ def _element_sum(p, vx, vy, vz, wx, wy, wz, inflow):
     induced inflow along −z_b at an element at ``r``, ``v0·(1 + kx·(r·e_x) / R + ky·(r·e_y) / R)``
     [m/s] (``e_x``, ``e_y`` in-plane unit vectors, body frame, as 2-tuples).
     Returns ``(Fx, Fy, Fz, Mx, My, Mz)`` in the body frame [N, N·m].
+
+    Longer than the house limit on purpose: the tabulated element is written out in the loop,
+    since a helper that takes the tables makes numba count references to them on every call
+    (docs/bet.md, "Element loop written out").
     """
     elements, polars, log_re = p.elements, p.polars, p.log_re
     c = p

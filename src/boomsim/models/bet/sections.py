@@ -3,7 +3,8 @@
 ``section.mode = "constants"`` gives one linear section for the whole boomerang (per-arm
 sections are refused by the config). Otherwise each distinct section of the arms
 (:meth:`boomsim.config.Config.arm_sections`) is built once, from the polars of
-:func:`boomsim.airfoil.section_polar_360` (cached) at the launch Reynolds number of the mean
+:func:`boomsim.airfoil.section_polar_360` (computed for each flight, except the shipped table
+and the NeuralFoil/XFOIL polars cached on disk) at the launch Reynolds number of the mean
 chord of its elements, or, for the shipped standard table with ``section.reynolds =
 "element"``, at all its Reynolds numbers; :func:`boomsim.models.bet.params.pack_params` stacks
 them (docs/bet.md, "Kernel parameters").
