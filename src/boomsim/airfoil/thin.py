@@ -20,6 +20,7 @@ profile drag :data:`THIN_CD0` = 0.02, a typical value for a thin laminar section
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -59,6 +60,21 @@ class ThinAirfoil:
         return self.cla_per_rad * (np.asarray(alpha_rad, dtype=float) - self.alpha_l0_rad)
 
 
+@functools.lru_cache(maxsize=8)
+def _glauert_nodes(n_quad: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Gauss–Legendre nodes on θ ∈ (0, π): ``(θ, weights, x = (1 − cos θ)/2)``, read-only.
+
+    Computed once per node count: ``leggauss`` solves an eigenproblem, which was more than half
+    the cost of a thin-airfoil polar (and a 6-DOF flight with a computed section builds one)."""
+    t, w = np.polynomial.legendre.leggauss(n_quad)
+    theta = 0.5 * np.pi * (t + 1.0)
+    w = 0.5 * np.pi * w
+    x = 0.5 * (1.0 - np.cos(theta))
+    for a in (theta, w, x):
+        a.setflags(write=False)
+    return theta, w, x
+
+
 def thin_airfoil(section: Section, n_quad: int = _N_QUAD) -> ThinAirfoil:
     """Glauert integrals of the section's mean line (forward flow; mirror first for reversed).
 
@@ -69,10 +85,7 @@ def thin_airfoil(section: Section, n_quad: int = _N_QUAD) -> ThinAirfoil:
     n_quad : int
         Gauss–Legendre nodes on θ ∈ (0, π).
     """
-    t, w = np.polynomial.legendre.leggauss(int(n_quad))
-    theta = 0.5 * np.pi * (t + 1.0)
-    w = 0.5 * np.pi * w
-    x = 0.5 * (1.0 - np.cos(theta))
+    theta, w, x = _glauert_nodes(int(n_quad))
     dz = section.camber_slope(x)
     alpha_l0 = -np.sum(w * dz * (np.cos(theta) - 1.0)) / np.pi
     cm = 0.5 * np.sum(w * dz * (np.cos(2.0 * theta) - np.cos(theta)))
