@@ -215,8 +215,8 @@ def test_a_flat_plate_arm_changes_the_flight():
 
 def test_resampling_at_the_union_grid_is_exact():
     """Each section's tables interpolated on the stack's union grid equal its own tables
-    interpolated on its own grid, at random incidences over and beyond ±π (1e-15, measured
-    2.2e-16; the kernel's own look-up, and numpy's)."""
+    interpolated on its own grid, at random incidences over and beyond ±π (numpy's look-up,
+    1e-15, measured 2.2e-16; the kernel flies the stack in the union-grid case above)."""
     standard = kernel_section(config_from_dict(_data()), _params(config_from_dict(_data()))[1])[0]
     sections = [standard, _odd_section(1.0), _odd_section(0.5)]
     polars, _, ranges = stack_sections(sections)
@@ -231,10 +231,6 @@ def test_resampling_at_the_union_grid_is_exact():
                     got = np.interp(a, grid, polars[first + j, row])
                     want = np.interp(a, own[j, 0], own[j, row])
                     np.testing.assert_allclose(got, want, rtol=0, atol=1e-15)
-                for x in a[::20]:  # the kernel's reference look-up (cl, cd)
-                    got_k = aero._interp(polars[first + j], x)
-                    want_k = aero._interp(own[j], x)
-                    np.testing.assert_allclose(got_k, want_k, rtol=0, atol=1e-15)
 
 
 def test_resample_keeps_a_table_on_its_own_grid():

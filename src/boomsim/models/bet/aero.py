@@ -43,45 +43,6 @@ def atan2(y, x):
 
 
 @jit(inline="always")
-def _bracket(xs, a):
-    """Interval ``lo`` and fraction ``f`` of incidence ``a`` [rad] (wrapped into [−π, π)) in the
-    ascending grid ``xs``; held at the end values beyond the grid; ``f`` is NaN for a NaN ``a``.
-
-    The bracketing interval ``xs[lo] ≤ a < xs[lo + 1]`` is unique, so it is found from a guess
-    that is exact on a uniform grid (the shipped tables are 1° grids) and walked to the right
-    interval otherwise: the same interval, hence the same number, as a binary search.
-    """
-    if a < -math.pi or a >= math.pi:  # most incidences need no wrapping
-        a = a - 2.0 * math.pi * math.floor((a + math.pi) / (2.0 * math.pi))
-    if math.isnan(a):  # a NaN state: NaN loads (the integrator reports the failure)
-        return 0, a
-    m = xs.size
-    if a <= xs[0]:
-        return 0, 0.0
-    if a >= xs[m - 1]:
-        return m - 2, 1.0
-    lo = int((a - xs[0]) * ((m - 1) / (xs[m - 1] - xs[0])))
-    lo = min(max(lo, 0), m - 2)
-    while xs[lo] > a:
-        lo -= 1
-    while xs[lo + 1] <= a:
-        lo += 1
-    return lo, (a - xs[lo]) / (xs[lo + 1] - xs[lo])
-
-
-@jit
-def _interp(table, a):
-    """Linear interpolation of (cl, cd) = rows 1, 2 of ``table`` at incidence ``a`` [rad]."""
-    lo, f = _bracket(table[0], a)
-    if f == 1.0:  # beyond the right end: exactly the end values
-        return table[1, lo + 1], table[2, lo + 1]
-    return (
-        table[1, lo] + f * (table[1, lo + 1] - table[1, lo]),
-        table[2, lo] + f * (table[2, lo + 1] - table[2, lo]),
-    )
-
-
-@jit(inline="always")
 def _switch(vc, band):
     """Smoothed sign of ``V_c``: ``±1`` for ``|V_c| ≥ δ``, ``x(3 − x²)/2`` with ``x = V_c/δ`` inside
     (C¹; the weight of the forward-flow description is ``(1 + s)/2``)."""
@@ -183,7 +144,7 @@ def _element_sum(p, vx, vy, vz, wx, wy, wz, inflow):
         if tabulated:
             # The tabulated element, written out here: any helper that takes the tables makes
             # numba count references to them (six atomic operations per element, a third of
-            # the element's cost). Same arithmetic as the reference look-up ``_interp``.
+            # the element's cost).
             ft = fn = m_a = 0.0
             u = math.sqrt(vc * vc + w * w)
             if u != 0.0:
@@ -211,7 +172,10 @@ def _element_sum(p, vx, vy, vz, wx, wy, wz, inflow):
                             continue
                         sg = -1.0
                         a = -elements[i, 11] + atan2(w, -vc)
-                    # incidence a in the common grid alpha = polars[0, 0]: interval lo, fraction f
+                    # incidence a (wrapped into [−π, π)) in the common ascending grid
+                    # alpha = polars[0, 0]: the unique interval alpha[lo] ≤ a < alpha[lo + 1]
+                    # from a guess exact on a uniform grid (the shipped 1° tables), walked to the
+                    # right one otherwise; held at the end values beyond the grid
                     if a < -math.pi or a >= math.pi:
                         a = a - 2.0 * math.pi * math.floor((a + math.pi) / (2.0 * math.pi))
                     if math.isnan(a):  # a NaN state: NaN loads (the integrator reports it)

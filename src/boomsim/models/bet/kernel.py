@@ -46,7 +46,6 @@ import numpy as np
 
 from boomsim.models.bet.aero import (  # noqa: F401 (atan2, inflow_gradient re-exported)
     _element_sum,
-    _interp,
     atan2,
     inflow_gradient,
 )
