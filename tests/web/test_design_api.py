@@ -239,16 +239,13 @@ def test_release_normal_and_heading_symmetry(client):
         data = client.post("/api/fly", json=_example_throw(**base, handedness=hand)).json()
         normals[hand] = np.array(data["attitude"]["normal_t"])
         assert normals[hand][0] == pytest.approx(expected[hand], abs=1e-12)
-    # the mirror flies the same twin: equal to rounding, which can move the end event across
-    # one output time (one sample more or less)
-    n = min(len(normals["left"]), len(normals["right"]))
-    assert abs(len(normals["left"]) - len(normals["right"])) <= 1
-    assert np.allclose(normals["left"][:n] * [1, -1, 1], normals["right"][:n], atol=1e-9)
+    assert np.allclose(normals["left"] * [1, -1, 1], normals["right"], atol=1e-9)
     turned = client.post("/api/fly", json=_example_throw(**base, heading_deg=40.0)).json()
     # The same flight up to the integrator's tolerances, which the spinning disc's wobble grows
-    # over the flight: measured max 3e-4 in the first 0.5 s, 1.7e-2 by the end (4.4 s); a normal
+    # over the flight: measured max 5e-4 in the first 0.5 s, 2.6e-2 by the end (3.2 s); a normal
     # left unrotated would be off by up to sin 40° = 0.64.
     turned_n = np.array(turned["attitude"]["normal_t"])
+    # ... which can also move the end event across one output time (one sample less or more)
     m = min(len(turned_n), len(normals["right"]))
     assert abs(len(turned_n) - len(normals["right"])) <= 1
     diff = np.abs(turned_n[:m] - normals["right"][:m]).max(axis=1)
