@@ -120,8 +120,8 @@ def test_two_sections_load_as_the_sum_of_the_arms(arms, odd):
     the other on a flat plate (one table), in either order (the three-Re section first or after
     the flat plate's two tables), or on a section with a grid of its own (the stack on the
     union grid), the loads are those of arm 0 alone plus arm 1 alone, each with its own
-    one-section parameters. Zero spin, then spinning, tilted inflow (1e-14 of the largest
-    load: the order of the sum and the resampling round differently, measured 1.4e-16)."""
+    one-section parameters. Zero spin, then spinning, tilted inflow (1e-15 of the largest
+    load: the order of the sum and the resampling round differently, measured 2.8e-16)."""
     config = config_from_dict(_data(arms))
     mixed, geometry, _ = _params(config)
     sections, _ = kernel_section(config, geometry)
@@ -138,7 +138,7 @@ def test_two_sections_load_as_the_sum_of_the_arms(arms, odd):
         total = np.array(aero._element_sum(mixed, *state, inflow))
         parts = sum(np.array(aero._element_sum(p, *state, inflow)) for p in arms)
         assert np.abs(total).max() > 0.1  # loads to compare, not zeros
-        np.testing.assert_allclose(total, parts, rtol=0, atol=1e-14 * np.abs(total).max())
+        np.testing.assert_allclose(total, parts, rtol=0, atol=1e-15 * np.abs(total).max())
 
 
 def _write_table(path: Path, section: TabulatedSection) -> None:
