@@ -26,7 +26,7 @@ from starlette.concurrency import run_in_threadpool
 from boomsim.config import ConfigError
 from boomsim.web._errors import ApiError, config_error_details
 from boomsim.web._limits import Limits, section_name_errors
-from boomsim.web._requests import read_body, read_json_object, validated_config
+from boomsim.web._requests import only_keys, read_body, read_json_object, validated_config
 
 __all__ = ["DENSITY_RANGE_KGPM3", "OUTLINE_PARAMS", "add_design_routes", "preset_planform"]
 
@@ -239,11 +239,7 @@ def add_design_routes(app: FastAPI, runner: Any, limits: Limits) -> None:
     async def assess(request: Request) -> dict[str, Any]:
         """Will it come back? ``{"config": {...}, "n": N}`` in, ``boomsim assess --json`` out."""
         data = await read_json_object(request, limits)
-        unknown = sorted(set(data) - {"config", "n"})
-        if unknown:
-            raise ApiError.one(
-                422, f"body.{unknown[0]}", f"{unknown[0]}: unknown key (allowed: config, n)"
-            )
+        only_keys(data, ("config", "n"))
         config = validated_config(data.get("config", {}), limits)
         n = _assess_n(data.get("n"), limits)
         max_flights = min(300, limits.max_tune_flights)

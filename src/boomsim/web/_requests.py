@@ -14,12 +14,16 @@ from boomsim.config import Config, ConfigError, config_from_dict, loads_json
 from boomsim.web._errors import ApiError, config_error_details
 from boomsim.web._limits import Limits, limit_errors
 
-__all__ = ["read_body", "read_json_object", "validated_config"]
+__all__ = ["only_keys", "read_body", "read_json_object", "validated_config"]
 
 
-async def read_body(request: Request, limits: Limits, max_bytes: int | None = None) -> bytes:
+async def read_body(request: Request, limits: Limits | None, max_bytes: int | None = None) -> bytes:
     """The request body, at most ``max_bytes`` (default ``limits.max_body_bytes``), else 413."""
-    cap = limits.max_body_bytes if max_bytes is None else max_bytes
+    if max_bytes is None:
+        if limits is None:
+            raise TypeError("read_body needs limits or max_bytes")
+        max_bytes = limits.max_body_bytes
+    cap = max_bytes
     size = request.headers.get("content-length")
     if size is not None and size.isdigit() and int(size) > cap:
         raise ApiError.one(413, "body", f"request body over {cap} bytes, this server's limit")
@@ -51,6 +55,15 @@ async def read_json_object(request: Request, limits: Limits) -> dict[str, Any]:
             f", got {type(data).__name__}",
         )
     return data
+
+
+def only_keys(data: dict[str, Any], allowed: tuple[str, ...]) -> None:
+    """A 422 on the first key of the request object ``data`` that is not ``allowed``."""
+    unknown = sorted(set(data) - set(allowed))
+    if unknown:
+        raise ApiError.one(
+            422, f"body.{unknown[0]}", f"{unknown[0]}: unknown key (allowed: {', '.join(allowed)})"
+        )
 
 
 def validated_config(data: Any, limits: Limits | None) -> Config:

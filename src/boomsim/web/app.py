@@ -43,7 +43,7 @@ from boomsim.web._errors import (
     internal_error,
 )
 from boomsim.web._limits import Limits
-from boomsim.web._requests import read_body, read_json_object, validated_config
+from boomsim.web._requests import only_keys, read_body, read_json_object, validated_config
 
 __all__ = ["DEFAULT_TUNE_FREE", "create_app"]
 
@@ -444,11 +444,7 @@ def create_app(limits: Limits | None = None, warm_up: bool = False) -> FastAPI:
                 "throw tuning is not available in this boomsim (boomsim.studies.tune is missing)",
             )
         data = await read_json_object(request, limits)
-        unknown = sorted(set(data) - {"config", "free"})
-        if unknown:
-            raise ApiError.one(
-                422, f"body.{unknown[0]}", f"{unknown[0]}: unknown key (allowed: config, free)"
-            )
+        only_keys(data, ("config", "free"))
         config = validated_config(data.get("config", {}), limits)
         free = _free_keys(data.get("free"))
         result = await runner.run(

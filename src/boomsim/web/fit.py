@@ -11,7 +11,6 @@ failure is a JSON error ``{"detail": [{"loc", "msg"}]}`` naming the problem (``l
 from __future__ import annotations
 
 import io
-import json
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -19,8 +18,9 @@ from typing import Any
 
 from fastapi import FastAPI, Request
 
-from boomsim.config import Config, ConfigError
+from boomsim.config import Config, ConfigError, loads_json
 from boomsim.web._errors import ApiError, config_error_details
+from boomsim.web._requests import only_keys, read_body
 
 __all__ = ["FitLimits", "add_fit_routes"]
 
@@ -53,29 +53,14 @@ class FitLimits:
 
 
 async def _request_data(request: Request, limits: FitLimits) -> dict[str, Any]:
-    too_big = ApiError.one(
-        413, "body", f"request body over {limits.max_track_bytes} bytes, this server's limit"
-    )
-    size = request.headers.get("content-length")
-    if size is not None and size.isdigit() and int(size) > limits.max_track_bytes:
-        raise too_big
-    body = b""
-    async for chunk in request.stream():
-        body += chunk
-        if len(body) > limits.max_track_bytes:
-            raise too_big
+    body = await read_body(request, None, limits.max_track_bytes)
     try:
-        data = json.loads(body)
-    except (UnicodeDecodeError, ValueError, RecursionError) as exc:
-        text = str(exc)[:200] or type(exc).__name__
-        raise ApiError.one(422, "body", f"not valid JSON: {text}") from None
+        data = loads_json(body, "body")  # depth-bounded; names the problem
+    except ConfigError as exc:
+        raise ApiError.one(422, "body", str(exc)) from None
     if not isinstance(data, dict):
         raise ApiError.one(422, "body", "expected a JSON object with track_csv (the CSV text)")
-    unknown = sorted(set(data) - set(_KEYS))
-    if unknown:
-        raise ApiError.one(
-            422, f"body.{unknown[0]}", f"{unknown[0]}: unknown key (allowed: {', '.join(_KEYS)})"
-        )
+    only_keys(data, _KEYS)
     return data
 
 
