@@ -24,7 +24,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from boomsim.numerics.dopri5 import STATUS_EVENT, STATUS_FAILED, STATUS_MAX_STEPS, STATUS_T_END
+from boomsim.numerics.dopri5 import (
+    STATUS_EVENT,
+    STATUS_FAILED,
+    STATUS_MAX_STEPS,
+    STATUS_T_END,
+    _initial_step,
+)
 from boomsim.numerics.jit import jit
 
 __all__ = ["STATUS_EVENT", "STATUS_FAILED", "STATUS_MAX_STEPS", "STATUS_T_END", "dop853"]
@@ -358,24 +364,6 @@ def _dense_into(out, y, dense, x):
 
 
 @jit
-def _initial_step(rhs, t0, y0, f0, params, span, rtol, atol):
-    """Hairer's starting-step heuristic (scipy's ``select_initial_step``, estimator order 7)."""
-    scale = atol + rtol * np.abs(y0)
-    d0 = np.sqrt(np.mean((y0 / scale) ** 2))
-    d1 = np.sqrt(np.mean((f0 / scale) ** 2))
-    h0 = 1e-6 if (d0 < 1e-5 or d1 < 1e-5) else 0.01 * d0 / d1
-    h0 = min(h0, span)
-    y1 = y0 + h0 * f0
-    f1 = rhs(t0 + h0, y1, params)
-    d2 = np.sqrt(np.mean(((f1 - f0) / scale) ** 2)) / h0
-    if d1 <= 1e-15 and d2 <= 1e-15:
-        h1 = max(1e-6, h0 * 1e-3)
-    else:
-        h1 = (0.01 / max(d1, d2)) ** (1.0 / 8.0)
-    return min(100.0 * h0, h1, span)
-
-
-@jit
 def _locate(events, params, i_event, t, y, h, dense, g_old, buf):
     """Time fraction of the step at which ``events[i_event]`` crosses zero (Illinois method)."""
     a, b = 0.0, 1.0
@@ -468,7 +456,7 @@ def dop853(rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_
     k[0] = rhs(t, y, params)
     nfev = 1
     g = events(t, y, params)
-    h = min(_initial_step(rhs, t0, y0, k[0], params, t_end - t0, rtol, atol), h_max)
+    h = min(_initial_step(rhs, t0, y0, k[0], params, t_end - t0, rtol, atol, 8), h_max)
     nfev += 1
     y_new = np.empty(n)
     ytmp = np.empty(n)

@@ -132,8 +132,9 @@ def _dense(y, h, k, theta):
 
 
 @jit
-def _initial_step(rhs, t0, y0, f0, params, direction_span, rtol, atol):
-    """Hairer's starting-step heuristic (as scipy's ``select_initial_step``, order 5)."""
+def _initial_step(rhs, t0, y0, f0, params, direction_span, rtol, atol, order=5):
+    """Hairer's starting-step heuristic (as scipy's ``select_initial_step``), for a method whose
+    error estimator has order ``order`` (5 here; ``benchmarks/dop853.py`` passes 8)."""
     scale = atol + rtol * np.abs(y0)
     d0 = np.sqrt(np.mean((y0 / scale) ** 2))
     d1 = np.sqrt(np.mean((f0 / scale) ** 2))
@@ -145,7 +146,7 @@ def _initial_step(rhs, t0, y0, f0, params, direction_span, rtol, atol):
     if d1 <= 1e-15 and d2 <= 1e-15:
         h1 = max(1e-6, h0 * 1e-3)
     else:
-        h1 = (0.01 / max(d1, d2)) ** (1.0 / 5.0)
+        h1 = (0.01 / max(d1, d2)) ** (1.0 / order)
     return min(100.0 * h0, h1, direction_span)
 
 
