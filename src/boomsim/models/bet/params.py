@@ -271,8 +271,11 @@ def resample(table: np.ndarray, grid: np.ndarray) -> np.ndarray:
     Linear interpolation between a table's breakpoints, evaluated at a superset of them, leaves
     the interpolant unchanged (each new point lies on the segment it splits), and beyond the
     table's ends the kernel holds the end values as :func:`numpy.interp` does: the stack on
-    ``grid`` interpolates to the same coefficients at every incidence, to rounding.
+    ``grid`` interpolates to the same coefficients at every incidence, to rounding. A table
+    already on ``grid`` is returned as it is.
     """
+    if table.shape[2] == grid.size and np.all(table[0, 0] == grid):
+        return table
     out = np.empty((table.shape[0], 4, grid.size))
     out[:, 0] = grid
     for j in range(table.shape[0]):
@@ -298,8 +301,7 @@ def stack_sections(sections) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     for fwd, rev, log_re in tables:
         first.append(start)
         for table in (fwd, rev):
-            same = table.shape[2] == grid.size and np.all(table[0, 0] == grid)
-            blocks.append(table if same else resample(table, grid))
+            blocks.append(resample(table, grid))
             logs.append(log_re)
             start += table.shape[0]
     counts = [t[2].size for t in tables]
