@@ -7,14 +7,16 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
-import pandas as pd
 
 from boomsim._io import atomic_file
 from boomsim._version import __version__
 from boomsim.config import Config, config_from_dict
+
+if TYPE_CHECKING:  # pandas costs half a second to import: only where a table is made
+    import pandas as pd
 
 __all__ = ["SUMMARY_KEYS", "Flight", "SavedFlight", "load_flight", "make_summary"]
 
@@ -179,6 +181,8 @@ class Flight:
 
     def to_dataframe(self) -> pd.DataFrame:
         """The time series as a table, one row per output time."""
+        import pandas as pd
+
         return pd.DataFrame({k: np.asarray(v) for k, v in self.series.items()})
 
     def metadata(self) -> dict[str, Any]:
@@ -231,6 +235,8 @@ class Flight:
 
 def load_flight(path: str | Path) -> Flight:
     """Read a flight written by :meth:`Flight.save` (the raw state is not stored: empty)."""
+    import pandas as pd
+
     path = Path(path)
     table = pd.read_parquet(path) if path.suffix == ".parquet" else pd.read_csv(path)
     meta = json.loads(path.with_suffix(".json").read_text())
