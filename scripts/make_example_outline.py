@@ -1,7 +1,7 @@
 """Draw examples/classic-two-blader.svg and import it into examples/classic-two-blader.toml.
 
 Run from the repository root. The TOML is what ``boomsim planform from-outline`` writes, plus
-the returning throw that ``boomsim assess`` finds for it (tested in tests/outline).
+the returning throw that ``boomsim assess`` finds for it (tested in tests/geometry).
 
 Two tapered arms with round tips, 110° between them: each arm is the convex hull of a 50 mm
 circle at the elbow and a 40 mm circle 240 mm out. The SVG is in millimetres (width/height in

@@ -3,7 +3,7 @@
 Read from ``data/presets.json``, so that the config can validate ``boomerang.preset`` and give the
 paper model a preset's inertia without importing a flight model. The planforms themselves live
 in :mod:`boomsim.geometry.planform`; a test checks that this file matches them bit for bit
-(``tests/unit/test_catalog.py`` rewrites it when a planform changes).
+(``tests/test_catalog.py`` rewrites it when a planform changes).
 """
 
 from __future__ import annotations

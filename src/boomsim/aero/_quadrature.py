@@ -121,7 +121,7 @@ def _integrate_all(chi: float, defs: dict, ks: dict[str, float]) -> dict[str, fl
 
     # Above χ ≈ 70 QUADPACK reports "round-off detected" on these polynomial integrands of size
     # χ²: it cannot reach epsrel 1e-12, yet the results agree with the closed forms to 2e-14 up
-    # to χ = 1000 (tests/numerics/test_averaged_vs_quadrature.py). The warning is not the user's.
+    # to χ = 1000 (tests/aero/test_averaged_vs_quadrature.py). The warning is not the user's.
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", IntegrationWarning)
         return _integrate_each(chi, defs, ks)

@@ -1,6 +1,6 @@
 """Friendly layer of the paper's level-flight model: config → kernel parameters → Flight.
 
-Choices the paper leaves open (documented in docs/model.md, tested in tests/physics):
+Choices the paper leaves open (documented in docs/model.md, tested in tests/models/paper):
 
 * **Trim** (``model.trim``, default on): Cl0+ is set at launch so that the precession rate that
   the rolling moment drives (Eq. 25 in steady state) equals the turn rate of the level flight,

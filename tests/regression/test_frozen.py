@@ -4,7 +4,7 @@ This is a **regression pin**, not a physics oracle: the recorded values are what
 before the restructure of issue 11 (one package per flight model). Every float is compared bit
 for bit (stored as ``float.hex``), so a reorganisation of the code that changes any number, even
 in the last bit, fails here. Refresh the record only for an intended change of the numbers:
-``python tests/unit/test_frozen.py`` rewrites ``tests/data/frozen/frozen.json``.
+``python tests/regression/test_frozen.py`` rewrites ``tests/data/frozen/frozen.json``.
 """
 
 from __future__ import annotations

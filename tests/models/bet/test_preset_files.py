@@ -32,7 +32,7 @@ from boomsim.presets import (
 )
 from boomsim.simulate import simulate
 
-PINS = json.loads((Path(__file__).parents[1] / "data" / "preset_summaries_before.json").read_text())
+PINS = json.loads((Path(__file__).parents[2] / "data" / "preset_summaries_before.json").read_text())
 
 
 @pytest.mark.parametrize("name", list(presets()))

@@ -29,7 +29,7 @@ from boomsim.presets import returning_throw
 from boomsim.simulate import simulate
 
 RNG = np.random.default_rng(13)
-EXAMPLES = Path(__file__).parents[2] / "examples"
+EXAMPLES = Path(__file__).parents[3] / "examples"
 
 
 def _data(sections=(None, None), section=None, **changes) -> dict:

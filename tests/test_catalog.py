@@ -2,7 +2,7 @@
 
 Oracle: an independent recomputation from :mod:`boomsim.geometry.planform` (the inertia as the
 spin average of the planform's tensor, ``I_x = (I_xx + I_yy)/2``), compared bit for bit — JSON
-writes floats with ``repr``, which round-trips exactly. ``python tests/unit/test_catalog.py``
+writes floats with ``repr``, which round-trips exactly. ``python tests/test_catalog.py``
 rewrites the file after an intended change of a planform.
 """
 
@@ -15,7 +15,7 @@ from boomsim import catalog
 from boomsim.geometry.elements import mass_properties
 from boomsim.geometry.planform import PRESETS
 
-DATA = Path(__file__).resolve().parents[2] / "src" / "boomsim" / "data" / "presets.json"
+DATA = Path(__file__).resolve().parents[1] / "src" / "boomsim" / "data" / "presets.json"
 
 
 def expected() -> dict:
