@@ -1,14 +1,20 @@
-"""Config text parsed safely (depth-bounded TOML and JSON), and config errors as one line.
+"""Config text parsed safely (depth- and number-bounded TOML and JSON), and config errors as
+one line.
 
 Nothing here knows the config's keys (that is :mod:`boomsim.config`); this module only makes
 sure that no text — a file, a ``--set`` value, a request body — reaches recursive code (the
-parsers' own, pydantic's, ``repr``) nested deeper than :data:`MAX_DEPTH`, or with a key that is
-not text, and that every failure is a :class:`ConfigError` naming where the text came from.
+parsers' own, pydantic's, ``repr``) nested deeper than :data:`MAX_DEPTH`, with a key that is
+not text, or with a number no config can mean (more than :data:`MAX_NUMBER_DIGITS` digits, which
+Python cannot even turn back into text past 4,300; a float literal that overflows to infinity;
+JSON's ``NaN``/``Infinity``), and that every failure is a :class:`ConfigError` naming where the
+text came from — the dotted key of a bad number (``throw.speed_mps = 1111…1111 (5000 digits):
+...``).
 """
 
 from __future__ import annotations
 
 import json
+import math
 import re
 import tomllib
 import typing
@@ -19,6 +25,7 @@ from pydantic import BaseModel, ValidationError
 
 __all__ = [
     "MAX_DEPTH",
+    "MAX_NUMBER_DIGITS",
     "ConfigError",
     "check_depth",
     "format_errors",
@@ -37,6 +44,62 @@ class ConfigError(ValueError):
 #: (``air.wind_mps[0]``); the bound stops a hostile file before any recursive code sees it.
 MAX_DEPTH = 16
 
+#: Most digits a number of a config text may have (a float carries 17 significant digits; 100
+#: leaves room for any honest literal). Python reads no int of more than 4,300 digits from text
+#: (``sys.get_int_max_str_digits``), and a longer number is never meant.
+MAX_NUMBER_DIGITS = 100
+_MAX_INT_BITS = math.ceil(MAX_NUMBER_DIGITS * math.log2(10))
+
+
+class _BadNumber:
+    """A number literal the parsers refused, left in the tree so that the walk of
+    :func:`check_depth` can name its key: its text (cut short) and what is wrong with it."""
+
+    __slots__ = ("problem", "text")
+
+    def __init__(self, text: str, problem: str) -> None:
+        self.text, self.problem = _short_number(text), problem
+
+
+def _short_number(text: str) -> str:
+    digits = sum(c.isdigit() for c in text)
+    return text if len(text) <= 24 else f"{text[:10]}...{text[-6:]} ({digits} digits)"
+
+
+def _too_many_digits(text: str) -> bool:
+    return len(text) > MAX_NUMBER_DIGITS and sum(c.isdigit() for c in text) > MAX_NUMBER_DIGITS
+
+
+_DIGITS_PROBLEM = f"more than {MAX_NUMBER_DIGITS} digits (a config number has at most that many)"
+_FINITE_PROBLEM = "not a finite number (allowed: |x| < 1.8e308)"
+
+
+def _json_int(text: str) -> int | _BadNumber:
+    return _BadNumber(text, _DIGITS_PROBLEM) if _too_many_digits(text) else int(text)
+
+
+def _float_or_bad(text: str, literal_inf: bool) -> float | _BadNumber:
+    if _too_many_digits(text):
+        return _BadNumber(text, _DIGITS_PROBLEM)
+    value = float(text)
+    if not math.isfinite(value) and not literal_inf:
+        return _BadNumber(text, _FINITE_PROBLEM)  # 1e999: an overflow, never meant as inf
+    return value
+
+
+def _json_float(text: str) -> float | _BadNumber:
+    return _float_or_bad(text, literal_inf=False)
+
+
+def _json_constant(text: str) -> _BadNumber:
+    return _BadNumber(text, f"{_FINITE_PROBLEM}; {text} is not JSON")
+
+
+def _toml_float(text: str) -> float | _BadNumber:
+    # TOML spells inf and nan out (``inf``, ``-nan``): those are left to the config's checks,
+    # which name the key and its range; an overflowing literal (1e999) is refused here.
+    return _float_or_bad(text, literal_inf=text.lstrip("+-") in ("inf", "nan"))
+
 
 def short_repr(value: Any, limit: int = 60) -> str:
     """``repr(value)`` cut to ``limit`` characters (a pasted megabyte is not repeated back)."""
@@ -44,9 +107,12 @@ def short_repr(value: Any, limit: int = 60) -> str:
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
-def check_depth(data: Any, what: str = "config", max_depth: int = MAX_DEPTH) -> None:
-    """Raise :class:`ConfigError` when ``data`` nests deeper than ``max_depth`` (iterative), or
-    has a key that is not text (a JSON key may be a lone surrogate, which no file can hold).
+def check_depth(
+    data: Any, what: str = "config", max_depth: int = MAX_DEPTH, root: str = ""
+) -> None:
+    """Raise :class:`ConfigError` when ``data`` nests deeper than ``max_depth`` (iterative), has
+    a key that is not text (a JSON key may be a lone surrogate, which no file can hold), or holds
+    a number of more than :data:`MAX_NUMBER_DIGITS` digits or one a parser refused.
 
     Parameters
     ----------
@@ -56,21 +122,37 @@ def check_depth(data: Any, what: str = "config", max_depth: int = MAX_DEPTH) -> 
         What the tree is, for the message (``"config"``, a file name).
     max_depth : int
         Levels allowed; a scalar is 0 deep, ``{"a": 1}`` 1 deep.
+    root : str
+        The dotted key of ``data`` itself in messages about a number (``"--set throw.x"``);
+        ``""``: the tree is a whole config (keys are named from its top, ``data`` itself as
+        ``what``).
     """
-    stack = [(data, 0)]
+    stack = [(data, 0, root)]
     while stack:
-        node, depth = stack.pop()
+        node, depth, key = stack.pop()
         if not isinstance(node, dict | list | tuple):
+            _check_number(node, key or what)
             continue
         if depth >= max_depth:
             raise _too_deep(what, max_depth)
         if isinstance(node, dict):
-            for key in node:
-                if not isinstance(key, str) or not _is_text(key):
-                    raise ConfigError(f"{what}: the key {short_repr(key)} is not valid text")
-            stack.extend((child, depth + 1) for child in node.values())
+            for name in node:
+                if not isinstance(name, str) or not _is_text(name):
+                    raise ConfigError(f"{what}: the key {short_repr(name)} is not valid text")
+            prefix = f"{key}." if key else ""
+            stack.extend((child, depth + 1, prefix + _short_key(k)) for k, child in node.items())
         else:
-            stack.extend((child, depth + 1) for child in node)
+            stack.extend((child, depth + 1, f"{key}[{i}]") for i, child in enumerate(node))
+
+
+def _check_number(value: Any, key: str) -> None:
+    """A :class:`ConfigError` naming ``key`` for a refused literal or an int too long to mean."""
+    if isinstance(value, _BadNumber):
+        raise ConfigError(f"{key} = {value.text}: {value.problem}")
+    if isinstance(value, int) and value.bit_length() > _MAX_INT_BITS:
+        # never str(value): past 4,300 digits Python refuses to write it
+        digits = math.floor(math.log10(abs(value))) + 1  # log10 takes any int
+        raise ConfigError(f"{key} = an integer of {digits} digits: {_DIGITS_PROBLEM}")
 
 
 def _is_text(text: str) -> bool:
@@ -86,21 +168,82 @@ def _too_deep(what: str, max_depth: int = MAX_DEPTH) -> ConfigError:
 
 
 def loads_toml(text: str, what: str = "config") -> dict[str, Any]:
-    """Parse TOML text, depth-bounded; any failure is a :class:`ConfigError` naming ``what``."""
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(f"{what}: not valid TOML ({exc})") from None
-    except RecursionError:
-        raise _too_deep(what) from None
+    """Parse TOML text, depth- and number-bounded; any failure is a :class:`ConfigError` naming
+    ``what`` (or, for a bad number, its dotted key)."""
+    data = _parse_toml(text, what)
     check_depth(data, what)
     return data
 
 
-def loads_json(text: str | bytes, what: str = "config") -> Any:
-    """Parse JSON text, depth-bounded; any failure is a :class:`ConfigError` naming ``what``."""
+#: An integer literal of TOML too long for Python to read (``int`` refuses past 4,300 digits).
+_LONG_INT = re.compile(r"(?<![\w.\"'])[+-]?\d[\d_]{" + str(MAX_NUMBER_DIGITS) + r",}(?![\w.])")
+
+
+def _parse_toml(text: str, what: str) -> Any:
     try:
-        data = json.loads(text)
+        return tomllib.loads(text, parse_float=_toml_float)
+    except tomllib.TOMLDecodeError as exc:
+        raise ConfigError(f"{what}: not valid TOML ({exc})") from None
+    except RecursionError:
+        raise _too_deep(what) from None
+    except ValueError:  # an int past Python's digit limit: tomllib cannot hook its ints
+        pass
+    # Read it again with each long integer as a marker string, so that the walk names its key.
+    markers: dict[str, _BadNumber] = {}
+
+    def mark(match: re.Match[str]) -> str:
+        marker = f"\ue000{len(markers)}"
+        markers[marker] = _BadNumber(match.group().replace("_", ""), _DIGITS_PROBLEM)
+        return f'"{marker}"'
+
+    try:
+        data = tomllib.loads(_LONG_INT.sub(mark, text), parse_float=_toml_float)
+    except (ValueError, RecursionError):
+        data = None
+    found = _find_markers(data, markers)
+    if found is not None:
+        return found
+    raise ConfigError(f"{what}: a number of {_DIGITS_PROBLEM}")
+
+
+def _find_markers(data: Any, markers: dict[str, _BadNumber]) -> Any:
+    """``data`` with its marker strings back as the refused numbers, or None if it has none."""
+    if data is None:
+        return None
+    hit = False
+
+    def back(node: Any) -> Any:
+        nonlocal hit
+        if isinstance(node, str) and node in markers:
+            hit = True
+            return markers[node]
+        return node
+
+    stack = [data]
+    while stack:  # iterative: the tree was read, so it is at most tomllib's depth
+        node = stack.pop()
+        if isinstance(node, dict):
+            for key, child in node.items():
+                node[key] = back(child)
+                stack.append(child)
+        elif isinstance(node, list):
+            node[:] = [back(child) for child in node]
+            stack.extend(node)
+    return data if hit else None
+
+
+def loads_json(text: str | bytes, what: str = "config") -> Any:
+    """Parse JSON text, depth- and number-bounded; any failure is a :class:`ConfigError` naming
+    ``what`` (or, for a bad number, its dotted key).
+
+    A number is read by bounded parsers: more than :data:`MAX_NUMBER_DIGITS` digits, a float
+    that overflows (``1e999``) and the non-JSON ``NaN``/``Infinity`` are refused, naming the
+    key they sit at (``air.wind_mps[1] = ...``).
+    """
+    try:
+        data = json.loads(
+            text, parse_int=_json_int, parse_float=_json_float, parse_constant=_json_constant
+        )
     except (UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise ConfigError(f"{what}: not valid JSON ({exc})") from None
     except RecursionError:
@@ -122,16 +265,17 @@ def parse_value(text: str, what: str | None = None) -> Any:
     Raises
     ------
     ConfigError
-        When the literal nests deeper than :data:`MAX_DEPTH`.
+        When the literal nests deeper than :data:`MAX_DEPTH`, or holds a number of more than
+        :data:`MAX_NUMBER_DIGITS` digits (the message starts with ``what``).
     """
     what = what or f"value {short_repr(text)}"
     try:
-        value = tomllib.loads(f"v = {text}")["v"]
-    except tomllib.TOMLDecodeError:
-        return text
-    except RecursionError:
-        raise _too_deep(what) from None
-    check_depth(value, what)
+        value = _parse_toml(f"v = {text}", what)["v"]
+    except ConfigError as exc:
+        if str(exc).startswith(f"{what}: not valid TOML"):
+            return text
+        raise
+    check_depth(value, what, root=what)
     return value
 
 

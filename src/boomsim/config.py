@@ -27,6 +27,7 @@ from boomsim._config_boomerang import DERIVED_KEYS, Arm, Boomerang
 from boomsim._config_node import _Node
 from boomsim._config_text import (
     MAX_DEPTH,
+    MAX_NUMBER_DIGITS,
     ConfigError,
     check_depth,
     format_errors,
@@ -39,6 +40,7 @@ from boomsim._config_text import (
 __all__ = [
     "DERIVED_KEYS",
     "MAX_DEPTH",
+    "MAX_NUMBER_DIGITS",
     "Air",
     "Arm",
     "Boomerang",

@@ -91,6 +91,40 @@ def config_trees(
     return st.one_of(tables, tables, tables, wrong_top, deep_tree)
 
 
+#: A stand-in for a number no encoder writes (json and tomli_w refuse an int past 4,300 digits):
+#: a fuzzer puts it in a tree and replaces it, quoted, in the text by one of :data:`HUGE_LITERALS`
+#: (issue 19, part 2, item 3).
+HUGE_MARK = "@@huge-number@@"
+HUGE_LITERALS = st.sampled_from(
+    [
+        "1" * 5000,
+        "-" + "9" * 4400,
+        "1" * 150,
+        "0." + "1" * 5000,
+        "1" + "0" * 400 + ".5",
+        "1e999",
+        "-1e999",
+        "1" * 5000 + "e-4990",
+    ]
+)
+
+
+def huge_number_trees() -> st.SearchStrategy[dict[str, Any]]:
+    """A real table whose real key holds :data:`HUGE_MARK`, alone or in a list."""
+    return st.builds(
+        lambda table_key, in_list: {
+            table_key[0]: {table_key[1]: [0, HUGE_MARK] if in_list else HUGE_MARK}
+        },
+        st.sampled_from([(t, k) for t in TABLES for k in KEYS[t]]),
+        st.booleans(),
+    )
+
+
+def with_huge_number(text: str, literal: str) -> str:
+    """``text`` with the quoted :data:`HUGE_MARK` replaced by ``literal``."""
+    return text.replace(f'"{HUGE_MARK}"', literal)
+
+
 def names_a_field(message: str, origin: str = "") -> bool:
     """True when the error starts with what it is about: a config key or table
     (``throw.speed_mps = ...``), an unknown key (``foo: unknown key``), ``config``, or
@@ -100,4 +134,7 @@ def names_a_field(message: str, origin: str = "") -> bool:
     first = message.split("; ", 1)[0]
     head = first.split(": ", 1)[0].split(" = ", 1)[0]
     quoted = head[:1] in ("'", '"')  # an odd key is shown as its repr
-    return head == "config" or head.split(".")[0] in TABLES or quoted or ": unknown key (" in first
+    # a refused number names the key it sits at, known or not (issue 19, part 2, item 3)
+    number = " = " in first and ("digits" in first or "not a finite number" in first)
+    known = head.split(".")[0] in TABLES
+    return head == "config" or known or quoted or number or ": unknown key (" in first

@@ -14,7 +14,7 @@ import json
 import os
 import warnings
 
-from _fuzz_strategies import config_trees
+from _fuzz_strategies import HUGE_LITERALS, config_trees, huge_number_trees, with_huge_number
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -48,14 +48,18 @@ def _short(tree, short: bool):
 
 @FUZZ
 @given(
-    tree=st.one_of(config_trees(surrogates=True), st.lists(st.integers(), max_size=2)),
+    tree=st.one_of(
+        config_trees(surrogates=True), st.lists(st.integers(), max_size=2), huge_number_trees()
+    ),
     short=st.booleans(),
+    huge=HUGE_LITERALS,
 )
-def test_fuzz_api_fly(tree, short):
+def test_fuzz_api_fly(tree, short, huge):
     try:
         body = json.dumps(_short(tree, short))  # NaN and Infinity as JSON's common extension
     except RecursionError:
         return
+    body = with_huge_number(body, huge)  # a 5000-digit number, 1e999 (issue 19, part 2, item 3)
     response = CLIENT.post("/api/fly", content=body, headers={"content-type": "application/json"})
     assert response.status_code in (200, 413, 422), (body[:300], response.text[:300])
     data = response.json()  # always JSON

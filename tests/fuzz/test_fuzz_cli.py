@@ -13,7 +13,16 @@ import os
 
 import tomli_w
 import typer
-from _fuzz_strategies import KEYS, ODD_CHARS, TABLES, config_trees, names_a_field
+from _fuzz_strategies import (
+    HUGE_LITERALS,
+    KEYS,
+    ODD_CHARS,
+    TABLES,
+    config_trees,
+    huge_number_trees,
+    names_a_field,
+    with_huge_number,
+)
 from click.testing import CliRunner
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -40,6 +49,7 @@ SET_VALUE = st.one_of(
     st.sampled_from(["true", "1e999", "-0.0", "nan", "[1,2]", "{a=1}", "[/x]", ":smile:", ""]),
     st.text(st.sampled_from(ODD_CHARS), max_size=15),
     st.integers(10, 1500).map(lambda d: "[" * d + "]" * d),
+    HUGE_LITERALS,  # a 5000-digit number, 1e999 (issue 19, part 2, item 3)
 )
 
 
@@ -52,13 +62,14 @@ def _toml(tree) -> str:
 
 @FUZZ
 @given(
-    tree=config_trees(surrogates=False, nan=True, deep=False),
+    tree=st.one_of(config_trees(surrogates=False, nan=True, deep=False), huge_number_trees()),
     sets=st.lists(st.tuples(DOTTED, SET_VALUE), max_size=2),
+    huge=HUGE_LITERALS,
 )
-def test_fuzz_cli_fly(tree, sets, tmp_path_factory):
+def test_fuzz_cli_fly(tree, sets, huge, tmp_path_factory):
     base = tmp_path_factory.getbasetemp()
     path = base / "fuzz.toml"
-    path.write_text(_toml(tree), encoding="utf-8")
+    path.write_text(with_huge_number(_toml(tree), huge), encoding="utf-8")
     args = ["fly", str(path), "--no-plots", "--json", "--out", str(base / "out")]
     for key, value in sets:
         args += ["--set", f"{key}={value}"]

@@ -11,7 +11,14 @@ import json
 import os
 
 import tomli_w
-from _fuzz_strategies import ODD_CHARS, config_trees, names_a_field
+from _fuzz_strategies import (
+    HUGE_LITERALS,
+    ODD_CHARS,
+    config_trees,
+    huge_number_trees,
+    names_a_field,
+    with_huge_number,
+)
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -57,25 +64,31 @@ DEEP_TOML = st.builds(
 
 @FUZZ
 @given(
-    tree=config_trees(surrogates=False, deep=False),
+    tree=st.one_of(config_trees(surrogates=False, deep=False), huge_number_trees()),
     text=st.one_of(
         st.none(), st.none(), st.none(), DEEP_TOML, st.text(st.sampled_from(ODD_CHARS), max_size=40)
     ),
+    huge=HUGE_LITERALS,
 )
-def test_fuzz_toml_files(tree, text, tmp_path_factory):
+def test_fuzz_toml_files(tree, text, huge, tmp_path_factory):
     path = tmp_path_factory.getbasetemp() / "fuzz.toml"
     if text is None:
-        text = _toml_text(tree) or ""
+        text = with_huge_number(_toml_text(tree) or "", huge)
     path.write_text(text, encoding="utf-8")
     _load(path)
 
 
 @FUZZ
-@given(tree=st.one_of(config_trees(surrogates=True), st.lists(st.integers(), max_size=2)))
-def test_fuzz_json_files(tree, tmp_path_factory):
+@given(
+    tree=st.one_of(
+        config_trees(surrogates=True), st.lists(st.integers(), max_size=2), huge_number_trees()
+    ),
+    huge=HUGE_LITERALS,
+)
+def test_fuzz_json_files(tree, huge, tmp_path_factory):
     path = tmp_path_factory.getbasetemp() / "fuzz.json"
     try:
-        text = json.dumps(tree)
+        text = with_huge_number(json.dumps(tree), huge)
     except RecursionError:
         return
     path.write_text(text, encoding="utf-8")

@@ -14,7 +14,7 @@ from boomsim.config import Config, ConfigError, config_from_dict, loads_json
 from boomsim.web._errors import ApiError, config_error_details
 from boomsim.web._limits import Limits, limit_errors
 
-__all__ = ["only_keys", "read_body", "read_json_object", "validated_config"]
+__all__ = ["only_keys", "parse_json_body", "read_body", "read_json_object", "validated_config"]
 
 
 async def read_body(request: Request, limits: Limits | None, max_bytes: int | None = None) -> bytes:
@@ -43,10 +43,7 @@ async def read_json_object(request: Request, limits: Limits) -> dict[str, Any]:
     body = await read_body(request, limits)
     if not body.strip():
         return {}
-    try:
-        data = loads_json(body, "body")  # depth-bounded; names the problem
-    except ConfigError as exc:
-        raise ApiError.one(422, "body", str(exc)) from None
+    data = parse_json_body(body)
     if not isinstance(data, dict):
         raise ApiError.one(
             422,
@@ -55,6 +52,16 @@ async def read_json_object(request: Request, limits: Limits) -> dict[str, Any]:
             f", got {type(data).__name__}",
         )
     return data
+
+
+def parse_json_body(body: bytes) -> Any:
+    """The one parser of request bodies: depth- and number-bounded JSON
+    (:func:`boomsim.config.loads_json`); a failure is a 422 whose ``loc`` is the key of a bad
+    number (``throw.speed_mps``), else ``body``."""
+    try:
+        return loads_json(body, "body")
+    except ConfigError as exc:
+        raise ApiError(422, config_error_details(str(exc))) from None
 
 
 def only_keys(data: dict[str, Any], allowed: tuple[str, ...]) -> None:

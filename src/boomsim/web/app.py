@@ -430,8 +430,8 @@ def create_app(limits: Limits | None = None, warm_up: bool = False) -> FastAPI:
             data = loads_toml(body.decode("utf-8"), "toml")
         except UnicodeDecodeError as exc:
             raise ApiError.one(422, "toml", f"not UTF-8 text: {exc}") from None
-        except ConfigError as exc:
-            raise ApiError.one(422, "toml", str(exc)) from None
+        except ConfigError as exc:  # "toml: not valid TOML (...)", or a bad number's key
+            raise ApiError(422, config_error_details(str(exc))) from None
         return {"config": validated_config(data, None).to_dict()}
 
     @app.post("/api/tune")

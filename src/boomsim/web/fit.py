@@ -18,9 +18,9 @@ from typing import Any
 
 from fastapi import FastAPI, Request
 
-from boomsim.config import Config, ConfigError, loads_json
+from boomsim.config import Config, ConfigError
 from boomsim.web._errors import ApiError, config_error_details
-from boomsim.web._requests import only_keys, read_body
+from boomsim.web._requests import only_keys, parse_json_body, read_body
 
 __all__ = ["FitLimits", "add_fit_routes"]
 
@@ -54,10 +54,7 @@ class FitLimits:
 
 async def _request_data(request: Request, limits: FitLimits) -> dict[str, Any]:
     body = await read_body(request, None, limits.max_track_bytes)
-    try:
-        data = loads_json(body, "body")  # depth-bounded; names the problem
-    except ConfigError as exc:
-        raise ApiError.one(422, "body", str(exc)) from None
+    data = parse_json_body(body)  # depth- and number-bounded; names the problem
     if not isinstance(data, dict):
         raise ApiError.one(422, "body", "expected a JSON object with track_csv (the CSV text)")
     only_keys(data, _KEYS)
