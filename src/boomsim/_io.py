@@ -1,4 +1,10 @@
-"""Outputs whole or not at all: files are written under a temporary name, then renamed.
+"""Files in and out: inputs read through one bounded reader, outputs whole or not at all.
+
+Every file boomsim reads (configs, outlines, tracks, ``.dat`` sections, polar tables, saved
+flights) goes through :func:`read_bounded_bytes` or :func:`read_bounded_text`: the path is
+resolved (symlinks followed), anything but a regular file (a folder, a FIFO, a device such as
+``/dev/zero``, a socket) is refused, and the reading stops one byte past the cap — the size the
+file system reports is never trusted (``/dev/zero`` and ``/proc`` files report 0).
 
 Every writer of boomsim (``Flight.save``, the CLI's ``--out`` folders, the figures, the studies'
 tables) goes through :func:`atomic_file` or :class:`StagedOutputs`, so that a failure while
@@ -12,11 +18,114 @@ import contextlib
 import os
 import secrets
 import shutil
+import stat
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
-__all__ = ["StagedOutputs", "atomic_file"]
+__all__ = ["StagedOutputs", "atomic_file", "read_bounded_bytes", "read_bounded_text"]
+
+_CHUNK = 1 << 20
+
+
+def _kind_of(mode: int) -> str:
+    """What a file that is not a regular file is, in words."""
+    if stat.S_ISDIR(mode):
+        return "a folder"
+    if stat.S_ISFIFO(mode):
+        return "a FIFO (named pipe)"
+    if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
+        return "a device"
+    if stat.S_ISSOCK(mode):
+        return "a socket"
+    return "not a regular file"
+
+
+def read_bounded_bytes(
+    path: str | Path, *, limit: int, what: str, error: Callable[[str], Exception] = ValueError
+) -> bytes:
+    """The bytes of a regular file of at most ``limit`` bytes (module docstring).
+
+    Parameters
+    ----------
+    path : str or Path
+        The file; a symlink is followed and its target must be a regular file.
+    limit : int
+        Largest size accepted [bytes]; reading stops at ``limit + 1`` bytes.
+    what : str
+        What the file is, for the messages ("config file", "outline file").
+    error : callable
+        The exception type raised (the caller's own user-facing error, a ``ValueError``
+        subclass, so that the CLI exits 2 and the web answers 4xx).
+
+    Returns
+    -------
+    bytes
+
+    Raises
+    ------
+    error
+        Missing file, not a regular file, larger than ``limit`` or unreadable; the message names
+        the file, what it is and the cap.
+    """
+    p = Path(path)
+    flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0)
+    flags |= getattr(os, "O_BINARY", 0)
+    try:
+        fd = os.open(p, flags)  # non-blocking: a FIFO opens at once (and is refused below)
+    except FileNotFoundError:
+        raise error(f"{what} not found: {p}") from None
+    except IsADirectoryError:
+        raise error(f"{what} {p}: cannot be read: it is a folder, not a regular file") from None
+    except OSError as exc:
+        raise error(f"{what} {p}: cannot be read ({exc.strerror or exc})") from None
+    try:
+        mode = os.fstat(fd).st_mode  # of what was opened, not of what the name pointed to
+        if not stat.S_ISREG(mode):
+            link = f" (a link to {os.path.realpath(p)})" if p.is_symlink() else ""
+            raise error(
+                f"{what} {p}{link}: cannot be read: it is {_kind_of(mode)}, not a regular file "
+                "(boomsim reads only regular files)"
+            )
+        chunks: list[bytes] = []
+        size = 0
+        while size <= limit:
+            chunk = os.read(fd, min(_CHUNK, limit + 1 - size))
+            if not chunk:
+                break
+            chunks.append(chunk)
+            size += len(chunk)
+        if size > limit:
+            raise error(
+                f"{what} {p}: cannot be read: larger than {limit:,} bytes, the cap on a {what}"
+            )
+        return b"".join(chunks)
+    except OSError as exc:
+        raise error(f"{what} {p}: cannot be read ({exc.strerror or exc})") from None
+    finally:
+        os.close(fd)
+
+
+def read_bounded_text(
+    path: str | Path,
+    *,
+    limit: int,
+    what: str,
+    error: Callable[[str], Exception] = ValueError,
+    errors: str = "strict",
+) -> str:
+    """The UTF-8 text of a file read with :func:`read_bounded_bytes` (same parameters).
+
+    ``errors`` is that of :meth:`bytes.decode`; with ``"strict"`` a file that is not UTF-8 raises
+    ``error`` naming it. Line ends are translated as :meth:`Path.read_text` does (``\\r\\n``
+    and ``\\r`` become ``\\n``).
+    """
+    data = read_bounded_bytes(path, limit=limit, what=what, error=error)
+    try:
+        text = data.decode("utf-8", errors=errors)
+    except UnicodeDecodeError as exc:
+        raise error(f"{what} {path}: not UTF-8 text (byte {exc.start:,})") from None
+    return text.replace("\r\n", "\n").replace("\r", "\n")
 
 
 def _check_target(target: Path) -> None:

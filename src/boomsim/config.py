@@ -375,15 +375,16 @@ def default_config() -> Config:
     return Config()
 
 
+#: Largest config file read [bytes] (64 outline rings of 20,000 vertices fit).
+MAX_CONFIG_BYTES = 32_000_000
+
+
 def load_config(path: str | Path) -> Config:
     """Read and validate a TOML config file (``.json``: a JSON file of the same tree)."""
+    from boomsim._io import read_bounded_text
+
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ConfigError(f"config file not found: {path}") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ConfigError(f"config file {path}: cannot be read ({exc})") from None
+    text = read_bounded_text(path, limit=MAX_CONFIG_BYTES, what="config file", error=ConfigError)
     if path.suffix.lower() == ".json":
         data = loads_json(text, str(path))
     else:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 import json
 import math
 from collections.abc import Mapping
@@ -11,7 +12,7 @@ from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
-from boomsim._io import atomic_file
+from boomsim._io import atomic_file, read_bounded_bytes, read_bounded_text
 from boomsim._version import __version__
 from boomsim.config import Config, config_from_dict
 
@@ -29,6 +30,9 @@ class SavedFlight(NamedTuple):
     metadata: Path
     """``<name>.json``: summary, events, status, config, version."""
 
+
+#: Largest saved flight table (and its metadata file) read back [bytes].
+MAX_FLIGHT_BYTES = 256_000_000
 
 #: The keys of ``Flight.summary()`` (and of ``boomsim fly --json``), in order.
 SUMMARY_KEYS = (
@@ -238,8 +242,12 @@ def load_flight(path: str | Path) -> Flight:
     import pandas as pd
 
     path = Path(path)
-    table = pd.read_parquet(path) if path.suffix == ".parquet" else pd.read_csv(path)
-    meta = json.loads(path.with_suffix(".json").read_text())
+    data = io.BytesIO(read_bounded_bytes(path, limit=MAX_FLIGHT_BYTES, what="flight table"))
+    table = pd.read_parquet(data) if path.suffix == ".parquet" else pd.read_csv(data)
+    meta_text = read_bounded_text(
+        path.with_suffix(".json"), limit=MAX_FLIGHT_BYTES, what="flight metadata file"
+    )
+    meta = json.loads(meta_text)
     return Flight(
         series={k: table[k].to_numpy() for k in table.columns},
         state=np.empty((len(table), 0)),

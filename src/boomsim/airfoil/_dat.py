@@ -6,10 +6,14 @@ from pathlib import Path
 
 import numpy as np
 
+from boomsim._io import read_bounded_text
 from boomsim.airfoil._errors import AirfoilInputError, SectionFileError
 from boomsim.airfoil.section import Section
 
-__all__ = ["format_dat", "load_dat", "parse_dat"]
+__all__ = ["MAX_DAT_BYTES", "format_dat", "load_dat", "parse_dat"]
+
+#: Largest section file read [bytes] (a Selig file of a few hundred points is ~10 kB).
+MAX_DAT_BYTES = 1_000_000
 
 
 def load_dat(path: str | Path) -> Section:
@@ -32,10 +36,9 @@ def load_dat(path: str | Path) -> Section:
         message names the file and the line number (1-based).
     """
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8", errors="replace")
-    except OSError as exc:
-        raise SectionFileError(f"{p}: cannot read section file ({exc.strerror})") from exc
+    text = read_bounded_text(
+        p, limit=MAX_DAT_BYTES, what="section file", error=SectionFileError, errors="replace"
+    )
     return parse_dat(text, source=str(p))
 
 

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from boomsim._io import read_bounded_text
 from boomsim.airfoil._errors import PolarTableError
 from boomsim.airfoil.polar import FLOWS, Polar
 
@@ -31,6 +32,8 @@ __all__ = [
 ]
 
 STANDARD_POLAR_FILE = "standard_polar.csv"
+#: Largest polar table read [bytes].
+MAX_POLAR_BYTES = 16_000_000
 _REQUIRED = ("alpha_deg", "cl", "cd")
 _OPTIONAL = ("cm", "flow", "re", "source", "confidence")
 _NUMERIC = ("alpha_deg", "cl", "cd", "cm", "re", "confidence")
@@ -47,10 +50,7 @@ def read_polar_csv(path: str | Path) -> list[Polar]:
         names the file and line.
     """
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise PolarTableError(f"{p}: cannot read polar table ({exc.strerror})") from exc
+    text = read_bounded_text(p, limit=MAX_POLAR_BYTES, what="polar table", error=PolarTableError)
     return parse_polar_csv(text, source=str(p))
 
 

@@ -19,6 +19,7 @@ from typing import Any
 
 import pandas as pd
 
+from boomsim._io import read_bounded_text
 from boomsim._version import __version__
 from boomsim.studies._engine import normalize
 
@@ -72,7 +73,8 @@ class PartStore:
         """Create the folder, or check that the one there belongs to this same study."""
         meta_path = self.folder / "study.json"
         if meta_path.exists():
-            meta = json.loads(meta_path.read_text())
+            text = read_bounded_text(meta_path, limit=1_000_000, what="study metadata file")
+            meta = json.loads(text)
             if meta.get("fingerprint") != self.fingerprint:
                 raise ValueError(
                     f"--out {self.out}: {self.folder} holds a different study "

@@ -13,6 +13,7 @@ value, never a NaN passed on.
 
 from __future__ import annotations
 
+import io
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,6 +21,8 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
+
+from boomsim._io import read_bounded_bytes
 
 __all__ = [
     "MAX_DURATION_S",
@@ -37,6 +40,8 @@ __all__ = [
 MIN_POINTS = 5
 #: Most samples a track may hold (a 1 kHz tracker over 200 s).
 MAX_POINTS = 200_000
+#: Largest track file read [bytes].
+MAX_TRACK_BYTES = 64_000_000
 #: Largest extent of a track along any axis [m]: the longest boomerang throws reach ~240 m, so a
 #: span of kilometres means positions in millimetres or centimetres.
 MAX_SPAN_M = 500.0
@@ -230,17 +235,17 @@ def load_track(path: str | Path) -> Track:
     """
     path = Path(path)
     name = path.name
-    if not path.is_file():
-        raise TrackError(f"track file not found: {path}")
+    suffix = path.suffix.lower()
+    if suffix not in (".parquet", ".csv", ".txt", ""):
+        raise TrackError(f"track {name}: unknown file type {path.suffix!r} (.csv or .parquet)")
+    data = io.BytesIO(
+        read_bounded_bytes(path, limit=MAX_TRACK_BYTES, what="track file", error=TrackError)
+    )
     try:
-        if path.suffix.lower() == ".parquet":
-            table = pd.read_parquet(path)
-        elif path.suffix.lower() in (".csv", ".txt", ""):
-            table = pd.read_csv(path, comment="#", skipinitialspace=True)
+        if suffix == ".parquet":
+            table = pd.read_parquet(data)
         else:
-            raise TrackError(f"track {name}: unknown file type {path.suffix!r} (.csv or .parquet)")
-    except TrackError:
-        raise
+            table = pd.read_csv(data, comment="#", skipinitialspace=True)
     except Exception as exc:  # pandas/pyarrow raise many kinds; each is one clear line here
         text = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise TrackError(f"track {name}: cannot be read as a table ({text})") from None

@@ -22,6 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
+from boomsim._io import read_bounded_bytes
+
 __all__ = ["MAX_OUTLINE_BYTES", "UNITS_M", "OutlineError", "load_outline", "parse_outline"]
 
 #: Largest outline file read [bytes].
@@ -269,13 +271,7 @@ def load_outline(path: str | Path, *, units: str | None = None, scale: float = 1
     kind = path.suffix.lower().lstrip(".")
     if kind not in _KINDS:
         raise OutlineError(f"{path.name}: outline files are .svg, .dxf or .csv")
-    try:
-        size = path.stat().st_size
-        if size > MAX_OUTLINE_BYTES:
-            raise OutlineError(f"{path.name}: {size:,} bytes (at most {MAX_OUTLINE_BYTES:,})")
-        data = path.read_bytes()
-    except FileNotFoundError:
-        raise OutlineError(f"outline file not found: {path}") from None
-    except OSError as exc:
-        raise OutlineError(f"outline file {path}: cannot be read ({exc.strerror})") from None
+    data = read_bounded_bytes(
+        path, limit=MAX_OUTLINE_BYTES, what="outline file", error=OutlineError
+    )
     return parse_outline(data, kind, units=units, scale=scale)

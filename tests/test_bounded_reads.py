@@ -1,0 +1,139 @@
+"""Every file boomsim reads goes through one bounded reader (issue 19, part 2, item 2).
+
+Oracle: the kind of the file as the operating system reports it (a folder, a FIFO, a device, a
+regular file) and its true length; the size a device reports (0 for ``/dev/zero``) is not one.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+from _hostile import run_cli
+from boomsim._io import read_bounded_bytes, read_bounded_text
+from boomsim.airfoil import read_polar_csv
+from boomsim.airfoil._dat import load_dat
+from boomsim.airfoil._errors import PolarTableError, SectionFileError
+from boomsim.config import ConfigError, load_config
+from boomsim.models.bet.outline_io import OutlineError, load_outline
+from boomsim.studies.track import TrackError, load_track
+
+pytestmark = pytest.mark.skipif(not Path("/dev/zero").exists(), reason="needs /dev/zero")
+
+
+@pytest.fixture
+def specials(tmp_path):
+    """A folder, a FIFO, a link to /dev/zero, each under a name that passes the suffix checks."""
+    made = {}
+    for suffix in (".toml", ".svg", ".csv", ".dat"):
+        (tmp_path / f"folder{suffix}").mkdir()
+        os.mkfifo(tmp_path / f"fifo{suffix}")
+        (tmp_path / f"zero{suffix}").symlink_to("/dev/zero")
+        made[suffix] = [tmp_path / f"{k}{suffix}" for k in ("folder", "fifo", "zero")]
+    return made
+
+
+def test_the_reader_reads_a_file_up_to_its_cap_and_refuses_one_byte_more(tmp_path):
+    path = tmp_path / "x.txt"
+    path.write_bytes(b"a" * 100)
+    assert read_bounded_bytes(path, limit=100, what="test file") == b"a" * 100
+    with pytest.raises(ValueError, match=r"test file .*x\.txt: .*larger than 99 bytes"):
+        read_bounded_bytes(path, limit=99, what="test file")
+    path.write_bytes(b"a\r\nb\rc")
+    assert read_bounded_text(path, limit=100, what="test file") == "a\nb\nc"
+
+
+class Refused(ValueError):
+    """The caller's own error type, raised by the reader."""
+
+
+@pytest.mark.parametrize(
+    ("name", "kind"),
+    [("folder", "a folder"), ("fifo", r"a FIFO"), ("zero", r"a link to /dev/zero\).*a device")],
+)
+def test_the_reader_refuses_what_is_not_a_regular_file(specials, name, kind):
+    path = next(p for p in specials[".toml"] if p.stem == name)
+    with pytest.raises(Refused, match=rf"thing .*{name}\.toml.*{kind}.*, not a regular file"):
+        read_bounded_bytes(path, limit=10**12, what="thing", error=Refused)
+
+
+def test_a_missing_file_is_named(tmp_path):
+    with pytest.raises(ConfigError, match=r"config file not found: .*nothing\.toml"):
+        load_config(tmp_path / "nothing.toml")
+
+
+@pytest.mark.parametrize(
+    ("loader", "suffix", "error", "what"),
+    [
+        (load_config, ".toml", ConfigError, "config file"),
+        (load_outline, ".svg", OutlineError, "outline file"),
+        (load_outline, ".csv", OutlineError, "outline file"),
+        (load_track, ".csv", TrackError, "track file"),
+        (load_dat, ".dat", SectionFileError, "section file"),
+        (read_polar_csv, ".csv", PolarTableError, "polar table"),
+    ],
+)
+def test_every_reader_refuses_special_files(specials, loader, suffix, error, what):
+    for path in specials[suffix]:
+        with pytest.raises(error, match=rf"{what} .*{path.name}.*not a regular file"):
+            loader(path)
+
+
+def test_an_oversize_config_stops_at_the_cap(tmp_path, monkeypatch):
+    import boomsim.config
+
+    monkeypatch.setattr(boomsim.config, "MAX_CONFIG_BYTES", 1000)
+    path = tmp_path / "big.toml"
+    path.write_text("# " + "x" * 2000 + "\n")
+    with pytest.raises(ConfigError, match=r"big\.toml: cannot be read: larger than 1,000 bytes"):
+        load_config(path)
+
+
+# ---------------------------------------------------------------------------------------------
+# The reports of the issue, as a user meets them: bounded runs that must end in exit 2
+
+
+def test_assess_dev_zero_exits_2_at_once(tmp_path):
+    result = run_cli("assess", "/dev/zero", cwd=tmp_path)
+    assert result.returncode == 2, result.stderr[-2000:]
+    assert "config file /dev/zero: cannot be read: it is a device" in result.stderr
+
+
+def test_an_outline_linked_to_dev_zero_exits_2(tmp_path):
+    (tmp_path / "x.svg").symlink_to("/dev/zero")
+    result = run_cli("planform", "from-outline", "x.svg", "--out", "x.toml", cwd=tmp_path)
+    assert result.returncode == 2, result.stderr[-2000:]
+    assert "outline file x.svg (a link to /dev/zero): cannot be read" in result.stderr
+    assert not (tmp_path / "x.toml").exists()
+
+
+ARM_CONFIG = """
+[boomerang]
+mass_kg = 0.05
+thickness_m = 0.005
+[[boomerang.arms]]
+length_m = 0.25
+root_chord_m = 0.04
+azimuth_deg = 0
+section = "{section}"
+[[boomerang.arms]]
+length_m = 0.25
+root_chord_m = 0.04
+azimuth_deg = 120
+[model]
+name = "bet"
+"""
+
+
+@pytest.mark.parametrize("section", ["/dev/zero", "zero.dat", "zero.csv", "fifo.dat"])
+def test_an_arm_section_that_is_a_device_or_fifo_exits_2(tmp_path, section):
+    (tmp_path / "zero.dat").symlink_to("/dev/zero")
+    (tmp_path / "zero.csv").symlink_to("/dev/zero")
+    os.mkfifo(tmp_path / "fifo.dat")
+    (tmp_path / "arm.toml").write_text(ARM_CONFIG.format(section=section))
+    result = run_cli("fly", "arm.toml", "--no-plots", cwd=tmp_path)
+    assert result.returncode == 2, result.stderr[-2000:]
+    assert f"boomerang.arms[0].section = '{section}'" in result.stderr
+    assert "not a regular file" in result.stderr
