@@ -54,6 +54,9 @@ def test_fit_of_the_shipped_example_json_files_and_fly(tmp_path):
 
 def test_table_output_names_every_free_value(tmp_path):
     args = ["fit", str(EXAMPLE), "--free", "throw.speed_mps,throw.launch_angle_deg"]
+    # the spin held at the track's own (11.5 rev/s): held at the default 10 the residuals are
+    # 4x the noise, no fit (exit 1, issue 19 part 2 item 6)
+    args += ["--set", "throw.spin_hz=11.5"]
     result = runner.invoke(
         app, [*args, "--frame", "heading_deg=35", "--no-plots", "--out", str(tmp_path)]
     )

@@ -7,6 +7,7 @@ from typing import Annotated
 import typer
 
 from boomsim.cli._common import (
+    EXIT_FAILED,
     ConfigArg,
     ModelOpt,
     PresetOpt,
@@ -27,9 +28,9 @@ def assess_command(
     seed: Annotated[int, typer.Option("--seed", help="Seed of the dispersion.")] = 0,
     json_out: Annotated[bool, typer.Option("--json", help="Print the answer as JSON.")] = False,
 ) -> None:
-    """Find a throw inside the thrower's envelope, throw it N times with a thrower's scatter."""
-    from rich.table import Table
+    """Find a throw inside the thrower's envelope, throw it N times with a thrower's scatter.
 
+    Exit status 1 when no throw inside the envelope comes back (README, "Command line")."""
     from boomsim.studies.assess import assess
 
     config = build_config(config_path, model, sets, preset)
@@ -41,17 +42,26 @@ def assess_command(
     result = assess(config, n=n, seed=seed)
     if json_out:
         print_json(result.to_dict())
-        return
+    else:
+        _print(result)
+    if not result.returned:  # README: exit 1 when the command ran but found no return
+        raise typer.Exit(code=EXIT_FAILED)
+
+
+def _print(result) -> None:
+    from rich.table import Table
+
     data = result.to_dict()
     table = Table(title="boomsim assess", header_style="bold")
     table.add_column("key")
     table.add_column("value", justify="right")
     for key, value in data["throw"].items():
         table.add_row(key, f"{value:.3g}")
-    for key in ("returned", "catch_rate", "miss_p50_m", "miss_p95_m", "max_range_m"):
-        value = data[key]
-        table.add_row(key, f"{value:.3g}" if isinstance(value, float) else str(value))
-    for key in ("max_height_m", "flight_time_s"):
-        table.add_row(key, "—" if data[key] is None else f"{data[key]:.3g}")
+    table.add_row("returned", str(data["returned"]))
+    keys = ("catch_rate", "miss_p50_m", "miss_p95_m", "max_range_m", "max_height_m")
+    for key in (*keys, "flight_time_s"):
+        table.add_row(key, "—" if data[key] is None else f"{data[key]:.3g}")  # None: no value
+    if data["n_failed"]:
+        table.add_row("n_failed", str(data["n_failed"]))
     out.print(table)
     out.print(result.message, soft_wrap=True)

@@ -155,7 +155,7 @@ def fit_command(
             err.print(f"[yellow]warning:[/yellow] {escape(warning)}", highlight=False)
         err.print(f"written: {escape(', '.join(str(p) for p in written))}", highlight=False)
         err.print(f"fly it: boomsim fly {escape(str(out_dir / 'fitted.toml'))}", highlight=False)
-    if not result.converged:
+    if not result.success:  # no fit: not converged, or residuals far above the noise
         raise typer.Exit(code=1)
 
 

@@ -18,6 +18,7 @@ from boomsim.flight import Flight
 from boomsim.numerics.dopri5 import STATUS_EVENT, STATUS_MAX_STEPS, STATUS_T_END
 
 __all__ = [
+    "GAVE_UP",
     "MESSAGES",
     "end_reason",
     "flight_of",
@@ -34,6 +35,11 @@ MESSAGES: dict[str, str] = {
     "max_steps": "The integrator hit solver.max_steps.",
     "solver_failure": "The integrator failed (non-finite state or step-size underflow).",
 }
+
+
+#: End reasons where the integrator gave up: the flight's last point is where the solver stopped,
+#: not where the boomerang went, so it is no landing point and no miss distance.
+GAVE_UP: tuple[str, ...] = ("max_steps", "solver_failure")
 
 
 def end_reason(returned: bool, status: int, event_reason: Mapping[int, str], event: int) -> str:

@@ -26,6 +26,15 @@ from scipy import stats
 #: With given σ, the error bars grow with the misfit only when χ²/dof is this unlikely for σ
 #: that are right (a one-sided χ² test).
 MISFIT_P = 0.01
+#: The verdict (docs/fitting.md, "The verdict"): a fit is a success when its search converged
+#: and its residuals are at most this many times the measurement noise in RMS (a tracker's σ is
+#: seldom known better than to a factor 2)...
+NOISE_RATIO = 2.0
+#: ...and, for few degrees of freedom, not beyond the χ² law's 99.9th percentile.
+VERDICT_P = 0.001
+#: The noise a track that states none is judged against [m per coordinate] (a tracked video of
+#: a 20-50 m flight: a few decimetres).
+NOMINAL_SIGMA_M = 0.25
 #: Singular-value ratio below which a direction of the scaled Jacobian counts as flat.
 SINGULAR = 1e-6
 #: Part of a flat direction [of a unit vector] a parameter must carry to be named.
@@ -110,6 +119,12 @@ def covariance(
         no_effect=no_effect,
         flat=tuple(flat),
     )
+
+
+def noise_bound(dof: int) -> float:
+    """The largest χ²/dof of a successful fit: ``max(NOISE_RATIO², χ²₁₋ₚ(dof)/dof)``."""
+    dof = max(int(dof), 1)
+    return max(NOISE_RATIO**2, float(stats.chi2.ppf(1.0 - VERDICT_P, dof)) / dof)
 
 
 def identifiability_warnings(

@@ -37,6 +37,9 @@ class FitResult:
         Degrees of freedom: residuals (samples × coordinates) minus free keys.
     converged : bool
         The least-squares search met its tolerances (not its flight budget).
+    success : bool
+        The verdict: converged, and the residuals consistent with the measurement noise
+        (χ²/dof at most :func:`~boomsim.studies._fit_errors.noise_bound`; docs/fitting.md).
     message : str
         What was found, in a sentence.
     warnings : tuple of str
@@ -62,6 +65,9 @@ class FitResult:
         χ²/dof when the track gives uncertainties (≈ 1 when model and σ are right).
     loss : str
         The loss of the least squares.
+    noise_ratio : float
+        RMS of the residuals over the noise they are judged against, ``√(χ²/dof)``: the stated
+        σ, or ``NOMINAL_SIGMA_M`` when the track states none.
     """
 
     fitted: dict[str, float]
@@ -83,6 +89,8 @@ class FitResult:
     nfev: int = 0
     reduced_chi2: float | None = None
     loss: str = "linear"
+    success: bool = False
+    noise_ratio: float = math.nan
 
     @property
     def residuals_m(self) -> np.ndarray:
@@ -97,7 +105,8 @@ class FitResult:
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready: ``fitted``, ``stderr`` (null where undetermined), ``rms_m``, ``n_points``,
-        ``converged``, ``message``, ``correlation``, ``dof``, ``warnings`` and more."""
+        ``converged``, ``success`` (the verdict), ``message``, ``correlation``, ``dof``,
+        ``warnings`` and more."""
         keys = list(self.fitted)
         corr = {
             a: {b: _clean(self.correlation[i, j]) for j, b in enumerate(keys)}
@@ -109,6 +118,8 @@ class FitResult:
             "rms_m": _clean(self.rms_m),
             "n_points": self.n_points,
             "converged": self.converged,
+            "success": self.success,
+            "noise_ratio": _clean(self.noise_ratio),
             "message": self.message,
             "dof": self.dof,
             "correlation": corr,

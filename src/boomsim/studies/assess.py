@@ -11,6 +11,9 @@
    within the catch radius, :data:`CATCH_RADIUS_M` = 2 m), the catch rate (share of the N throws
    that come back within 2 m), the 50th/95th percentile of the miss distance over the N throws
    (where a throw that does not come back ends), and the found throw's range, height and time.
+   A throw the integrator gave up on (:data:`~boomsim.models.common.GAVE_UP`: a solver failure,
+   the step budget) has no miss distance: it is counted in ``n_failed``, never caught, and left
+   out of the percentiles; when the found throw itself is one, the answer says the solver failed.
 
 A design that cannot return inside the envelope gets its nearest miss — the throw that came back
 the largest share of the way it went out (``tune(..., unreturned="turned_back")``), where it
@@ -27,6 +30,7 @@ from typing import Any
 import numpy as np
 
 from boomsim.config import Config
+from boomsim.models.common import GAVE_UP
 from boomsim.studies.distributions import Normal
 from boomsim.studies.montecarlo import MonteCarloResult, montecarlo
 from boomsim.studies.tune import TuneResult, tune
@@ -72,6 +76,8 @@ class AssessResult:
         The found throw's farthest distance [m], greatest height above the ground [m], time [s].
     pressed : list of str
         The envelope bounds the found throw lies on ("throw.speed_mps at its upper bound 30").
+    n_failed : int
+        Dispersed throws that failed (an error, or the integrator gave up): no miss distance.
     message : str
         The answer in throwers' words.
     tuning : TuneResult
@@ -90,9 +96,11 @@ class AssessResult:
     message: str
     tuning: TuneResult
     dispersion: MonteCarloResult
+    n_failed: int = 0
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready: the keys of the issue plus ``model``, ``n``, ``pressed``, ``message``."""
+        """JSON-ready: the keys of the issue plus ``model``, ``n``, ``n_failed``, ``pressed``,
+        ``message``."""
 
         def num(v: float) -> float | None:
             return float(v) if math.isfinite(v) else None
@@ -108,6 +116,7 @@ class AssessResult:
             "flight_time_s": num(self.flight_time_s),
             "model": self.tuning.config.model.name,
             "n": self.dispersion.n,
+            "n_failed": self.n_failed,
             "envelope": {k: list(v) for k, v in self.tuning.bounds.items()},
             "pressed": list(self.pressed),
             "message": self.message,
@@ -152,14 +161,22 @@ def _dispersion(throw: dict[str, float]) -> dict[str, Normal]:
     return out
 
 
-def _message(returned, throw, flight, catch_rate, pressed, n) -> str:
+def _message(returned, throw, flight, catch_rate, pressed, n, n_failed) -> str:
     words = throwers_words(throw)
     s = flight.summary()
+    failed = f" {n_failed} of the {n} failed in the solver." if n_failed else ""
     if returned:
         return (
             f"It comes back: {words}. It returns to {s['miss_distance_m']:.2f} m of you after "
             f"{s['flight_time_s']:.1f} s; with a thrower's scatter {catch_rate:.0%} of {n} "
-            f"throws come back within {CATCH_RADIUS_M:g} m."
+            f"throws come back within {CATCH_RADIUS_M:g} m.{failed}"
+        )
+    if s["end_reason"] in GAVE_UP:  # the tuner ranks these last: every throw it tried failed
+        return (
+            f"No answer: the solver failed on every throw of the search ({s['end_reason']}: "
+            f"{flight.message}) — the nearest was {words}, stopped after {s['flight_time_s']:.2g}"
+            f" s; {n_failed} of the {n} dispersed throws failed too. Check the design and the "
+            "solver settings (boomsim fly shows one flight)."
         )
     why = f" The best throw presses against {', '.join(pressed)}." if pressed else ""
     miss, t, far = s["miss_distance_m"], s["flight_time_s"], s["max_range_m"]
@@ -169,7 +186,7 @@ def _message(returned, throw, flight, catch_rate, pressed, n) -> str:
         end = f"ended ({s['end_reason']}) {miss:.1f} m from you"
     return (
         f"It does not come back inside the thrower's envelope. Nearest miss: {words}; it "
-        f"{end} after {t:.2g} s (its farthest point {far:.1f} m out).{why}"
+        f"{end} after {t:.2g} s (its farthest point {far:.1f} m out).{why}{failed}"
     )
 
 
@@ -220,13 +237,15 @@ def assess(
     s = flight.summary()
     returned = bool(s["returned"]) and s["miss_distance_m"] <= CATCH_RADIUS_M
     mc = montecarlo(tuning.config, _dispersion(throw), n=int(n), seed=int(seed), backend=backend)
-    table = mc.table[mc.table["error"].isna()]
+    flown = mc.table["error"].isna() & ~mc.table["end_reason"].isin(GAVE_UP)
+    table = mc.table[flown]
     miss = table["miss_distance_m"].astype("float64").to_numpy()
     caught = table["returned"].fillna(False).astype(bool).to_numpy() & (miss <= CATCH_RADIUS_M)
     miss = miss[np.isfinite(miss)]
     p50, p95 = np.percentile(miss, [50, 95]) if miss.size else (math.nan, math.nan)
     pressed = _pressed(throw, tuning.bounds)
     catch_rate = float(np.sum(caught)) / int(n)
+    n_failed = int(len(mc.table) - int(flown.sum()))
     return AssessResult(
         throw=throw,
         returned=returned,
@@ -237,7 +256,8 @@ def assess(
         max_height_m=float(np.max(flight.series["z_m"])),
         flight_time_s=float(s["flight_time_s"]),
         pressed=pressed,
-        message=_message(returned, throw, flight, catch_rate, pressed, int(n)),
+        message=_message(returned, throw, flight, catch_rate, pressed, int(n), n_failed),
         tuning=tuning,
         dispersion=mc,
+        n_failed=n_failed,
     )

@@ -23,7 +23,12 @@ import numpy as np
 from boomsim.config import Config, ConfigError, default_config, override
 from boomsim.flight import Flight
 from boomsim.studies import _fit_model as fm
-from boomsim.studies._fit_errors import covariance, identifiability_warnings
+from boomsim.studies._fit_errors import (
+    NOMINAL_SIGMA_M,
+    covariance,
+    identifiability_warnings,
+    noise_bound,
+)
 from boomsim.studies._fit_local import local_search
 from boomsim.studies._fit_result import FitResult
 from boomsim.studies.track import Track, as_track
@@ -335,6 +340,10 @@ def _finish(problem, res, q0, loss, f_scale, absolute) -> FitResult:
     fitted = {k: float(v) for k, v in zip(keys, p, strict=True)}
     converged = bool(res.status > 0)
     chi2 = errors.reduced_chi2 if absolute else None
+    # the verdict: χ²/dof against the stated σ, or against NOMINAL_SIGMA_M (residuals in m)
+    judged = errors.reduced_chi2 if absolute else errors.reduced_chi2 / NOMINAL_SIGMA_M**2
+    success = converged and judged <= noise_bound(dof)
+    verdict = (judged, noise_bound(dof), absolute)
     return FitResult(
         fitted=fitted,
         stderr=stderr,
@@ -343,7 +352,7 @@ def _finish(problem, res, q0, loss, f_scale, absolute) -> FitResult:
         n_points=problem.track.n_points,
         dof=dof,
         converged=converged,
-        message=_message(converged, rms, chi2, len(keys), r.size, problem.flights, res),
+        message=_message(converged, success, rms, verdict, len(keys), r.size, problem.flights),
         warnings=tuple(messages),
         config=config,
         frame=frame,
@@ -355,6 +364,8 @@ def _finish(problem, res, q0, loss, f_scale, absolute) -> FitResult:
         nfev=problem.flights,
         reduced_chi2=chi2,
         loss=loss,
+        success=success,
+        noise_ratio=math.sqrt(judged),
     )
 
 
@@ -384,19 +395,27 @@ def _path_warnings(problem: fm.Problem, path: fm.Path, frame: dict, flight: Flig
     return out
 
 
-def _message(converged, rms, chi2, k, m, flights, res) -> str:
-    head = "converged" if converged else "did not converge (iteration budget spent)"
-    text = (
-        f"{head}: RMS residual {rms:.3g} m over {m} residuals with {k} free values "
-        f"({flights} flights)"
+def _message(converged, success, rms, verdict, k, m, flights) -> str:
+    """One sentence: converged or not, the RMS, and the verdict against the noise."""
+    judged, bound, absolute = verdict
+    if success:
+        head = "converged"
+    elif converged:
+        head = "no fit (converged, but the model does not explain this track)"
+    else:
+        head = "no fit (did not converge: iteration budget spent)"
+    text = f"{head}: RMS residual {rms:.3g} m over {m} residuals with {k} free values "
+    text += f"({flights} flights)"
+    noise = (
+        "the track's stated uncertainties"
+        if absolute
+        else f"a tracker's nominal {NOMINAL_SIGMA_M:g} m (the track states no uncertainties)"
     )
-    if chi2 is not None and chi2 > 4.0:
+    if converged and not success:
         text += (
-            f"; the residuals are far above the track's uncertainties (χ²/dof = {chi2:.3g}): "
-            "the model does not explain this track well, and the error bars are scaled up"
+            f"; the residuals are {math.sqrt(judged):.3g} times {noise} (χ²/dof = {judged:.3g}, "
+            f"a fit needs at most {bound:.3g})"
         )
-    elif chi2 is None and rms > POOR_RMS_M:
-        text += "; the residuals are large: the model does not explain this track well"
     return text
 
 

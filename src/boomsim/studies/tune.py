@@ -22,6 +22,7 @@ from scipy.optimize import minimize
 
 from boomsim.config import Config, ConfigError, override
 from boomsim.flight import Flight
+from boomsim.models.common import GAVE_UP
 from boomsim.studies._engine import case_rows
 from boomsim.studies._study import check_key
 
@@ -234,12 +235,15 @@ def _result(
 
 def _score(row: dict[str, Any], min_flight_s: float, unreturned: str = "distance") -> float:
     """Search objective of one flight's row: its miss distance [m] when it is a valid return,
-    else a penalty above every valid value (failed case > no return > too short a flight).
+    else a penalty above every valid value (failed case > solver gave up > no return > too short
+    a flight).
 
     Throws that do not come back rank among themselves by ``unreturned`` (see :func:`tune`).
     """
     if row["error"] is not None:
         return 1e4
+    if row.get("end_reason") in GAVE_UP:  # stopped where the solver gave up: no miss distance
+        return 5e3
     miss = row["miss_distance_m"] if row["miss_distance_m"] is not None else 1e3
     if not row["returned"]:
         if unreturned == "turned_back":  # share of the way out not come back, then time up

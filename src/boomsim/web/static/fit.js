@@ -78,7 +78,7 @@ async function fitRun() {
     fitState.result = data;
     fitDraw(data);
     fit$("#fit-toml").disabled = false;
-    fitStatus(data.message, !data.converged);
+    fitStatus(data.message, !data.success);  // the verdict: converged and within the noise
   } catch (error) {
     fitStatus(`not fitted: ${error}`, true);
   } finally {
