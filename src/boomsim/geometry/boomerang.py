@@ -59,7 +59,9 @@ def boomerang_mass(b: Any, planform: Any):
     if b.com_m is not None:
         new = np.array([b.com_m[0], b.com_m[1], 0.0])
         d = mass.com_b - new  # the old centre seen from the new one
-        inertia = inertia + mass.mass_kg * (float(d @ d) * np.eye(3) - np.outer(d, d))
+        inertia = inertia + mass.mass_kg * (
+            float(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) * np.eye(3) - np.outer(d, d)
+        )
         com = new
     if b.inertia_kgm2 is not None:
         inertia = np.array(b.inertia_kgm2, dtype=float)

@@ -11,17 +11,21 @@ to the last bit when the presets moved, and were re-recorded once afterwards, wh
 changed the 6-DOF physics on purpose (Gauss stations, section moment, Reynolds number, in-plane
 lift, docs/bet.md) and so every 6-DOF number, and once more when the default went from 8 to 6
 Gauss stations per blade (docs/bet.md, "Span rule"): from then on they pin that the TOML presets
-keep flying as they do now.
+keep flying as they do now. They were re-recorded once more when the inertia inverse and the
+release attitude stopped calling BLAS (docs/testing.md).
+
+The flights are compared with the per-flight tolerances of ``tests/_pins.py`` (measured by
+``scripts/measure_pin_sensitivity.py``), so that the pins hold on any machine.
 """
 
 from __future__ import annotations
 
 import json
 import tomllib
-from pathlib import Path
 
 import pytest
 
+import _pins
 from boomsim.config import ConfigError, config_from_dict, default_config, override
 from boomsim.presets import (
     RETURNING_THROWS,
@@ -32,7 +36,8 @@ from boomsim.presets import (
 )
 from boomsim.simulate import simulate
 
-PINS = json.loads((Path(__file__).parents[2] / "data" / "preset_summaries_before.json").read_text())
+PINS = json.loads((_pins.DATA / "preset_summaries_before.json").read_text())
+TOLERANCES = _pins.load_tolerances()
 
 
 @pytest.mark.parametrize("name", list(presets()))
@@ -42,15 +47,19 @@ def test_preset_table_is_derived_as_before(name):
 
 @pytest.mark.parametrize("model", ["paper", "bet"])
 @pytest.mark.parametrize("name", list(presets()))
-def test_preset_flies_bit_for_bit(name, model):
+def test_preset_flies_as_pinned(name, model):
+    key = f"{name}|cli-preset|{model}"
     config = override(default_config(), {"boomerang.preset": name, "model.name": model})
-    assert simulate(config).summary() == PINS[f"{name}|cli-preset|{model}"]
+    bad = _pins.summary_mismatches(simulate(config).summary(), PINS[key], TOLERANCES.get(key))
+    assert not bad, "\n".join(bad)
 
 
 @pytest.mark.parametrize("name", list(RETURNING_THROWS))
-def test_returning_throws_fly_bit_for_bit(name):
+def test_returning_throws_fly_as_pinned(name):
+    key = f"{name}|returning_throw|bet"
     summary = simulate(override(default_config(), returning_throw(name))).summary()
-    assert summary == PINS[f"{name}|returning_throw|bet"]
+    bad = _pins.summary_mismatches(summary, PINS[key], TOLERANCES.get(key))
+    assert not bad, "\n".join(bad)
 
 
 @pytest.mark.parametrize("name", list(presets()))

@@ -113,8 +113,10 @@ def initial_state(
     a, b = st * cos_xi, st * sin_xi
     n = np.array([a * cp - b * sp, a * sp + b * cp, ct])
     v_hat = np.array([ce * cp, ce * sp, se])
-    f = v_hat - np.dot(v_hat, n) * n
-    f /= np.linalg.norm(f)
+    # Plain arithmetic, not np.dot/np.linalg.norm: those call the BLAS kernel OpenBLAS picks for
+    # the CPU, whose last bits differ between CPUs (docs/testing.md).
+    f = v_hat - (v_hat[0] * n[0] + v_hat[1] * n[1] + v_hat[2] * n[2]) * n
+    f /= math.sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2])
     g = np.cross(n, f)
     cs, ss = math.cos(spin_phase_rad), math.sin(spin_phase_rad)
     ex = cs * f + ss * g

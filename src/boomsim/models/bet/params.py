@@ -364,7 +364,7 @@ def pack_params(
     return Params(
         elements=_element_table(geometry, ranges),
         inertia_b=inertia,
-        inertia_inv_b=np.ascontiguousarray(np.linalg.inv(inertia)),
+        inertia_inv_b=inverse_3x3(inertia),
         polars=polars,
         log_re=log_re,
         mass=float(mass_props.mass_kg),
@@ -394,6 +394,30 @@ def pack_params(
         nz_min=float(options.min_normal_z),
         return_turn=float(options.return_turn_rad),
     )
+
+
+def inverse_3x3(m: np.ndarray) -> np.ndarray:
+    """The inverse of a 3×3 matrix by its adjugate, ``adj(M)/det(M)``, in plain arithmetic.
+
+    Not ``np.linalg.inv``: LAPACK runs on the BLAS kernels that OpenBLAS picks for the CPU at run
+    time, whose summation orders differ in the last bits between CPUs (Zen and Skylake-X kernels
+    give different inverses of one inertia tensor), and a flight's adaptive steps amplify a last-bit
+    change to millimetres (docs/testing.md, "Reproducibility across machines"). This is the same
+    on every machine.
+    """
+    a = [[float(m[i, j]) for j in range(3)] for i in range(3)]
+    cof = [
+        [
+            a[(i + 1) % 3][(j + 1) % 3] * a[(i + 2) % 3][(j + 2) % 3]
+            - a[(i + 1) % 3][(j + 2) % 3] * a[(i + 2) % 3][(j + 1) % 3]
+            for j in range(3)
+        ]
+        for i in range(3)
+    ]
+    det = a[0][0] * cof[0][0] + a[0][1] * cof[0][1] + a[0][2] * cof[0][2]
+    if not (math.isfinite(det) and det != 0.0):
+        raise ValueError(f"the inertia tensor is singular (determinant {det!r})")
+    return np.array([[cof[j][i] / det for j in range(3)] for i in range(3)])
 
 
 def _vector3(values) -> tuple[float, float, float]:
