@@ -5,12 +5,22 @@ on disk, but numba's own cache invalidation only looks at the source file of the
 function: when a jitted callee in *another* file changes, the stale machine code is kept. boomsim
 therefore keys its cache directory on a hash of every ``.py`` file of the package, so that any
 source change starts a fresh cache. A user-set ``NUMBA_CACHE_DIR`` is respected.
+
+The cache folder is the first of ``$XDG_CACHE_HOME/boomsim/numba`` (default ``~/.cache``) and a
+private folder of this user in the temporary directory (``boomsim-numba-UID``, mode 0700, used
+only when this user owns it and no one else can write it: cached machine code is loaded and
+run) that can be written. Without one (no writable home, no temporary directory) nothing is
+cached: each run compiles again, and one warning says so — never numba's "no locator available"
+error at import.
 """
 
 from __future__ import annotations
 
 import hashlib
 import os
+import stat
+import tempfile
+import warnings
 from pathlib import Path
 
 import numba
@@ -28,14 +38,60 @@ def _source_hash() -> str:
     return digest.hexdigest()[:16]
 
 
+def _bases() -> list[Path]:
+    """Where the cache may go, in order: the user's cache home, then a private temp folder."""
+    bases = []
+    try:
+        home = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+        bases.append(home / "boomsim" / "numba")
+    except RuntimeError:  # no HOME and no passwd entry
+        pass
+    user = os.getuid() if hasattr(os, "getuid") else os.environ.get("USERNAME", "user")
+    bases.append(Path(tempfile.gettempdir()) / f"boomsim-numba-{user}")
+    return bases
+
+
+def _private(folder: Path) -> bool:
+    """``folder`` is this user's own and no one else may write it (POSIX; elsewhere: True)."""
+    if not hasattr(os, "getuid"):
+        return True
+    info = folder.stat()
+    return info.st_uid == os.getuid() and not info.st_mode & (stat.S_IWGRP | stat.S_IWOTH)
+
+
+def _first_usable(bases: list[Path], digest: str) -> Path | None:
+    """``base / digest`` of the first base where it can be made and written, else None."""
+    for base in bases:
+        try:
+            base.mkdir(parents=True, exist_ok=True, mode=0o700)
+            if base.parent == Path(tempfile.gettempdir()) and not _private(base):
+                continue  # a shared temp folder someone else made: never load code from it
+            target = base / digest
+            target.mkdir(exist_ok=True)
+            tempfile.TemporaryFile(dir=target).close()  # writable, as numba will check
+        except OSError:
+            continue
+        return target
+    return None
+
+
+#: Compiled code is cached on disk (False when no folder could be written).
+CACHE = True
+
+
 def _configure_cache() -> None:
+    global CACHE
     if os.environ.get("NUMBA_CACHE_DIR"):
         return
-    base = Path(os.environ.get("XDG_CACHE_HOME", Path.home() / ".cache")) / "boomsim" / "numba"
-    target = base / _source_hash()
-    try:
-        target.mkdir(parents=True, exist_ok=True)
-    except OSError:  # read-only home: numba falls back to its own default
+    target = _first_usable(_bases(), _source_hash())
+    if target is None:
+        CACHE = False
+        warnings.warn(
+            "no writable folder for numba's cache (home and temporary directory): boomsim "
+            "compiles again on every run; set NUMBA_CACHE_DIR to a writable folder",
+            RuntimeWarning,
+            stacklevel=2,
+        )
         return
     setattr(numba.config, "CACHE_DIR", str(target))  # noqa: B010 (read at decoration time)
 
@@ -44,8 +100,9 @@ _configure_cache()
 
 
 def jit(func=None, **options):
-    """``numba.njit`` with boomsim's defaults (``cache=True``, ``fastmath=False``)."""
-    options.setdefault("cache", True)
+    """``numba.njit`` with boomsim's defaults (``cache=True`` where a cache folder could be
+    written, ``fastmath=False``)."""
+    options.setdefault("cache", CACHE)
     if func is None:
         return numba.njit(**options)
     return numba.njit(**options)(func)

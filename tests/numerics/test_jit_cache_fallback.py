@@ -1,0 +1,67 @@
+"""numba's cache without a writable home (issue 19, part 2, item 7).
+
+Oracle: the README's promise that a command ends with its result or one line, never a
+traceback. A user whose HOME cannot be written (a service account, a read-only container) and
+whose boomsim is installed read-only (a system install: numba cannot write ``__pycache__``
+beside the sources) had every command fail at import with numba's "cannot cache function ...:
+no locator available". The read-only install is emulated by making numba's in-tree cache
+locator refuse, exactly as a PermissionError from the package folder does.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from boomsim.numerics import jit
+
+READ_ONLY_INSTALL = """
+import sys
+import numba.core.caching as caching
+
+def read_only(self):  # the package folder of a system install cannot be written
+    raise PermissionError(13, "Permission denied", self.get_cache_path())
+
+caching.InTreeCacheLocator.ensure_cache_path = read_only
+from boomsim.cli import app
+sys.argv = ["boomsim", *sys.argv[1:]]
+app()
+"""
+
+
+@pytest.mark.slow
+def test_fly_without_a_writable_home_runs_with_at_most_one_warning(tmp_path):
+    env = {k: v for k, v in os.environ.items() if k not in ("NUMBA_CACHE_DIR", "XDG_CACHE_HOME")}
+    env["HOME"] = "/proc/boomsim-no-home"  # no one, not even root, can create this folder
+    args = ["fly", "--no-plots", "--json", "--out", str(tmp_path / "out")]
+    done = subprocess.run(
+        [sys.executable, "-c", READ_ONLY_INSTALL, *args],
+        env=env,
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=900,
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert "Traceback" not in done.stderr and "RuntimeError" not in done.stderr
+    assert json.loads(done.stdout)["model"] == "paper"
+    assert sum("warning" in line for line in done.stderr.splitlines()) <= 1, done.stderr
+
+
+def test_no_usable_folder_means_no_cache(tmp_path):
+    blocked = tmp_path / "file"
+    blocked.write_text("")
+    assert jit._first_usable([blocked / "a", Path("/proc/boomsim-no-home")], "h") is None
+    assert jit._first_usable([blocked / "a", tmp_path / "ok"], "h") == tmp_path / "ok" / "h"
+
+
+def test_a_shared_temp_folder_of_another_owner_is_not_used(tmp_path):
+    shared = tmp_path / "shared"
+    shared.mkdir(mode=0o777)
+    os.chmod(shared, 0o777)  # writable by everyone: someone else's code could be planted there
+    assert not jit._private(shared)
