@@ -2,17 +2,20 @@
 
 The fit table goes to stdout (or ``--json``), notes and warnings to stderr. The fitted config
 (TOML, ready for ``boomsim fly``), the result (JSON), the residuals (CSV) and the plots go into
-``--out``. Registered by ``boomsim.cli`` through :func:`register`.
+``--out``. Registered by ``boomsim.cli`` through :func:`register`, inside the shared
+:func:`~boomsim.cli._common.user_errors`. A bad input is one ``error:`` line and nothing else:
+the progress is a transient spinner (nothing on a non-terminal), and the warnings raised while
+fitting (numpy's, the fit's) are held back and shown, once each, only with a result.
 """
 
 from __future__ import annotations
 
 import json
+import warnings
 from pathlib import Path
 from typing import Annotated, Any, cast
 
 import typer
-from rich.markup import escape
 
 from boomsim.cli._common import (
     ConfigArg,
@@ -21,9 +24,11 @@ from boomsim.cli._common import (
     SetOpt,
     build_config,
     err,
-    fail,
+    note,
     out,
     print_json,
+    user_errors,
+    warn,
 )
 
 
@@ -59,7 +64,7 @@ def _table(result):
         start = result.start.get(key)
         se = result.stderr[key]
         table.add_row(
-            escape(key),
+            key,
             "" if start is None else f"{start:.5g}",
             f"{value:.5g}",
             "not determined" if se == float("inf") else f"{se:.2g}",
@@ -124,41 +129,36 @@ def fit_command(
     from boomsim.studies.fit import fit
     from boomsim.studies.track import load_track
 
-    try:
+    with warnings.catch_warnings(record=True) as caught:  # shown only with a result
+        warnings.simplefilter("always")
         config = build_config(config_path, model, sets, preset)
         track = load_track(track_path)
-        if not json_out:
-            err.print(
-                f"fitting {escape(free)} to {escape(track_path.name)} "
-                f"({config.model.name} model) …",
-                highlight=False,
+        with err.status(f"fitting {free} to {track_path.name} ({config.model.name} model) …"):
+            result = fit(
+                track,
+                config,
+                free,
+                frame=parse_frame(frame),
+                sigma_m=sigma,
+                loss=cast(Any, loss),  # checked by fit: one clear line for a bad name
+                start=start,
             )
-        result = fit(
-            track,
-            config,
-            free,
-            frame=parse_frame(frame),
-            sigma_m=sigma,
-            loss=cast(Any, loss),  # checked by fit: one clear line for a bad name
-            start=start,
-        )
         written = _write(result, out_dir, plots=not no_plots)
-    except (ValueError, OSError, KeyError) as exc:
-        text = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-        raise fail(escape(text)) from None
     if json_out:
         print_json(result.to_dict())
     else:
         out.print(_table(result))
-        err.print(escape(result.message), highlight=False)
-        for warning in result.warnings:
-            err.print(f"[yellow]warning:[/yellow] {escape(warning)}", highlight=False)
-        err.print(f"written: {escape(', '.join(str(p) for p in written))}", highlight=False)
-        err.print(f"fly it: boomsim fly {escape(str(out_dir / 'fitted.toml'))}", highlight=False)
+        note(result.message)
+        shown = list(result.warnings)
+        shown += [str(w.message) for w in caught if str(w.message) not in shown]
+        for message in dict.fromkeys(shown):
+            warn(message)
+        note(f"written: {', '.join(str(p) for p in written)}")
+        note(f"fly it: boomsim fly {out_dir / 'fitted.toml'}")
     if not result.success:  # no fit: not converged, or residuals far above the noise
         raise typer.Exit(code=1)
 
 
 def register(app: typer.Typer) -> None:
     """Add ``boomsim fit`` to the ``boomsim`` app."""
-    app.command("fit")(fit_command)
+    app.command("fit")(user_errors(fit_command))
