@@ -28,6 +28,7 @@ COMMAND_MODULES = (
     "boomsim.cli.planform",
     "boomsim.cli.studies",
     "boomsim.cli.fit",
+    "boomsim.cli.validate",
     "boomsim.cli.serve",
 )
 

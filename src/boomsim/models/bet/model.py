@@ -40,6 +40,7 @@ __all__ = [
     "AveragingComparison",
     "blade_element_loads",
     "compare_averaging",
+    "mass_properties_of",
     "planform_of",
     "simulate_bet",
 ]
@@ -87,6 +88,12 @@ def _mass(config: Config, planform: Planform) -> MassProperties:
     from boomsim.geometry.boomerang import boomerang_mass
 
     return boomerang_mass(config.boomerang, planform)
+
+
+def mass_properties_of(config: Config) -> MassProperties:
+    """Mass and inertia tensor the 6-DOF model flies for ``config`` (about the centre of mass,
+    body frame)."""
+    return _mass(config, planform_of(config))
 
 
 def _params(config: Config, n_elements: int | None = None):

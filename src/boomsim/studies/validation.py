@@ -1,0 +1,350 @@
+"""Validation: every reference case beside boomsim's answer (``boomsim validate``).
+
+Each case has a source, its inputs, the published outcome as a band and boomsim's number, and a
+verdict. Two kinds (docs/validation.md):
+
+* **invariants** (``kind = "invariant"``), which hold or the model is broken: a flight in still
+  air never gains mechanical energy; a left-handed throw is the mirror image of the right-handed
+  one. ``boomsim validate`` exits 1 when one is violated;
+* **references** (``kind = "reference"``): published or practised outcomes with a band of what
+  "agrees" means. A difference is a finding about the model, reported, not an error.
+
+``fast=True`` keeps the cases that take seconds (the suite runs them on every ``make test``).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from boomsim.config import Config, default_config, override
+from boomsim.presets import returning_throw
+from boomsim.simulate import simulate
+
+__all__ = ["CASES", "Case", "Outcome", "validate"]
+
+#: Relative energy rise allowed along a flight: the integrator's own error (rtol 1e-6 on the
+#: states); a model that feeds energy in shows up far above it.
+ENERGY_RISE_TOL = 1e-6
+#: A mirrored flight matches to the rounding of the track [m].
+MIRROR_TOL_M = 1e-9
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """One case's result: the published band and boomsim's value."""
+
+    case: str
+    kind: str  # "invariant" or "reference"
+    source: str
+    inputs: str
+    quantity: str
+    published: str
+    low: float  # band of agreement (for an invariant: the bound, as [−∞, tol])
+    high: float
+    boomsim: float
+    verdict: str  # "holds" / "violated" (invariant), "agrees" / "differs" (reference)
+    note: str = ""
+
+    def to_dict(self) -> dict:
+        out = asdict(self)
+        for key in ("low", "high", "boomsim"):
+            value = out[key]
+            out[key] = value if math.isfinite(value) else None
+        return out
+
+
+@dataclass(frozen=True)
+class Case:
+    """A named case: ``run()`` returns its outcomes; ``fast`` cases take seconds."""
+
+    name: str
+    fast: bool
+    run: Callable[[], list[Outcome]]
+
+
+def _verdict(kind: str, value: float, low: float, high: float) -> str:
+    inside = math.isfinite(value) and low <= value <= high
+    if kind == "invariant":
+        return "holds" if inside else "violated"
+    return "agrees" if inside else "differs"
+
+
+def _outcome(kind, case, source, inputs, quantity, published, low, high, value, note=""):
+    return Outcome(
+        case=case,
+        kind=kind,
+        source=source,
+        inputs=inputs,
+        quantity=quantity,
+        published=published,
+        low=float(low),
+        high=float(high),
+        boomsim=float(value),
+        verdict=_verdict(kind, float(value), float(low), float(high)),
+        note=note,
+    )
+
+
+def _fly(changes: dict):
+    return simulate(override(default_config(), changes))
+
+
+def mechanical_energy(config: Config, state: np.ndarray) -> np.ndarray:
+    """Kinetic (translation + rotation) plus potential energy of a 6-DOF state history [J].
+
+    ``state`` rows are the 6-DOF states (position, velocity in the earth frame, attitude, body
+    angular velocity: docs/bet.md); the mass and inertia are the config's.
+    """
+    from boomsim.models.bet.model import mass_properties_of
+
+    mass = mass_properties_of(config)
+    v2 = np.sum(state[:, 3:6] ** 2, axis=1)
+    w = state[:, 10:13]
+    spin = 0.5 * np.einsum("ni,ij,nj->n", w, mass.inertia_b, w)
+    return 0.5 * mass.mass_kg * v2 + spin + mass.mass_kg * config.air.gravity_mps2 * state[:, 2]
+
+
+def _energy() -> list[Outcome]:
+    rows = []
+    flights = {
+        "V120 known return": returning_throw("paper-v120"),
+        "98 g tri-blader, default throw": {
+            "model.name": "bet",
+            "boomerang.preset": "triblader-98g",
+        },
+    }
+    for label, changes in flights.items():
+        flight = _fly(changes)
+        energy = mechanical_energy(flight.config, flight.state)
+        # the largest rise over any earlier instant, not only over the start
+        rise = float(np.max(energy - np.minimum.accumulate(energy)) / energy[0])
+        rows.append(
+            _outcome(
+                "invariant",
+                f"no energy gain in still air: {label}",
+                "mechanics: aerodynamic forces on a body in still air do no positive work",
+                f"6-DOF, {flight.summary()['flight_time_s']:.2f} s of flight",
+                "max over t > s of (E(t) − E(s)) / E(0)",
+                f"≤ {ENERGY_RISE_TOL:g}",
+                -math.inf,
+                ENERGY_RISE_TOL,
+                rise,
+            )
+        )
+    return rows
+
+
+def _mirror() -> list[Outcome]:
+    right = _fly(returning_throw("paper-v120"))
+    left = _fly({**returning_throw("paper-v120"), "throw.handedness": "left"})
+    s, m = right.series, left.series
+    gap = max(
+        float(np.max(np.abs(s["x_m"] - m["x_m"]))),
+        float(np.max(np.abs(s["y_m"] + m["y_m"]))),
+        float(np.max(np.abs(s["z_m"] - m["z_m"]))),
+    )
+    return [
+        _outcome(
+            "invariant",
+            "left hand = mirror of right hand",
+            "symmetry of the equations under y → −y",
+            "V120 known return, still air, both hands",
+            "max track difference [m]",
+            f"≤ {MIRROR_TOL_M:g} m",
+            -math.inf,
+            MIRROR_TOL_M,
+            gap,
+            note="by construction (the left hand flies the mirrored twin): guards the mapping",
+        )
+    ]
+
+
+#: Table 1 of the paper: a typical throw (20 m/s, 10 rev/s, θ 75°) ends at about 10 m/s and
+#: 5 rev/s. "About" is read as ±30 %.
+TABLE1_SPEED = (7.0, 13.0)
+TABLE1_SPIN = (3.5, 6.5)
+
+
+def _table1(model: str) -> list[Outcome]:
+    changes = {"model.name": model}
+    if model == "bet":
+        changes["boomerang.preset"] = "paper-typical"
+    flight = _fly(changes)
+    summary = flight.summary()
+    source = "Gudem, Schütz & Holland (2019), Table 1: typical end of flight"
+    inputs = f"{model} model, the paper's typical boomerang and throw (20 m/s, 10 rev/s, θ 75°)"
+    end = f"after {summary['flight_time_s']:.2f} s ({summary['end_reason']})"
+    return [
+        _outcome(
+            "reference",
+            f"Table 1 end speed ({model})",
+            source,
+            inputs,
+            "speed at the end [m/s]",
+            "about 10 m/s",
+            *TABLE1_SPEED,
+            summary["speed_return_mps"],
+            note=end,
+        ),
+        _outcome(
+            "reference",
+            f"Table 1 end spin ({model})",
+            source,
+            inputs,
+            "spin at the end [rev/s]",
+            "about 5 rev/s",
+            *TABLE1_SPIN,
+            summary["spin_return_hz"],
+            note=end,
+        ),
+    ]
+
+
+#: Thrower practice for a sport boomerang of 70-110 g: 20-40 m out, 4-8 s aloft.
+PRACTICE_TIME_S = (4.0, 8.0)
+PRACTICE_RANGE_M = (20.0, 40.0)
+
+
+def practice_throws() -> list[dict]:
+    """A grid inside a thrower's envelope: 20/25 m/s, 8/12 rev/s, layover 10°/30°, 5° up,
+    2° disc incidence."""
+    throws = []
+    for speed in (20.0, 25.0):
+        for spin in (8.0, 12.0):
+            for layover in (10.0, 30.0):
+                throws.append(
+                    {
+                        "throw.speed_mps": speed,
+                        "throw.spin_hz": spin,
+                        "throw.launch_angle_deg": 90.0 - layover,
+                        "throw.elevation_deg": 5.0,
+                        "throw.disc_aoa_deg": 2.0,
+                    }
+                )
+    return throws
+
+
+def _practice() -> list[Outcome]:
+    base = {"model.name": "bet", "boomerang.preset": "triblader-98g", "solver.max_time_s": 10.0}
+    summaries = [_fly({**base, **throw}).summary() for throw in practice_throws()]
+    times = np.array([s["flight_time_s"] for s in summaries], dtype=float)
+    ranges = np.array([s["max_range_m"] for s in summaries], dtype=float)
+    returned = sum(bool(s["returned"]) for s in summaries)
+    source = "thrower practice for sport boomerangs of 70–110 g (throwing guides)"
+    inputs = (
+        f"98 g tri-blader preset, {len(summaries)} throws: 20/25 m/s, 8/12 rev/s, "
+        "layover 10°/30°, 5° up, 2° disc incidence"
+    )
+    note = f"{returned} of {len(summaries)} came back"
+    return [
+        _outcome(
+            "reference",
+            "sport tri-blader: time aloft",
+            source,
+            inputs,
+            "median flight time [s]",
+            "4–8 s",
+            *PRACTICE_TIME_S,
+            float(np.median(times)),
+            note=note,
+        ),
+        _outcome(
+            "reference",
+            "sport tri-blader: range",
+            source,
+            inputs,
+            "median largest distance [m]",
+            "20–40 m",
+            *PRACTICE_RANGE_M,
+            float(np.median(ranges)),
+            note=note,
+        ),
+    ]
+
+
+#: Vassberg's (2012) linear section fit for a boomerang blade, flown on Azuma's two-blader.
+VASSBERG_SECTION = {
+    "section.mode": "constants",
+    "section.cl0_plus": 0.3484,
+    "section.cla_plus_per_rad": 5.7,
+    "section.cd0": 0.02,
+}
+AZUMA_THROW = {
+    "throw.speed_mps": 25.0,
+    "throw.spin_hz": 10.0,
+    "throw.launch_angle_deg": 71.5,
+    "throw.release_height_m": 1.5,
+}
+AZUMA_TIME_S = (4.0, 6.0)
+
+
+def _azuma() -> list[Outcome]:
+    changes = {
+        "model.name": "bet",
+        "boomerang.preset": "azuma-120",
+        **VASSBERG_SECTION,
+        **AZUMA_THROW,
+        "solver.max_time_s": 10.0,
+    }
+    summary = _fly(changes).summary()
+    return [
+        _outcome(
+            "reference",
+            "Azuma's two-blader, Vassberg's section",
+            "Azuma et al. (2004): flights of about 5 s; section: Vassberg (2012) "
+            "Cl0 0.3484, Clα 5.7/rad, Cd0 0.02",
+            "azuma-120 preset, 25 m/s, 10 rev/s, θ 71.5°, released at 1.5 m; k0 = kα = −1 "
+            "(the paper's reversed flow: Vassberg gives none); no section moment",
+            "flight time [s]",
+            "about 5 s",
+            *AZUMA_TIME_S,
+            summary["flight_time_s"],
+            note=f"ended: {summary['end_reason']}",
+        )
+    ]
+
+
+CASES: tuple[Case, ...] = (
+    Case("energy", True, _energy),
+    Case("mirror", True, _mirror),
+    Case("table1-paper", True, lambda: _table1("paper")),
+    Case("table1-bet", True, lambda: _table1("bet")),
+    Case("azuma-vassberg", False, _azuma),
+    Case("practice-triblader", False, _practice),
+)
+
+
+def validate(
+    *, fast: bool = False, only: Iterable[str] | None = None, progress=None
+) -> list[Outcome]:
+    """Run the validation cases and return their outcomes.
+
+    Parameters
+    ----------
+    fast : bool
+        Only the cases that take seconds.
+    only : iterable of str, optional
+        Case names (:data:`CASES`); unknown names raise ``ValueError`` naming the known ones.
+    progress : callable, optional
+        Called with each case's name before it runs.
+    """
+    names = [c.name for c in CASES]
+    chosen = list(CASES)
+    if only is not None:
+        wanted = list(only)
+        unknown = [n for n in wanted if n not in names]
+        if unknown:
+            raise ValueError(f"unknown validation case {unknown[0]!r} (cases: {', '.join(names)})")
+        chosen = [c for c in CASES if c.name in wanted]
+    if fast:
+        chosen = [c for c in chosen if c.fast]
+    outcomes: list[Outcome] = []
+    for case in chosen:
+        if progress is not None:
+            progress(case.name)
+        outcomes.extend(case.run())
+    return outcomes
