@@ -14,10 +14,10 @@ from boomsim.cli._common import (
     PresetOpt,
     SetOpt,
     build_config,
-    err,
     out,
     print_json,
     user_errors,
+    wrote,
 )
 
 planform_app = typer.Typer(
@@ -138,7 +138,10 @@ def show_command(
     sets: SetOpt = None,
     preset: PresetOpt = None,
     out_path: Annotated[
-        Path | None, typer.Option("--out", help="Draw the planform into this PNG.")
+        Path | None,
+        typer.Option(
+            "--out", help="Draw the planform into this PNG (SVG, PDF), or planform.png in a folder."
+        ),
     ] = None,
     json_out: Annotated[
         bool, typer.Option("--json", help="Print mass, area, com, inertia, arms, span as JSON.")
@@ -152,8 +155,9 @@ def show_command(
     if out_path is not None:
         from boomsim.plotting.planform import save_planform_plot
 
-        save_planform_plot(report, out_path)
-        err.print(f"drawing: {out_path}")
+        path = out_path / "planform.png" if out_path.is_dir() else out_path  # a folder: inside
+        save_planform_plot(report, path)
+        wrote([path])
     if json_out:
         print_json(report)
         return
