@@ -20,7 +20,13 @@ def runs(monkeypatch):
 def test_serve_binds_loopback_by_default(runs):
     result = CliRunner().invoke(app, ["serve", "--port", "8123"])
     assert result.exit_code == 0, result.output
-    assert runs == [{"host": "127.0.0.1", "port": 8123, "log_level": "warning"}]
+    from boomsim.web._http import server_options
+
+    assert runs == [
+        {"host": "127.0.0.1", "port": 8123, "log_level": "warning", "http": runs[0]["http"]}
+    ]
+    # the protocol that answers an unreadable request in JSON (issue 19 part 2 item 7)
+    assert runs[0]["http"].__name__ == server_options()["http"].__name__
     assert "http://127.0.0.1:8123/" in result.stdout
 
 

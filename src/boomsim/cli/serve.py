@@ -48,7 +48,9 @@ def serve(
             f"listening on {host}: other machines can reach this server (it has no authentication)"
         )
     err.print("press Ctrl+C to stop", highlight=False)
-    uvicorn.run(app, host=host, port=port, log_level="warning")
+    from boomsim.web._http import server_options  # a request uvicorn cannot read: JSON 400
+
+    uvicorn.run(app, host=host, port=port, **server_options())
 
 
 def register(app: typer.Typer) -> None:

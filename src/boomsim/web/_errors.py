@@ -21,6 +21,7 @@ __all__ = [
     "ApiError",
     "config_error_details",
     "handle_api_error",
+    "handle_http_error",
     "handle_unexpected_error",
     "internal_error",
 ]
@@ -91,6 +92,24 @@ async def handle_api_error(request: Request, exc: Exception) -> JSONResponse:
     """FastAPI exception handler for :class:`ApiError`."""
     assert isinstance(exc, ApiError)
     return JSONResponse({"detail": exc.details}, status_code=exc.status_code, headers=exc.headers)
+
+
+async def handle_http_error(request: Request, exc: Exception) -> JSONResponse:
+    """FastAPI handler for the router's own errors (404 no such path, 405 wrong method): in the
+    API's shape, ``loc`` ``"path"`` or ``"method"``, the router's headers (``Allow``) kept."""
+    from starlette.exceptions import HTTPException
+
+    assert isinstance(exc, HTTPException)
+    path, method = request.url.path, request.method
+    if exc.status_code == 404:
+        detail = {"loc": "path", "msg": f"no such path: {path} (the API is listed at /api/docs)"}
+    elif exc.status_code == 405:
+        allowed = (exc.headers or {}).get("Allow", "")
+        detail = {"loc": "method", "msg": f"{path} does not take {method} (allowed: {allowed})"}
+    else:
+        text = exc.detail if isinstance(exc.detail, str) else "the request was refused"
+        detail = {"loc": "body", "msg": text}
+    return JSONResponse({"detail": [detail]}, status_code=exc.status_code, headers=exc.headers)
 
 
 def internal_error(what: str = "request") -> ApiError:

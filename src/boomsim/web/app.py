@@ -24,6 +24,7 @@ from typing import Any
 
 from fastapi import FastAPI, Request
 from fastapi.responses import FileResponse, Response
+from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from boomsim._version import __version__
 from boomsim.config import (
@@ -39,6 +40,7 @@ from boomsim.web._errors import (
     ApiError,
     config_error_details,
     handle_api_error,
+    handle_http_error,
     handle_unexpected_error,
     internal_error,
 )
@@ -356,6 +358,7 @@ def create_app(limits: Limits | None = None, warm_up: bool = False) -> FastAPI:
     )
     app.state.limits = limits
     app.add_exception_handler(ApiError, handle_api_error)
+    app.add_exception_handler(StarletteHTTPException, handle_http_error)  # 404, 405
     app.add_exception_handler(Exception, handle_unexpected_error)
     add_design_routes(app, runner, limits)
 
