@@ -69,19 +69,34 @@ def _track(data: dict[str, Any], limits: FitLimits):
     text = data.get("track_csv")
     if not isinstance(text, str) or not text.strip():
         raise ApiError.one(422, "track", "track_csv: give the track's CSV text (t_s,x_m,y_m[,z_m])")
-    rows = text.count("\n")
-    if rows > limits.max_track_points + 50:  # comment and header lines allowed
-        raise ApiError.one(
-            422, "track", f"track: {rows} lines, at most {limits.max_track_points} samples here"
-        )
+    _check_samples(_sample_lines(text), limits)  # before parsing: bounded work
     try:
         table = pd.read_csv(io.StringIO(text), comment="#", skipinitialspace=True)
+        _check_samples(len(table), limits)  # as parsed (a quoted field may span lines)
         return track_from_frame(table, source="upload")
+    except ApiError:
+        raise
     except TrackError as exc:
         raise ApiError.one(422, "track", str(exc)) from None
-    except Exception as exc:  # pandas' parser errors: one line, as JSON
-        line = str(exc).splitlines()[0][:200] if str(exc) else type(exc).__name__
+    except Exception as exc:  # pandas' parser errors: one line, as JSON (never a class name)
+        line = str(exc).splitlines()[0][:200] if str(exc).strip() else "unreadable"
         raise ApiError.one(422, "track", f"track: not a CSV table ({line})") from None
+
+
+def _sample_lines(text: str) -> int:
+    """Samples of a CSV text as pandas reads it here: lines that are neither blank nor a
+    ``#`` comment, less the header."""
+    lines = (line.strip() for line in text.splitlines())
+    return max(sum(1 for line in lines if line and not line.startswith("#")) - 1, 0)
+
+
+def _check_samples(n: int, limits: FitLimits) -> None:
+    if n > limits.max_track_points:
+        raise ApiError.one(
+            422,
+            "track",
+            f"track: {n} samples, more than this server fits (at most {limits.max_track_points})",
+        )
 
 
 def _options(data: dict[str, Any], limits: FitLimits) -> dict[str, Any]:
