@@ -29,6 +29,7 @@ __all__ = [
     "ConfigError",
     "check_depth",
     "format_errors",
+    "kind_of",
     "loads_json",
     "loads_toml",
     "parse_value",
@@ -321,6 +322,41 @@ def _field_range(root: type[BaseModel], loc: tuple) -> str | None:
     return f"{left}, {right}"
 
 
+def kind_of(value: Any) -> str:
+    """What ``value`` is, in the words of a config file (never a Python type name)."""
+    if value is None:
+        return "nothing (null)"
+    if isinstance(value, bool):
+        return "true/false"
+    if isinstance(value, int | float):
+        return "a number"
+    if isinstance(value, str):
+        return "text"
+    if isinstance(value, dict):
+        return "a table"
+    if isinstance(value, list | tuple):
+        return "an array"
+    return "a value of another kind"
+
+
+#: pydantic's words for Python types, in a config file's words (STYLE.md 11: the user reads
+#: their file's terms, never ``tuple`` or a class name such as ``Arm``).
+_PLAIN_WORDS = (
+    (re.compile(r" or instance of [A-Za-z_]\w*"), ""),
+    (re.compile(r"\ba valid dictionary\b"), "a table"),
+    (re.compile(r"\ba valid (?:tuple|list)\b"), "an array"),
+    (re.compile(r"\ba valid string\b"), "text"),
+    (re.compile(r"\ba valid integer\b"), "a whole number"),
+    (re.compile(r"\ba valid boolean\b"), "true or false"),
+)
+
+
+def _plain(message: str) -> str:
+    for pattern, words in _PLAIN_WORDS:
+        message = pattern.sub(words, message)
+    return message
+
+
 def format_errors(exc: ValidationError, root: type[BaseModel]) -> str:
     """One line for a pydantic error of the tree ``root``: each part names its dotted key, the
     value (cut short) and the allowed range; parts are joined with ``"; "``."""
@@ -342,7 +378,7 @@ def format_errors(exc: ValidationError, root: type[BaseModel]) -> str:
             allowed = ", ".join(_allowed_keys(root, parent)) or "none"
             lines.append(f"{_short_key(key)}: unknown key (allowed: {allowed})")
             continue
-        message = error["msg"].removeprefix("Value error, ")
+        message = _plain(error["msg"].removeprefix("Value error, "))
         got = short_repr(error.get("input"))
         if not loc:
             # a check of the whole tree that names its own key (boomerang.arms[0].section = …)

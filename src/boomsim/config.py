@@ -31,6 +31,7 @@ from boomsim._config_text import (
     ConfigError,
     check_depth,
     format_errors,
+    kind_of,
     loads_json,
     loads_toml,
     parse_value,
@@ -361,7 +362,7 @@ def config_from_dict(data: dict[str, Any] | None = None) -> Config:
     if data is not None and not isinstance(data, dict):
         raise ConfigError(
             f"config: expected a table of tables ({', '.join(Config.model_fields)}), "
-            f"got {type(data).__name__}"
+            f"got {kind_of(data)}"
         )
     check_depth(data or {})
     try:

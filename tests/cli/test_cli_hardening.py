@@ -118,7 +118,8 @@ def test_a_bug_is_one_line_exit_70_without_traceback(monkeypatch, tmp_path):
     monkeypatch.chdir(tmp_path)
     result = run("fly", "--no-plots")
     assert result.exit_code == 70
-    assert "internal error: RuntimeError: kernel exploded" in result.stderr
+    assert "internal error: kernel exploded" in result.stderr
+    assert "RuntimeError" not in result.stderr  # never a class name (issue 19 part 2 item 7)
     assert "Traceback" not in result.output
 
 

@@ -80,8 +80,9 @@ def user_errors(func):
     """Every way a command can end, as one line and a truthful exit status (never a traceback).
 
     The library's input errors (``ValueError`` incl. ``ConfigError``, ``TypeError``,
-    ``OSError``, ``KeyError``) exit 2, Ctrl-C exits 130, anything else is a bug: one line, exit
-    70, the traceback only with ``BOOMSIM_DEBUG=1``.
+    ``OSError``, ``KeyError``, ``RecursionError``) exit 2, Ctrl-C exits 130, anything else is a
+    bug: one line, exit 70, the traceback only with ``BOOMSIM_DEBUG=1``. No line shows an
+    exception's class name.
     """
 
     @functools.wraps(func)
@@ -93,20 +94,26 @@ def user_errors(func):
             raise
         except KeyboardInterrupt:
             raise fail("interrupted", EXIT_INTERRUPTED) from None
-        except (ValueError, TypeError, OSError, KeyError, RecursionError) as exc:
-            raise fail(str(exc) if str(exc) else type(exc).__name__) from None
+        except RecursionError:
+            raise fail("the input is too deeply nested to read") from None
+        except (ValueError, TypeError, OSError, KeyError) as exc:
+            raise fail(one_line(str(exc)) if str(exc).strip() else "bad input") from None
         except Exception as exc:
             if os.environ.get("BOOMSIM_DEBUG"):
                 raise
-            raise fail(
-                f"internal error: {type(exc).__name__}: {one_line(str(exc))} (a bug in boomsim;"
-                " BOOMSIM_DEBUG=1 shows the traceback, please report it)",
-                EXIT_INTERNAL,
-            ) from None
+            raise fail(_internal(exc), EXIT_INTERNAL) from None
         finally:  # the command's warnings only: an embedding program keeps its own printer
             warnings.showwarning = previous
 
     return wrapper
+
+
+def _internal(exc: BaseException) -> str:
+    """The line of a bug: what it said, never its class name (a library's own exception type
+    means nothing to a user; BOOMSIM_DEBUG=1 shows the traceback with it)."""
+    text = one_line(str(exc)).strip()
+    tail = "a bug in boomsim; BOOMSIM_DEBUG=1 shows the traceback, please report it"
+    return f"internal error: {text} ({tail})" if text else f"internal error ({tail})"
 
 
 def parse_int_list(text: str | None, option: str = "--only") -> list[int] | None:

@@ -68,10 +68,9 @@ def _empty_row(error: str) -> dict[str, Any]:
 
 
 def _error_text(exc: BaseException) -> str:
-    text = str(exc).splitlines()[0] if str(exc) else ""
-    if isinstance(exc, ConfigError):
-        return text
-    return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
+    """The first line of a case's error, never its exception's class name."""
+    text = str(exc).splitlines()[0] if str(exc).strip() else ""
+    return text or "the case failed without a message"
 
 
 def flight_row(flight: Flight) -> dict[str, Any]:

@@ -101,9 +101,26 @@ def check_free_key(config: Config, key: str) -> str:
         )
     annotation = _field(key).annotation
     if annotation not in (float, float | None):
-        kind = getattr(annotation, "__name__", str(annotation))
-        raise ConfigError(f"{key}: a fit varies real numbers, and this key is {kind}")
+        raise ConfigError(
+            f"{key}: a fit varies real numbers, and this key is {_kind_words(annotation)}"
+        )
     return key
+
+
+def _kind_words(annotation: Any) -> str:
+    """A config key's kind in a config file's words (never ``tuple[...Arm, ...]``)."""
+    text = str(annotation)
+    if annotation is bool:
+        return "a switch (true/false)"
+    if annotation in (int, int | None):
+        return "a whole number"
+    if "Arm" in text:
+        return "a list of arm tables"
+    if "tuple" in text:
+        return "an array of numbers"
+    if "Literal" in text or "str" in text:
+        return "text (a name)"
+    return "not a single number"
 
 
 def start_value(config: Config, key: str) -> float:
@@ -200,7 +217,7 @@ def fly_path(config: Config) -> Path | str:
     try:
         flight = simulate(config)
     except (ConfigError, FloatingPointError, ZeroDivisionError) as exc:
-        return str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        return str(exc).splitlines()[0] if str(exc).strip() else "the model could not fly it"
     s = flight.series
     t = np.asarray(s["t_s"])
     xyz = np.column_stack([s["x_m"], s["y_m"], s["z_m"]])

@@ -10,6 +10,7 @@ from typing import Any
 
 from fastapi import Request
 
+from boomsim._config_text import kind_of
 from boomsim.config import Config, ConfigError, config_from_dict, loads_json
 from boomsim.web._errors import ApiError, config_error_details
 from boomsim.web._limits import Limits, limit_errors
@@ -49,7 +50,7 @@ async def read_json_object(request: Request, limits: Limits) -> dict[str, Any]:
             422,
             "body",
             f"expected a JSON object with the config's tables ({', '.join(Config.model_fields)})"
-            f", got {type(data).__name__}",
+            f", got {kind_of(data)}",
         )
     return data
 

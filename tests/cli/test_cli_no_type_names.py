@@ -1,0 +1,77 @@
+"""The error-rendering layer never shows Python type or exception class names (issue 19, part 2,
+item 7): a user reads what went wrong, not ``RecursionError``, ``DXFStructureError`` or
+``tuple[boomsim._config_boomerang.Arm, ...]``.
+
+Oracle: STYLE.md 11 (a message names the field, the value and the allowed range) — checked by
+the absence of the class names and by the wording each case owes the user.
+"""
+
+from __future__ import annotations
+
+import importlib
+
+import pytest
+from typer.testing import CliRunner
+
+from boomsim.cli import app
+from boomsim.config import ConfigError, config_from_dict
+from boomsim.studies._engine import _error_text
+from boomsim.studies._fit_model import check_free_key
+
+
+def run(*args: str):
+    return CliRunner().invoke(app, list(args))
+
+
+class DXFStructureError(Exception):
+    """Stands in for a third-party parser's own exception class."""
+
+
+@pytest.mark.parametrize(
+    ("exc", "code", "words"),
+    [
+        (RuntimeError("kernel exploded"), 70, "internal error: kernel exploded"),
+        (DXFStructureError("bad group code"), 70, "internal error: bad group code"),
+        (DXFStructureError(), 70, "internal error (a bug in boomsim"),
+        (RecursionError(), 2, "too deeply nested"),
+        (ValueError(), 2, "error: bad input"),
+    ],
+)
+def test_no_class_name_reaches_the_user(monkeypatch, tmp_path, exc, code, words):
+    def broken(config):
+        raise exc
+
+    monkeypatch.setattr(importlib.import_module("boomsim.simulate"), "simulate", broken)
+    monkeypatch.chdir(tmp_path)
+    result = run("fly", "--no-plots")
+    assert result.exit_code == code, result.output
+    assert words in result.stderr, result.stderr
+    assert type(exc).__name__ not in result.stderr, result.stderr
+    assert "Traceback" not in result.output
+
+
+def test_a_free_key_that_is_not_a_number_is_named_in_words():
+    with pytest.raises(ConfigError) as info:
+        check_free_key(config_from_dict({}), "boomerang.arms")
+    message = str(info.value)
+    assert "boomsim." not in message and "tuple[" not in message and "Arm" not in message
+    assert "boomerang.arms" in message and "list of arm tables" in message, message
+
+
+def test_an_arm_that_is_not_a_table_is_named_in_words():
+    with pytest.raises(ConfigError) as info:
+        config_from_dict({"boomerang": {"arms": [5]}})
+    message = str(info.value)
+    assert "instance of Arm" not in message, message
+    assert message.startswith("boomerang.arms[0] = 5: "), message
+
+
+def test_a_study_case_error_has_no_class_name():
+    assert _error_text(ZeroDivisionError("float division by zero")) == "float division by zero"
+    assert "Error" not in _error_text(RuntimeError())
+
+
+def test_a_json_body_of_the_wrong_kind_is_named_in_json_words():
+    with pytest.raises(ConfigError) as info:
+        config_from_dict([1, 2])  # type: ignore[arg-type]
+    assert "got list" not in str(info.value) and "an array" in str(info.value), str(info.value)
