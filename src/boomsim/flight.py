@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib
 import io
 import json
 import math
@@ -204,6 +205,36 @@ class Flight:
             "config": self.config.to_dict(),
             "state_columns": self.extra.get("state_columns", []),
         }
+
+    def animate(
+        self, path: str | Path, *, fps: int = 20, max_frames: int = 150, dpi: int = 100
+    ) -> Path:
+        """Write an animation of the flight, ``.gif`` or ``.mp4`` (only delegates).
+
+        The 3D path with the disc at each instant, a fading trail, the thrower, a clock and the
+        layover angle 90° − θ: :func:`boomsim.plotting.animation.animate_flight`, whose
+        parameters these are. An MP4 needs ``pip install 'boomsim[video]'``.
+
+        Parameters
+        ----------
+        path : str or Path
+            The file, ending in ``.gif`` or ``.mp4``; its folder must exist.
+        fps : int
+            Frames per second [1/s].
+        max_frames : int
+            Most frames [-]: the flight is resampled to at most this many, however long.
+        dpi : int
+            Pixels per inch of the 6.4 × 4.8 inch frame [1/in].
+
+        Returns
+        -------
+        Path
+            ``path``.
+        """
+        # Found by name when called: the result layer does not depend on plotting (nor import
+        # matplotlib), so this forwarder adds no edge to the layers or to the import graph.
+        animation = importlib.import_module("boomsim.plotting.animation")
+        return animation.animate_flight(self, path, fps=fps, max_frames=max_frames, dpi=dpi)
 
     def save(self, path: str | Path) -> SavedFlight:
         """Write the series as CSV (``.csv``) or Parquet (``.parquet``) plus ``<name>.json``.

@@ -68,6 +68,18 @@ def fly(
         bool, typer.Option("--json", help="Print only the summary as JSON.")
     ] = False,
     no_plots: Annotated[bool, typer.Option("--no-plots", help="Do not draw the plots.")] = False,
+    animate: Annotated[
+        Path | None,
+        typer.Option(
+            "--animate",
+            help="Also write an animation of the flight: FILE.gif, or FILE.mp4 with"
+            " pip install 'boomsim[video]'.",
+            metavar="FILE",
+        ),
+    ] = None,
+    max_frames: Annotated[
+        int, typer.Option("--max-frames", help="Most frames of the --animate file.", min=2)
+    ] = 150,
 ) -> None:
     """Fly one throw: summary table, plots and the flight table (CSV + JSON metadata) in --out.
 
@@ -75,24 +87,56 @@ def fly(
     """
     from boomsim.simulate import simulate
 
+    if animate is not None:
+        _check_animate(animate)
     config = build_config(config_path, model, sets, preset, known_throw)
     if not json_out:
         note(f"flying ({config.model.name} model) …")
     flight = simulate(config)
     summary = flight.summary()
+    outside: list[Path] = []
     with StagedOutputs(out_dir) as staged:
         flight.save(staged.folder / "flight.csv")
         if not no_plots:
             from boomsim.plotting.flight import save_flight_plots
 
             save_flight_plots(flight, staged.folder)
+        if animate is not None:
+            outside += _write_animation(flight, animate, out_dir, staged.folder, max_frames)
     if json_out:
         print_json(summary)
     else:
         out.print(summary_table(summary, f"boomsim fly: {flight.status}"))
         note(flight.message)
     _hint_short_flight(flight, preset, known_throw)
-    wrote(staged.written)
+    wrote([*staged.written, *outside])
+
+
+def _check_animate(path: Path) -> None:
+    """Refuse an ``--animate`` file that cannot be written before the flight is flown."""
+    from boomsim.plotting.animation import check_animation_path
+
+    try:
+        check_animation_path(path)
+    except (ValueError, ImportError) as exc:
+        raise fail(f"--animate {path}: {exc}") from None
+
+
+def _write_animation(
+    flight, path: Path, out_dir: Path, staged: Path, max_frames: int
+) -> list[Path]:
+    """The animation: into the staged ``--out`` folder when it lies there (it then appears with
+    the other files), else written whole beside them; returns the path written outside."""
+    try:
+        inside = path.resolve().relative_to(out_dir.resolve())
+    except ValueError:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        flight.animate(path, max_frames=max_frames)
+        return [path]
+    target = staged / inside
+    target.parent.mkdir(parents=True, exist_ok=True)
+    flight.animate(target, max_frames=max_frames)
+    return []
 
 
 #: A flight that ends sooner than this without returning gets a hint beside its summary [s].
