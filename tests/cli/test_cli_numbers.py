@@ -26,3 +26,16 @@ def test_a_huge_number_in_a_toml_file_exits_2_naming_the_key(tmp_path):
     assert result.exit_code == 2, result.output[:300]
     assert "throw.speed_mps = " in result.stderr
     assert len(result.stderr) < 400
+
+
+def test_a_huge_sweep_value_names_its_option_and_is_not_echoed_whole():
+    result = CliRunner().invoke(app, ["sweep", "--vary", f"throw.speed_mps=18,{HUGE}"])
+    assert result.exit_code == 2, result.output[:300]
+    assert "--vary throw.speed_mps = " in result.stderr
+    assert len(result.stderr) < 400
+
+
+def test_a_huge_figure_number_is_not_echoed_whole():
+    result = CliRunner().invoke(app, ["figures", "--only", HUGE])
+    assert result.exit_code == 2
+    assert "--only" in result.stderr and len(result.stderr) < 400

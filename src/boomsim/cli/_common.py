@@ -127,6 +127,9 @@ def parse_int_list(text: str | None, option: str = "--only") -> list[int] | None
     """
     if text is None:
         return None
+    from boomsim._config_text import short_repr
+
+    shown = short_repr(text)  # a pasted megabyte is not repeated back
     numbers: list[int] = []
     for part in text.split(","):
         part = part.strip()
@@ -137,15 +140,15 @@ def parse_int_list(text: str | None, option: str = "--only") -> list[int] | None
             first, last = (int(lo), int(hi)) if dash else (int(part), int(part))
         except ValueError:
             raise ValueError(
-                f"{option} {text!r}: {part!r} is not a figure number or a range like 8-11"
+                f"{option} {shown}: {short_repr(part)} is not a figure number or a range like 8-11"
             ) from None
         if last < first:
-            raise ValueError(f"{option} {text!r}: the range {part} is empty (write {last}-{first})")
+            raise ValueError(f"{option} {shown}: the range {part} is empty (write {last}-{first})")
         if last - first > 1000:
-            raise ValueError(f"{option} {text!r}: the range {part} is too long")
+            raise ValueError(f"{option} {shown}: the range {part} is too long")
         numbers.extend(range(first, last + 1))
     if not numbers:
-        raise ValueError(f"{option} {text!r}: no figure numbers")
+        raise ValueError(f"{option} {shown}: no figure numbers")
     return numbers
 
 

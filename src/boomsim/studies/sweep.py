@@ -12,6 +12,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from boomsim._config_text import short_repr
 from boomsim.config import Config, ConfigError, override, parse_value
 from boomsim.studies._engine import Progress
 from boomsim.studies._study import StudyTable, check_case_count, check_key, run_study
@@ -94,8 +95,9 @@ def parse_vary(text: str) -> tuple[str, Sequence[Any]]:
     ConfigError
         A ValueError naming the bad item: no ``=``, an unknown key, a bad range.
     """
+    shown = short_repr(text)  # a pasted megabyte is not repeated back
     if "=" not in text:
-        raise ConfigError(f"--vary {text!r}: expected key=start:stop:n or key=a,b,c")
+        raise ConfigError(f"--vary {shown}: expected key=start:stop:n or key=a,b,c")
     key, spec = (part.strip() for part in text.split("=", 1))
     check_key(key)
     match = _RANGE.match(spec)
@@ -105,18 +107,18 @@ def parse_vary(text: str) -> tuple[str, Sequence[Any]]:
             n = int(match.group(3))
         except ValueError:
             raise ConfigError(
-                f"--vary {text!r}: start:stop:n needs two numbers and a whole count"
+                f"--vary {shown}: start:stop:n needs two numbers and a whole count"
             ) from None
         if not (math.isfinite(start) and math.isfinite(stop)):
-            raise ConfigError(f"--vary {text!r}: start and stop must be finite numbers")
+            raise ConfigError(f"--vary {shown}: start and stop must be finite numbers")
         if n < 1 or (n < 2 and start != stop):
-            raise ConfigError(f"--vary {text!r}: n = {n}, need at least 2 values")
+            raise ConfigError(f"--vary {shown}: n = {n}, need at least 2 values")
         return key, Linspace(start, stop, n)
     if ":" in spec:
-        raise ConfigError(f"--vary {text!r}: a range is start:stop:n (three parts)")
-    values = [parse_value(v.strip()) for v in spec.split(",") if v.strip()]
+        raise ConfigError(f"--vary {shown}: a range is start:stop:n (three parts)")
+    values = [parse_value(v.strip(), f"--vary {key}") for v in spec.split(",") if v.strip()]
     if not values:
-        raise ConfigError(f"--vary {text!r}: no values")
+        raise ConfigError(f"--vary {shown}: no values")
     return key, values
 
 
