@@ -21,6 +21,7 @@ import numpy as np
 
 from boomsim.airfoil._errors import AirfoilInputError, XfoilError
 from boomsim.airfoil.lookup import get_section
+from boomsim.airfoil.published import POLAR_PRESETS, polar_preset_file
 from boomsim.airfoil.section import Section
 from boomsim.airfoil.sources import compute_polar
 
@@ -164,6 +165,8 @@ def section_constants(
         )
     if re is None:
         re = reynolds_number(chord_m, speed_mps, viscosity_pas, density_kgpm3)
+    if not isinstance(section, Section) and str(section) in POLAR_PRESETS:
+        section, source = _polar_preset_source(str(section), source)
     sec = section if isinstance(section, Section) else get_section(section)
     p = float(pitch_deg)
     fwd = compute_polar(sec, source, re, p + _FIT_OFFSETS_DEG, "forward", **options)
@@ -195,3 +198,15 @@ def section_constants(
         source=str(fwd.source) if str(source) != "thin" else "thin",
         pitch_rad=float(np.deg2rad(p)),
     )
+
+
+def _polar_preset_source(name: str, source: str | Path) -> tuple[Section, str]:
+    """A polar preset's constants come from its shipped table, which holds both flows (so the
+    section returned, the standard one, is never analysed); a computed source is refused."""
+    table = str(polar_preset_file(name))
+    if str(source) not in ("thin", table):
+        raise AirfoilInputError(
+            f"source: {str(source)!r} cannot analyse section {name!r}, a polar preset known by "
+            "its published polars only (leave --source out to use its table)"
+        )
+    return get_section("standard"), table

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from boomsim.airfoil._dat import load_dat
 from boomsim.airfoil._errors import AirfoilInputError
+from boomsim.airfoil.published import POLAR_PRESETS
 from boomsim.airfoil.section import Section, flat_plate, naca4, standard_section
 
 __all__ = ["PRESETS", "get_section"]
@@ -36,6 +37,14 @@ def get_section(name_or_path: str | Path) -> Section:
     p = Path(key)
     if p.suffix.lower() == ".dat" or p.exists():
         return load_dat(p)
+    if key in POLAR_PRESETS:
+        raise AirfoilInputError(
+            f"section: {key!r} is a polar preset (a published section known by its polars, "
+            f"not its shape); it has no coordinates to compute polars of. Fly it with "
+            f"section.name = {key!r} and no section.source, or read its table with "
+            "boomsim.airfoil.section_polar_360"
+        )
     raise AirfoilInputError(
-        f"section: {key!r} is neither a preset ({', '.join(PRESETS)}, nacaMPTT) nor a .dat file"
+        f"section: {key!r} is neither a preset ({', '.join(PRESETS)}, nacaMPTT), a polar preset "
+        f"({', '.join(POLAR_PRESETS)}) nor a .dat file"
     )

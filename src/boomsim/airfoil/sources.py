@@ -14,6 +14,7 @@ from boomsim.airfoil._reversed import reversed_from_forward
 from boomsim.airfoil.extend import DEFAULT_CD_MAX, extend_360
 from boomsim.airfoil.lookup import get_section
 from boomsim.airfoil.polar import FLOWS, Polar
+from boomsim.airfoil.published import POLAR_PRESETS, polar_preset_360
 from boomsim.airfoil.section import DEFAULT_BASE_FRACTION, Section, reversed_section
 from boomsim.airfoil.table import load_standard_polar, read_polar_csv, select_polar
 from boomsim.airfoil.thin import thin_polar
@@ -201,7 +202,9 @@ def section_polar_360(
     For ``name="standard"`` (and no ``source``) this reads the table shipped in
     ``boomsim/data/standard_polar.csv`` (NeuralFoil at Re = 3e4, 5e4, 1e5, extended with
     :func:`~boomsim.airfoil.extend_360`); the table of nearest Re (log scale) is returned and its
-    ``re`` attribute says which. NeuralFoil is not needed. Other sections are computed with
+    ``re`` attribute says which. NeuralFoil is not needed. A polar preset
+    (:data:`~boomsim.airfoil.published.POLAR_PRESETS`, e.g. ``"vassberg-2012"``) returns its
+    shipped table, whatever ``re``. Other sections are computed with
     ``source`` (default ``"thin"``, over ±8°) and extended.
 
     Parameters
@@ -224,6 +227,8 @@ def section_polar_360(
         ``forward(180° − a) = reversed(a)`` for the lift and drag, up to the windows' data.
     """
     _check_re(re, "table")
+    if name in POLAR_PRESETS and source is None:  # a published section known by its polars
+        return polar_preset_360(name)
     if name == "standard" and source is None:
         tables = load_standard_polar()
         return select_polar(tables, "forward", re), select_polar(tables, "reversed", re)

@@ -81,7 +81,8 @@ def airfoil_command(
         str,
         typer.Option(
             "--section",
-            help="Preset (standard, flat-plate, naca0012, nacaMPTT) or a Selig .dat file.",
+            help="Preset (standard, flat-plate, naca0012, nacaMPTT), a polar preset "
+            "(vassberg-2012: its published table) or a Selig .dat file.",
         ),
     ] = "standard",
     source: Annotated[
