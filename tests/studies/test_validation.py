@@ -40,6 +40,13 @@ def test_fast_cases_run_and_every_invariant_holds(fast_run):
         assert o["verdict"] in ("holds", "agrees", "differs")
 
 
+def test_element_sum_has_the_thin_blade_balance(fast_run):
+    """Oracle: the closed form of precession over turn rate for thin radial blades, k0 = +1."""
+    rows = json.loads(fast_run[0].stdout)["outcomes"]
+    (row,) = [o for o in rows if o["case"] == "launch balance, thin blades"]
+    assert row["verdict"] == "agrees", row
+
+
 def test_files_hold_the_same_outcomes(fast_run):
     result, out_dir = fast_run
     printed = json.loads(result.stdout)["outcomes"]

@@ -308,7 +308,102 @@ def _azuma() -> list[Outcome]:
     ]
 
 
+def launch_balance(config: Config, n_phase: int = 72) -> tuple[float, float]:
+    """Precession rate of the disc and turn rate of the path at the release state [rad/s].
+
+    The aerodynamic loads of the 6-DOF model at the release state, averaged over the spin phase
+    in the frame that turns with the velocity: the rolling moment ``M`` precesses the disc at
+    ``|M| / (I_z ω)``; the force along the normal turns the path at ``F_z / (m V)``. A disc that
+    is to stay aligned with its path needs the two equal.
+    """
+    from boomsim.models.bet import kernel
+    from boomsim.models.bet.model import initial_state_of, mass_properties_of, params_of
+
+    params = params_of(config)
+    y0 = initial_state_of(config)
+    rot = np.array(kernel.rotation_matrix(*y0[6:10]))  # body -> earth
+    vb = rot.T @ y0[3:6]
+    w = y0[10:13]
+    total = np.zeros(6)
+    for psi in np.linspace(0.0, 2.0 * math.pi, n_phase, endpoint=False):
+        c, s = math.cos(psi), math.sin(psi)
+        v = (c * vb[0] - s * vb[1], s * vb[0] + c * vb[1], vb[2])
+        loads = np.array(kernel.body_loads(params, *v, *w)[:6])
+        for a in (0, 3):  # back into the frame where the body velocity is vb
+            x, y = loads[a], loads[a + 1]
+            loads[a], loads[a + 1] = c * x + s * y, -s * x + c * y
+        total += loads
+    total /= n_phase
+    mass = mass_properties_of(config)
+    precession = math.hypot(total[3], total[4]) / (mass.inertia_b[2, 2] * w[2])
+    turn = total[2] / (mass.mass_kg * float(np.linalg.norm(vb)))
+    return precession, turn
+
+
+def thin_blade_balance(config: Config) -> float:
+    """Precession over turn rate of radial thin blades from the hub, k0 = +1, at zero disc
+    incidence: ``(2R²/(3k²)) / (1 + 2χ²/3)`` with ``k² = I_z/m`` and ``χ = ωR/V``.
+
+    Lift ``N·½ρC·Cl0·R·(V²/2 + ω²R²/3)``, rolling moment ``N·½ρC·Cl0·VωR³/3`` (the
+    spin-phase averages of ``(V cos ψ + ωr)²`` and of its moment arm ``r cos ψ``).
+    """
+    from boomsim.models.bet.model import mass_properties_of, planform_of
+
+    mass = mass_properties_of(config)
+    radius = max(arm.length_m for arm in planform_of(config).effective_arms())  # from the hub
+    chi = config.throw.spin_radps * radius / config.throw.speed_mps
+    k2 = mass.inertia_b[2, 2] / mass.mass_kg
+    return (2.0 * radius**2 / (3.0 * k2)) / (1.0 + 2.0 * chi**2 / 3.0)
+
+
+#: Agreement of the element sum with the thin-blade closed form for blades of chord R/37.5: the
+#: span rule integrates the quadratic span loading exactly, and the force's quarter-chord lever
+#: (which the closed form leaves out) is 0.02 % there; at the paper's chord (R/3.75) it is 2 %.
+BALANCE_RTOL = 0.002
+
+
+def _balance() -> list[Outcome]:
+    import tomllib
+
+    from boomsim.config import config_from_dict
+    from boomsim.presets import preset_text
+
+    data = override(
+        default_config(),
+        {
+            "model.name": "bet",
+            "section.mode": "constants",
+            "section.k0": 1.0,
+            "section.k_alpha": 1.0,
+            "section.cd0": 0.0,
+        },
+    ).to_dict()
+    data["boomerang"] = tomllib.loads(preset_text("paper-typical"))["boomerang"]
+    for arm in data["boomerang"]["arms"]:
+        arm["root_chord_m"] = 0.004  # thin: chord ≪ radius, as the closed form assumes
+    config = config_from_dict(data)
+    precession, turn = launch_balance(config)
+    theory = thin_blade_balance(config)
+    return [
+        _outcome(
+            "reference",
+            "launch balance, thin blades",
+            "thin-blade theory: spin-phase averages of the lift and the rolling moment",
+            "paper-typical planform with chord 4 mm, linear section Cl0 0.4, k0 = kα = +1, "
+            "no drag, the paper's throw (20 m/s, 10 rev/s)",
+            "precession rate / turn rate at release",
+            f"{theory:.4f} (closed form), ±{BALANCE_RTOL:.1%}",
+            theory * (1.0 - BALANCE_RTOL),
+            theory * (1.0 + BALANCE_RTOL),
+            precession / turn,
+            note="above 1: the disc precesses faster than the path turns unless the disc "
+            "incidence raises the lift",
+        )
+    ]
+
+
 CASES: tuple[Case, ...] = (
+    Case("balance", True, _balance),
     Case("energy", True, _energy),
     Case("mirror", True, _mirror),
     Case("table1-paper", True, lambda: _table1("paper")),

@@ -40,7 +40,9 @@ __all__ = [
     "AveragingComparison",
     "blade_element_loads",
     "compare_averaging",
+    "initial_state_of",
     "mass_properties_of",
+    "params_of",
     "planform_of",
     "simulate_bet",
 ]
@@ -94,6 +96,16 @@ def mass_properties_of(config: Config) -> MassProperties:
     """Mass and inertia tensor the 6-DOF model flies for ``config`` (about the centre of mass,
     body frame)."""
     return _mass(config, planform_of(config))
+
+
+def params_of(config: Config):
+    """The kernel's :class:`~boomsim.models.bet.layout.Params` for ``config`` (as it flies)."""
+    return _params(config)[0]
+
+
+def initial_state_of(config: Config) -> np.ndarray:
+    """The 6-DOF release state of ``config``'s throw (right-handed twin; docs/bet.md)."""
+    return _initial_state(config)
 
 
 def _params(config: Config, n_elements: int | None = None):
