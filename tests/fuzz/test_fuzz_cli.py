@@ -74,8 +74,10 @@ def test_fuzz_cli_fly(tree, sets, huge, tmp_path_factory):
     for key, value in sets:
         args += ["--set", f"{key}={value}"]
     result = RUNNER.invoke(COMMAND, args + FAST)
-    assert result.exit_code in (0, 2), (args, result.output)
+    assert result.exit_code in (0, 1, 2), (args, result.output)
     assert "Traceback" not in result.output
+    if result.exit_code == 1:  # a flight the solver gave up on (max_steps, solver_failure)
+        assert "warning: the solver gave up" in result.stderr, result.stderr
     if result.exit_code == 2:
         lines = [line for line in result.stderr.splitlines() if line.startswith("error: ")]
         assert len(lines) == 1, result.stderr

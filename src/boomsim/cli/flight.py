@@ -10,6 +10,7 @@ import typer
 from boomsim._io import StagedOutputs
 from boomsim._version import __version__
 from boomsim.cli._common import (
+    EXIT_FAILED,
     ConfigArg,
     KnownThrowOpt,
     ModelOpt,
@@ -84,7 +85,9 @@ def fly(
     """Fly one throw: summary table, plots and the flight table (CSV + JSON metadata) in --out.
 
     The files appear together when all are written (none on a failure); stderr names each.
+    Exit status 1 when the solver gave up (max_steps, solver_failure); its files are written.
     """
+    from boomsim.models.common import GAVE_UP
     from boomsim.simulate import simulate
 
     if animate is not None:
@@ -108,8 +111,14 @@ def fly(
     else:
         out.print(summary_table(summary, f"boomsim fly: {flight.status}"))
         note(flight.message)
-    _hint_short_flight(flight, preset, known_throw)
+    gave_up = flight.status in GAVE_UP  # where the solver stopped, not where it flew
+    if gave_up:
+        warn(f"the solver gave up after {summary['flight_time_s']:.2f} s: {flight.message}")
+    else:
+        _hint_short_flight(flight, preset, known_throw)
     wrote([*staged.written, *outside])
+    if gave_up:  # README: the command ran, its result is a failure
+        raise typer.Exit(code=EXIT_FAILED)
 
 
 def _check_animate(path: Path) -> None:
