@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: install demo test lint bench figures clean
+.PHONY: install demo test lint bench figures docs clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -43,5 +43,9 @@ bench: install
 figures: install
 	$(BIN)/boomsim figures --out figures
 
+# The docs site (MkDocs, strict: a broken link or reference fails) into site/; open site/index.html.
+docs: install
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict
+
 clean:
-	rm -rf $(VENV) out figures .pytest_cache .ruff_cache .mypy_cache
+	rm -rf $(VENV) out figures site .pytest_cache .ruff_cache .mypy_cache
