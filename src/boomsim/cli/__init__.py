@@ -7,8 +7,11 @@ line in :func:`_register_commands`.
 from __future__ import annotations
 
 import importlib
+from typing import Annotated
 
 import typer
+
+from boomsim._version import __version__
 
 __all__ = ["app", "main"]
 
@@ -19,6 +22,28 @@ app = typer.Typer(
     add_completion=False,
     pretty_exceptions_enable=False,
 )
+
+
+def _print_version(value: bool) -> None:
+    if value:
+        typer.echo(__version__)
+        raise typer.Exit()
+
+
+@app.callback()
+def _options(
+    version: Annotated[
+        bool,
+        typer.Option(
+            "--version",
+            help="Print the boomsim version and exit (as boomsim version does).",
+            callback=_print_version,
+            is_eager=True,
+        ),
+    ] = False,
+) -> None:
+    """Simulate the flight of boomerangs (Gudem, Schütz & Holland's model and beyond)."""
+
 
 #: Command-group modules, in the order their commands appear in ``boomsim --help``.
 COMMAND_MODULES = (
