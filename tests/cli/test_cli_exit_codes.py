@@ -37,3 +37,10 @@ def test_fly_that_does_not_return_is_a_result(tmp_path):
     args = ["fly", "--no-plots", "--out", str(tmp_path / "o"), "--set", "solver.max_time_s=0.5"]
     result = CliRunner().invoke(app, args)
     assert result.exit_code == 0, result.output
+
+
+def test_a_sweep_the_solver_gives_up_on_entirely_exits_1(tmp_path):
+    args = ["sweep", "--vary", "throw.speed_mps=18,22", "--out", str(tmp_path / "s.parquet")]
+    result = CliRunner().invoke(app, [*args, *GIVES_UP])
+    assert result.exit_code == 1, result.output
+    assert "every case failed (2)" in result.stderr and "solver gave up on 2" in result.stderr

@@ -86,16 +86,29 @@ def _study_run(kind: str, count: int, out_path: Path, show_progress: bool):
 
 
 def _report_failures(kind: str, result) -> None:
-    """Warn how many cases failed and why most did; exit 1 when every case failed."""
-    failed = result.n_failed
+    """Warn how many cases failed (an error, or the solver gave up: max_steps, solver_failure)
+    and why most did; exit 1 when every case failed."""
+    from boomsim.models.common import GAVE_UP
+
+    table = result.table
+    gave_up = int((table["error"].isna() & table["end_reason"].isin(GAVE_UP)).sum())
+    failed = result.n_failed + gave_up
     if failed == 0:
         return
-    text, count = result.commonest_error()
-    total = len(result.table)
-    why = f"commonest error ({count:,} cases): {text}"
+    total = len(table)
+    why = []
+    if result.n_failed:
+        text, count = result.commonest_error()
+        why.append(f"commonest error ({count:,} cases): {text}")
+    if gave_up:
+        reasons = table.loc[table["error"].isna() & table["end_reason"].isin(GAVE_UP)]
+        top = reasons["end_reason"].value_counts().index[0]
+        why.append(
+            f"the solver gave up on {gave_up:,} ({top}: raise solver.max_steps, or check the throw)"
+        )
     if failed == total:
-        raise fail(f"{kind}: every case failed ({total:,}); {why}", EXIT_FAILED)
-    warn(f"{kind}: {failed:,} of {total:,} cases failed; {why}")
+        raise fail(f"{kind}: every case failed ({total:,}); {'; '.join(why)}", EXIT_FAILED)
+    warn(f"{kind}: {failed:,} of {total:,} cases failed; {'; '.join(why)}")
 
 
 @contextmanager
