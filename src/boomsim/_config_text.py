@@ -128,22 +128,46 @@ def check_depth(
         ``""``: the tree is a whole config (keys are named from its top, ``data`` itself as
         ``what``).
     """
-    stack = [(data, 0, root)]
-    while stack:
-        node, depth, key = stack.pop()
+    stack = [(data, 0)]
+    bad_number = False
+    while stack:  # fast: no key paths (a config may hold 64 rings of 20,000 vertices)
+        node, depth = stack.pop()
+        kind = type(node)
+        if kind is float or kind is str:  # the common leaves, first
+            continue
         if not isinstance(node, dict | list | tuple):
-            _check_number(node, key or what)
+            if isinstance(node, _BadNumber | int) and _is_bad_number(node):
+                bad_number = True
             continue
         if depth >= max_depth:
             raise _too_deep(what, max_depth)
         if isinstance(node, dict):
-            for name in node:
-                if not isinstance(name, str) or not _is_text(name):
-                    raise ConfigError(f"{what}: the key {short_repr(name)} is not valid text")
-            prefix = f"{key}." if key else ""
-            stack.extend((child, depth + 1, prefix + _short_key(k)) for k, child in node.items())
+            for key in node:
+                if not isinstance(key, str) or not _is_text(key):
+                    raise ConfigError(f"{what}: the key {short_repr(key)} is not valid text")
+            stack.extend((child, depth + 1) for child in node.values())
         else:
-            stack.extend((child, depth + 1, f"{key}[{i}]") for i, child in enumerate(node))
+            stack.extend((child, depth + 1) for child in node)
+    if bad_number:
+        _name_bad_number(data, what, root)
+
+
+def _is_bad_number(value: Any) -> bool:
+    return isinstance(value, _BadNumber) or value.bit_length() > _MAX_INT_BITS
+
+
+def _name_bad_number(data: Any, what: str, root: str) -> None:
+    """Raise for the first bad number of ``data`` (a tree already checked), naming its key."""
+    stack = [(data, root)]
+    while stack:
+        node, key = stack.pop()
+        if isinstance(node, dict):
+            prefix = f"{key}." if key else ""
+            stack.extend((child, prefix + _short_key(k)) for k, child in reversed(node.items()))
+        elif isinstance(node, list | tuple):
+            stack.extend((child, f"{key}[{i}]") for i, child in reversed(list(enumerate(node))))
+        elif isinstance(node, _BadNumber | int) and _is_bad_number(node):
+            _check_number(node, key or what)
 
 
 def _check_number(value: Any, key: str) -> None:
