@@ -22,7 +22,7 @@ from typing import Any, NamedTuple
 import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.animation import FFMpegWriter, FuncAnimation, PillowWriter
+from matplotlib.animation import FFMpegWriter, PillowWriter
 from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
 from boomsim._io import atomic_file
@@ -284,16 +284,17 @@ def animate_flight(
             matplotlib.rcParams["animation.ffmpeg_path"] = _ffmpeg_exe()
         fig, draw = _scene(flight, frames, dpi)
         try:
-            animation = FuncAnimation(
-                fig, draw, frames=len(frames.t_s), blit=False, repeat=False, cache_frame_data=False
-            )
             writer = (
                 FFMpegWriter(fps=fps, codec="libx264", extra_args=["-pix_fmt", "yuv420p"])
                 if mp4
                 else PillowWriter(fps=fps)
             )
-            with atomic_file(path) as tmp:
-                animation.save(tmp, writer=writer, dpi=dpi)
+            # The writer's own loop, not FuncAnimation.save: that draws every frame twice on
+            # Agg (once for the idle redraw, once for the grab).
+            with atomic_file(path) as tmp, writer.saving(fig, str(tmp), dpi):
+                for i in range(len(frames.t_s)):
+                    draw(i)
+                    writer.grab_frame()
         finally:
             plt.close(fig)
     return path
