@@ -228,6 +228,9 @@ def _check_outline(b: Boomerang) -> None:
     for i, ring in enumerate(b.outline_m):
         if not all(math.isfinite(v) and abs(v) <= 2.0 for xy in ring for v in xy):
             raise ValueError(f"boomerang.outline_m[{i}]: every x, y finite and in [-2, 2] m")
+    from boomsim.geometry.massprops import plate_polygon
+
+    plate_polygon(b.outline_m, "boomerang.outline_m")  # simple rings, holes inside the outside
 
 
 def _check_mass_overrides(b: Boomerang) -> None:

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["PlateProperties", "plate_properties"]
+__all__ = ["PlateProperties", "check_plate", "plate_polygon", "plate_properties"]
 
 
 @dataclass(frozen=True)
@@ -56,6 +56,70 @@ class PlateProperties:
     def density_kgpm3(self) -> float:
         """Material density [kg/m³]."""
         return self.mass_kg / (self.area_m2 * self.thickness_m)
+
+
+def check_plate(polygon, where: str = "outline") -> None:
+    """Raise ``ValueError`` unless ``polygon`` is one plate: simple rings, holes strictly inside.
+
+    The moments below are exact for such a shape only: a self-intersecting (bow-tie) ring's
+    lobes cancel, and a hole that is not inside the outside ring subtracts area the plate does
+    not have (a negative area, a negative mass).
+
+    Parameters
+    ----------
+    polygon : shapely Polygon or MultiPolygon
+        The plan shape [m].
+    where : str
+        What the shape is, for the message (``"boomerang.outline_m"``).
+    """
+    from shapely.geometry import Polygon
+    from shapely.validation import explain_validity
+
+    for k, part in enumerate(getattr(polygon, "geoms", [polygon])):
+        name = where if k == 0 and not hasattr(polygon, "geoms") else f"{where} part {k + 1}"
+        outer = Polygon(part.exterior.coords)
+        rings = [outer] + [Polygon(h.coords) for h in part.interiors]
+        for i, ring in enumerate(rings):
+            if not (ring.is_valid and ring.area > 0):
+                why = explain_validity(ring) if not ring.is_valid else "no area"
+                raise ValueError(
+                    f"{name}[{i}]: the ring is self-intersecting or has no area ({why}); each "
+                    "ring must be a simple closed polygon"
+                )
+        for i, hole in enumerate(rings[1:], start=1):
+            if not outer.contains_properly(hole):
+                raise ValueError(
+                    f"{name}[{i}]: the hole is not strictly inside the outside ring {name}[0] "
+                    "(a hole must lie inside it without touching its edge)"
+                )
+            for j in range(1, i):
+                if hole.intersects(rings[j]):
+                    raise ValueError(f"{name}[{j}] and {name}[{i}]: the holes overlap or touch")
+    if not polygon.is_valid:  # parts of a MultiPolygon that overlap, or a ring pinched
+        raise ValueError(f"{where}: not a valid shape ({explain_validity(polygon)})")
+
+
+def plate_polygon(rings, where: str = "outline"):
+    """The shapely Polygon of ``rings`` (the outside, then holes), checked by :func:`check_plate`.
+
+    Parameters
+    ----------
+    rings : sequence of (n, 2) array_like
+        The outside ring first, then the holes [m]; each at least 3 vertices.
+    where : str
+        What the rings are, for the message.
+
+    Returns
+    -------
+    shapely.geometry.Polygon
+    """
+    from shapely.geometry import Polygon
+
+    if len(rings) == 0:
+        raise ValueError(f"{where}: no ring (the outside ring comes first, then the holes)")
+    polygon = Polygon(rings[0], list(rings[1:]))
+    check_plate(polygon, where)
+    return polygon
 
 
 def _ring_moments(xy: np.ndarray) -> np.ndarray:
@@ -90,7 +154,8 @@ def plate_properties(
     Parameters
     ----------
     polygon : shapely Polygon or MultiPolygon
-        The plan shape [m]; holes (interior rings) are cut out.
+        The plan shape [m]; holes (interior rings) are cut out. It must be one valid plate
+        (:func:`check_plate`; a ``ValueError`` names the ring otherwise).
     thickness_m : float
         Plate thickness [m], > 0.
     mass_kg, density_kgpm3 : float
@@ -106,6 +171,7 @@ def plate_properties(
         raise ValueError(f"thickness_m = {thickness_m!r}: must be > 0 m")
     if (mass_kg is None) == (density_kgpm3 is None):
         raise ValueError("plate_properties needs exactly one of mass_kg and density_kgpm3")
+    check_plate(polygon)
     parts = list(getattr(polygon, "geoms", [polygon]))
     moments = np.zeros(6)
     for part in parts:

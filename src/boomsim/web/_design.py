@@ -8,14 +8,15 @@
   the config tables of ``boomsim planform from-outline`` out, with the planform report. The file
   is untrusted: bounded in size (``Limits.max_outline_bytes``), an SVG with a DOCTYPE or ENTITY
   declaration is refused before any XML parser sees it, it is parsed from memory (nothing is
-  written to disk), and every failure is a 422 that names the problem.
+  written to disk) in a worker process the server kills past ``Limits.outline_timeout_s`` or
+  ``Limits.outline_memory_bytes`` (:mod:`boomsim.web._worker`), and every failure is a 422
+  that names the problem (a 504 past the time budget).
 * ``POST /api/assess``: ``{"config": {...}, "n": N}`` in (``N`` at most ``Limits.max_assess_n``),
   the JSON of ``boomsim assess --json`` out.
 """
 
 from __future__ import annotations
 
-import json
 import math
 import tomllib
 from typing import Any
@@ -23,8 +24,7 @@ from typing import Any
 from fastapi import FastAPI, Request
 from starlette.concurrency import run_in_threadpool
 
-from boomsim.config import ConfigError
-from boomsim.web._errors import ApiError, config_error_details
+from boomsim.web._errors import ApiError
 from boomsim.web._limits import Limits, section_name_errors
 from boomsim.web._requests import only_keys, read_body, read_json_object, validated_config
 
@@ -150,34 +150,40 @@ def _outline_options(request: Request) -> dict[str, Any]:
     return options
 
 
-def _import_outline(data: bytes, options: dict[str, Any], max_table_bytes: int) -> dict[str, Any]:
-    """Parse an outline (from memory) and build its config tables and report."""
-    from boomsim.models.bet.from_outline import outline_boomerang
-    from boomsim.models.bet.outline_io import OutlineError, parse_outline
-    from boomsim.models.bet.report import planform_report
+def _import_outline(
+    data: bytes, options: dict[str, Any], max_table_bytes: int, limits: Limits
+) -> dict[str, Any]:
+    """Parse an outline and build its config tables and report, in a worker process."""
+    from boomsim.web._outline_job import import_outline
+    from boomsim.web._worker import WorkerFailed, run_in_worker
 
-    opts = dict(options)
+    budget_s, budget_bytes = limits.outline_timeout_s, limits.outline_memory_bytes
     try:
-        polygon = parse_outline(
-            data, opts.pop("kind"), units=opts.pop("units"), scale=opts.pop("scale", 1.0)
+        kind, body = run_in_worker(
+            import_outline,
+            data,
+            options,
+            max_table_bytes,
+            timeout_s=budget_s,
+            memory_bytes=budget_bytes,
         )
-        imported = outline_boomerang(polygon, **opts)
-    except OutlineError as exc:
-        raise ApiError.one(422, "outline", str(exc)) from None
-    tables = imported.config
-    size = len(json.dumps(tables))
-    if size > max_table_bytes:
+    except WorkerFailed as exc:
+        if exc.reason == "timeout":
+            raise ApiError.one(
+                504,
+                "outline",
+                f"the outline import did not finish within {budget_s:g} s, this server's limit "
+                "(Limits.outline_timeout_s); it was stopped. Simplify the drawing",
+            ) from None
         raise ApiError.one(
             422,
             "outline",
-            f"the imported outline is {size:,} bytes as JSON, more than this server takes in one "
-            f"flight request ({max_table_bytes:,}); draw it with fewer points",
-        )
-    try:
-        report = planform_report(validated_config(tables, None))
-    except ConfigError as exc:  # pragma: no cover - outline_boomerang writes valid tables
-        raise ApiError(422, config_error_details(str(exc))) from None
-    return {"config": tables, "planform": report}
+            f"the outline import {exc} and was stopped (this server allows it "
+            f"{budget_bytes / 1e6:.0f} MB, Limits.outline_memory_bytes); simplify the drawing",
+        ) from None
+    if kind != "ok":
+        raise ApiError(422, body)
+    return body
 
 
 def _assess(config: Any, n: int, max_flights: int) -> dict[str, Any]:
@@ -231,8 +237,9 @@ def add_design_routes(app: FastAPI, runner: Any, limits: Limits) -> None:
         if not data.strip():
             raise ApiError.one(422, "outline", "the outline file is empty")
         room = limits.max_body_bytes - 8 * 1024
+        wait_s = limits.outline_timeout_s + 10.0  # the worker's own budget answers first
         return await runner.run(
-            _import_outline, data, options, room, timeout_s=limits.flight_timeout_s, what="import"
+            _import_outline, data, options, room, limits, timeout_s=wait_s, what="import"
         )
 
     @app.post("/api/assess")

@@ -46,6 +46,12 @@ class Limits:
         server read its disk or start processes.
     max_outline_bytes : int
         Largest outline file sent to ``POST /api/outline`` [bytes].
+    outline_timeout_s : float
+        Wall-clock budget of one outline import [s]; it runs in a worker process that is
+        killed past it (HTTP 504).
+    outline_memory_bytes : int
+        Memory budget of one outline import [bytes]: how much the worker's address space may
+        grow (``RLIMIT_AS``); past it the import is stopped (HTTP 422).
     max_assess_n : int
         Cap on the dispersed throws of one ``POST /api/assess`` (its ``n``).
     assess_timeout_s : float
@@ -63,15 +69,19 @@ class Limits:
     max_body_bytes: int = 64 * 1024
     section_sources: tuple[str, ...] = ("thin",)
     max_outline_bytes: int = 1_000_000
+    outline_timeout_s: float = 30.0
+    outline_memory_bytes: int = 1_000_000_000
     max_assess_n: int = 50
     assess_timeout_s: float = 300.0
 
     def __post_init__(self) -> None:
         counts = ("max_concurrent", "max_elements_per_blade", "max_steps", "max_samples")
-        for name in (*counts, "max_tune_flights", "max_outline_bytes", "max_assess_n"):
+        sizes = ("max_outline_bytes", "outline_memory_bytes")
+        for name in (*counts, "max_tune_flights", *sizes, "max_assess_n"):
             if int(getattr(self, name)) < 1:
                 raise ValueError(f"Limits.{name} must be >= 1, got {getattr(self, name)!r}")
-        for name in ("flight_timeout_s", "tune_timeout_s", "max_flight_time_s", "assess_timeout_s"):
+        times = ("flight_timeout_s", "tune_timeout_s", "max_flight_time_s", "assess_timeout_s")
+        for name in (*times, "outline_timeout_s"):
             if not float(getattr(self, name)) > 0:
                 raise ValueError(f"Limits.{name} must be > 0, got {getattr(self, name)!r}")
 

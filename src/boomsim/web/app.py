@@ -46,6 +46,7 @@ from boomsim.web._errors import (
 )
 from boomsim.web._limits import Limits
 from boomsim.web._requests import only_keys, read_body, read_json_object, validated_config
+from boomsim.web._worker import stop_workers
 
 __all__ = ["DEFAULT_TUNE_FREE", "create_app"]
 
@@ -346,6 +347,7 @@ def create_app(limits: Limits | None = None, warm_up: bool = False) -> FastAPI:
         if task is not None:
             task.cancel()
         runner.shutdown()
+        stop_workers()  # outline imports still running in their worker processes
 
     app = FastAPI(
         title="boomsim",

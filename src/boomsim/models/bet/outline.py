@@ -35,6 +35,10 @@ __all__ = ["ArmFit", "OutlineArms", "find_arms", "span_of"]
 
 _PRUNE = 2.5
 _STATIONS = 20
+#: Vertices past which the outline is simplified (to 10⁻⁵ of its span) for the medial axis.
+_SKELETON_VERTICES = 2000
+#: Hull vertices up to which the span is the largest of all pairwise distances (else calipers).
+_SPAN_ALL_PAIRS = 2000
 
 
 @dataclass(frozen=True)
@@ -83,9 +87,36 @@ class OutlineArms:
 
 def span_of(polygon) -> float:
     """Largest distance between two points of the shape (tip to tip) [m]."""
-    hull = np.asarray(polygon.convex_hull.exterior.coords)[:-1, :2]
-    d = hull[:, None, :] - hull[None, :, :]
-    return float(np.sqrt(np.max(np.einsum("ijk,ijk->ij", d, d))))
+    from shapely.geometry.polygon import orient
+
+    hull = polygon.convex_hull
+    if hull.geom_type != "Polygon":  # a degenerate shape: its hull is a line or a point
+        xy = np.asarray(hull.coords)[:, :2]
+        return float(np.hypot(*np.ptp(xy, axis=0))) if len(xy) > 1 else 0.0
+    xy = np.asarray(orient(hull, 1.0).exterior.coords)[:-1, :2]
+    if len(xy) <= _SPAN_ALL_PAIRS:
+        d = xy[:, None, :] - xy[None, :, :]
+        return float(np.sqrt(np.max(np.einsum("ijk,ijk->ij", d, d))))
+    return _calipers(xy)
+
+
+def _calipers(xy: np.ndarray) -> float:
+    """Diameter of a convex polygon (counter-clockwise vertices) by rotating calipers, O(n)."""
+    n = len(xy)
+
+    def reach(a: np.ndarray, edge: np.ndarray, k: int) -> float:  # twice the triangle's area
+        return abs(edge[0] * (xy[k % n][1] - a[1]) - edge[1] * (xy[k % n][0] - a[0]))
+
+    best, j = 0.0, 1
+    for i in range(n):
+        a, b = xy[i], xy[(i + 1) % n]
+        edge = b - a
+        steps = 0
+        while reach(a, edge, j + 1) > reach(a, edge, j) and steps < n:
+            j, steps = (j + 1) % n, steps + 1
+        for p in (a, b):
+            best = max(best, float(np.hypot(*(xy[j] - p))))
+    return best
 
 
 def _skeleton(polygon, span: float) -> tuple[np.ndarray, dict[int, dict[int, float]]]:
@@ -93,6 +124,10 @@ def _skeleton(polygon, span: float) -> tuple[np.ndarray, dict[int, dict[int, flo
     import shapely
     from shapely.geometry import MultiPoint
 
+    if shapely.get_num_coordinates(polygon) > _SKELETON_VERTICES:
+        # A densely drawn outline: GEOS's Voronoi diagram slows to minutes on thousands of
+        # (nearly) cocircular vertices, and the medial axis needs no more than the samples.
+        polygon = polygon.simplify(span * 1e-5, preserve_topology=True)
     dense = shapely.segmentize(polygon, span / 400.0)
     samples = shapely.get_coordinates(dense.boundary)
     edges = shapely.get_parts(shapely.voronoi_polygons(MultiPoint(samples), only_edges=True))

@@ -3,7 +3,18 @@
 Files are untrusted (they may come from the browser): the bytes are bounded in size, an SVG with
 a DOCTYPE or an ENTITY declaration is refused before it reaches the XML parser (no entity
 expansion, no external references), and every failure is an :class:`OutlineError` that names the
-problem. Nothing is written anywhere.
+problem. Nothing is written anywhere. Nothing is let grow past a bound, each checked before the
+work it bounds:
+
+* an SVG's elements, nesting and path numbers, every ``<use>`` copy counted, before svgelements
+  expands the references (:mod:`boomsim.models.bet._svg_scan`);
+* the extent of a DXF curve, whose flattening costs more the larger it is: no control point
+  farther than :data:`MAX_EXTENT_M` from the origin, in metres after ``units`` and ``scale``,
+  checked before it is flattened (SVG curves are cut into a fixed number of pieces, whatever
+  their size; an implausible size of any outline is refused by its span afterwards);
+* the vertices, counted while curves are flattened: at most :data:`MAX_VERTICES` in all, in at
+  most :data:`MAX_RINGS` closed rings (a config's ``boomerang.outline_m`` holds no more);
+* the rings are simple, the holes strictly inside the outside and apart, the area positive.
 
 Units: the outline's numbers are turned into metres by ``units`` (one drawing unit) and then
 multiplied by ``scale`` (a template printed at 50 % is read with ``scale=2``). Defaults: SVG in
@@ -23,13 +34,30 @@ from pathlib import Path
 import numpy as np
 
 from boomsim._io import read_bounded_bytes
+from boomsim.models.bet._svg_scan import check_svg_expansion
 
-__all__ = ["MAX_OUTLINE_BYTES", "UNITS_M", "OutlineError", "load_outline", "parse_outline"]
+__all__ = [
+    "MAX_EXTENT_M",
+    "MAX_OUTLINE_BYTES",
+    "MAX_RINGS",
+    "MAX_VERTICES",
+    "UNITS_M",
+    "OutlineError",
+    "load_outline",
+    "parse_outline",
+]
 
 #: Largest outline file read [bytes].
 MAX_OUTLINE_BYTES = 5_000_000
-#: Largest number of vertices in all rings together.
-MAX_VERTICES = 200_000
+#: Largest number of vertices in all rings together, after curves are flattened (a config's
+#: ``boomerang.outline_m`` ring holds at most as many; a drawn outline has a few hundred).
+MAX_VERTICES = 20_000
+#: Most closed rings (the outside and its holes), as ``boomerang.outline_m`` takes.
+MAX_RINGS = 64
+#: Farthest a DXF curve's control point may lie from the drawing's origin [m], after units and
+#: scale: a boomerang spans less than 2 m, so this leaves room for a drawing placed anywhere on
+#: a sheet.
+MAX_EXTENT_M = 10.0
 #: Length of one drawing unit [m].
 UNITS_M: dict[str, float] = {
     "m": 1.0,
@@ -46,6 +74,33 @@ class OutlineError(ValueError):
     """An outline that cannot be read or is not a boomerang; the message names the problem."""
 
 
+class _Vertices:
+    """The count of vertices flattened so far, refused past :data:`MAX_VERTICES`."""
+
+    def __init__(self) -> None:
+        self.n = 0
+
+    def add(self, k: int) -> None:
+        self.n += k
+        if self.n > MAX_VERTICES:
+            raise OutlineError(
+                f"the outline has more than {MAX_VERTICES:,} vertices once its curves are "
+                "flattened (at most that many); simplify it"
+            )
+
+
+def _check_extent(xy: np.ndarray, metres: float, what: str) -> None:
+    """Refuse points farther than :data:`MAX_EXTENT_M` from the origin (``metres`` per unit)."""
+    if len(xy) == 0:
+        return
+    far = float(np.max(np.abs(xy))) * metres
+    if not far <= MAX_EXTENT_M:
+        raise OutlineError(
+            f"{what}: a point lies {far:.3g} m from the drawing's origin (at most "
+            f"{MAX_EXTENT_M:g} m; a boomerang spans under 2 m); check --units and --scale"
+        )
+
+
 def _check_units(units: str | None, scale: float) -> None:
     if units is not None and units not in UNITS_M:
         raise OutlineError(f"--units = {units!r}: unknown unit (allowed: {', '.join(UNITS_M)})")
@@ -53,7 +108,7 @@ def _check_units(units: str | None, scale: float) -> None:
         raise OutlineError(f"--scale = {scale!r}: must be a number in (0, 1e6]")
 
 
-def _svg_rings(data: bytes) -> tuple[list[np.ndarray], list[str], str]:
+def _svg_rings(data: bytes, metres) -> tuple[list[np.ndarray], list[str], str]:
     """Closed rings [px, y down] and the open subpaths' descriptions of an SVG."""
     import svgelements as se
 
@@ -62,6 +117,8 @@ def _svg_rings(data: bytes) -> tuple[list[np.ndarray], list[str], str]:
     head = data.lower()
     if b"<!doctype" in head or b"<!entity" in head:
         raise OutlineError("SVG: DOCTYPE/ENTITY declarations are not accepted (remove them)")
+    check_svg_expansion(data, OutlineError)  # before svgelements expands any <use>
+    vertices = _Vertices()
     try:
         doc = se.SVG.parse(io.BytesIO(data), reify=True)
     except Exception as exc:  # svgelements raises ElementTree's ParseError and others
@@ -74,7 +131,7 @@ def _svg_rings(data: bytes) -> tuple[list[np.ndarray], list[str], str]:
             continue
         n_shapes += 1
         for sub in se.Path(element).as_subpaths():
-            ring, closed = _svg_subpath(se, se.Path(sub))
+            ring, closed = _svg_subpath(se, se.Path(sub), vertices)
             if len(ring) < 3:
                 continue
             if closed:
@@ -86,7 +143,7 @@ def _svg_rings(data: bytes) -> tuple[list[np.ndarray], list[str], str]:
     return rings, open_paths, "px"
 
 
-def _svg_subpath(se, path) -> tuple[np.ndarray, bool]:
+def _svg_subpath(se, path, vertices: _Vertices) -> tuple[np.ndarray, bool]:
     points: list[tuple[float, float]] = []
     closed = False
     for seg in path:
@@ -98,9 +155,11 @@ def _svg_subpath(se, path) -> tuple[np.ndarray, bool]:
             closed = True
             continue
         if isinstance(seg, se.Line):
+            vertices.add(1)
             points.append((seg.end.x, seg.end.y))
             continue
         ts = np.linspace(0.0, 1.0, 25)[1:]
+        vertices.add(len(ts))
         for t in ts:
             p = seg.point(float(t))
             points.append((p.x, p.y))
@@ -114,7 +173,24 @@ def _svg_subpath(se, path) -> tuple[np.ndarray, bool]:
     return xy, closed
 
 
-def _dxf_rings(data: bytes) -> tuple[list[np.ndarray], list[str], str]:
+def _dxf_units(doc) -> str:
+    try:
+        code = int(doc.header.get("$INSUNITS", 0) or 0)
+    except (TypeError, ValueError):
+        code = 0
+    return _DXF_INSUNITS.get(code, "mm")
+
+
+def _dxf_flat(p, vertices: _Vertices) -> np.ndarray:
+    """The path flattened to within 0.01 drawing units, its vertices counted as they come."""
+    points = []
+    for v in p.flattening(distance=0.01):
+        vertices.add(1)
+        points.append((v.x, v.y))
+    return np.array(points, dtype=float).reshape(-1, 2)
+
+
+def _dxf_rings(data: bytes, metres) -> tuple[list[np.ndarray], list[str], str]:
     from ezdxf import path as ezpath
     from ezdxf import recover
 
@@ -122,36 +198,50 @@ def _dxf_rings(data: bytes) -> tuple[list[np.ndarray], list[str], str]:
         doc, _auditor = recover.read(io.BytesIO(data))
     except Exception as exc:  # ezdxf raises DXFStructureError and others
         raise OutlineError(f"DXF: cannot be read ({type(exc).__name__}: {exc})") from None
-    units = _DXF_INSUNITS.get(int(doc.header.get("$INSUNITS", 0) or 0), "mm")
+    units = _dxf_units(doc)
+    factor = metres(units)
+    vertices = _Vertices()
     rings: list[np.ndarray] = []
     open_paths: list[str] = []
     n_shapes = 0
     kinds = ("LWPOLYLINE", "POLYLINE", "SPLINE", "CIRCLE", "ELLIPSE")
-    for entity in doc.modelspace():
+    for entity in doc.modelspace():  # INSERTs (block references) are not followed
         kind = entity.dxftype()
         if kind not in kinds:
             continue
         n_shapes += 1
+        if n_shapes > MAX_VERTICES:
+            raise OutlineError(f"DXF: more than {MAX_VERTICES:,} curves in the model space")
         try:
-            p = ezpath.make_path(entity)
-            xy = np.array([(v.x, v.y) for v in p.flattening(distance=0.01)], dtype=float)
+            p = ezpath.make_path(entity)  # Bézier curves: a curve lies inside its control points
+            control = np.array([(v.x, v.y) for v in p.control_vertices()], dtype=float)
+        except Exception as exc:
+            raise OutlineError(f"DXF: {kind} cannot be read ({exc})") from None
+        if not np.all(np.isfinite(control)):
+            raise OutlineError(f"DXF: {kind} has a coordinate that is not a finite number")
+        closed = bool(p.is_closed) or kind == "CIRCLE" or bool(getattr(entity, "closed", False))
+        closed = closed or (len(control) > 1 and np.allclose(control[0], control[-1]))
+        if not closed:  # refused as open (when it is more than a line): never flattened
+            if len(control) >= 3:
+                open_paths.append(kind)
+            continue
+        _check_extent(control, factor, f"DXF {kind}")  # before flattening: the cost grows with it
+        try:
+            xy = _dxf_flat(p, vertices)
+        except OutlineError:
+            raise
         except Exception as exc:
             raise OutlineError(f"DXF: {kind} cannot be flattened ({exc})") from None
-        closed = bool(p.is_closed) or kind == "CIRCLE" or bool(getattr(entity, "closed", False))
         if len(xy) > 1 and np.allclose(xy[0], xy[-1]):
-            closed, xy = True, xy[:-1]
-        if len(xy) < 3:
-            continue
-        if closed:
+            xy = xy[:-1]
+        if len(xy) >= 3:
             rings.append(xy)
-        else:
-            open_paths.append(kind)
     if n_shapes == 0:
         raise OutlineError(f"DXF: no polyline in the model space (looked for {', '.join(kinds)})")
     return rings, open_paths, units
 
 
-def _csv_rings(data: bytes) -> tuple[list[np.ndarray], list[str], str]:
+def _csv_rings(data: bytes, metres) -> tuple[list[np.ndarray], list[str], str]:
     """x,y per line; a blank line starts the next ring (holes); a header line is skipped."""
     try:
         text = data.decode("utf-8-sig")
@@ -159,6 +249,7 @@ def _csv_rings(data: bytes) -> tuple[list[np.ndarray], list[str], str]:
         raise OutlineError("CSV: not UTF-8 text") from None
     rings: list[np.ndarray] = []
     current: list[tuple[float, float]] = []
+    vertices = _Vertices()
     for number, line in enumerate(text.splitlines(), start=1):
         fields = [f.strip() for f in re.split(r"[,;\t ]+", line.strip()) if f.strip()]
         if not fields:
@@ -178,6 +269,7 @@ def _csv_rings(data: bytes) -> tuple[list[np.ndarray], list[str], str]:
             ) from None
         if not (math.isfinite(x) and math.isfinite(y)):
             raise OutlineError(f"CSV line {number}: x, y must be finite, got {line!r}")
+        vertices.add(1)
         current.append((x, y))
     if current:
         rings.append(np.array(current))
@@ -204,6 +296,11 @@ def _polygon_of(rings: list[np.ndarray], open_paths: list[str]):
         raise OutlineError("no closed outline in the file")
     if sum(len(r) for r in rings) > MAX_VERTICES:
         raise OutlineError(f"the outline has more than {MAX_VERTICES:,} vertices")
+    if len(rings) > MAX_RINGS:
+        raise OutlineError(
+            f"the file holds {len(rings):,} closed shapes (at most {MAX_RINGS}: one outline and "
+            "its holes)"
+        )
     polys = []
     for i, ring in enumerate(rings):
         poly = Polygon(ring)
@@ -219,6 +316,11 @@ def _polygon_of(rings: list[np.ndarray], open_paths: list[str]):
             raise OutlineError(
                 f"the file holds {len(polys)} shapes that are not one piece (shape {i + 1} lies "
                 "outside the largest one); keep one outline, its holes inside it"
+            )
+        if not outer.contains_properly(polys[i]):
+            raise OutlineError(
+                f"shape {i + 1} of the file is a hole that touches the outline's edge or is the "
+                "outline itself; a hole must lie strictly inside the outline"
             )
         holes.append(polys[i])
     for a in range(len(holes)):
@@ -258,9 +360,13 @@ def parse_outline(data: bytes, kind: str, *, units: str | None = None, scale: fl
     readers = {"svg": _svg_rings, "dxf": _dxf_rings, "csv": _csv_rings}
     if kind not in readers:
         raise OutlineError(f"outline kind {kind!r}: allowed {', '.join(_KINDS)}")
-    rings, open_paths, default_units = readers[kind](data)
+
+    def metres(default_units: str) -> float:  # one drawing unit, scaled [m]
+        return UNITS_M[units or default_units] * float(scale)
+
+    rings, open_paths, default_units = readers[kind](data, metres)
     shape = _polygon_of(rings, open_paths)
-    factor = UNITS_M[units or default_units] * float(scale)
+    factor = metres(default_units)
     y_sign = -1.0 if kind == "svg" else 1.0
     return affinity.scale(shape, xfact=factor, yfact=y_sign * factor, origin=(0.0, 0.0))
 

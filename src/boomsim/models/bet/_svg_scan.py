@@ -1,0 +1,156 @@
+"""What an SVG would expand to, counted before svgelements expands it (issue 19, part 2, item 1).
+
+An SVG ``<use href="#id">`` copies the element it names; ``<use>`` elements inside the copied
+element copy again, so eight nested levels of ten ``<use>`` make 10⁸ elements out of 3 kB — and
+svgelements expands them all while it parses (its ``semiparse``), recursively. This module reads
+the XML once with the standard library's parser (no DOCTYPE or ENTITY reaches it: the caller
+refuses those first), counts for every element what it expands to, with memoisation — the
+elements, the numbers in its geometry (``d``, ``points``) and the nesting depth, a ``<use>``
+counting its target's again — and refuses, naming the bound, before anything is expanded:
+
+* more than :data:`MAX_SVG_ELEMENTS` elements in the file, or nested deeper than
+  :data:`MAX_SVG_DEPTH` (svgelements recurses once per level);
+* a ``<use>`` that refers, directly or through others, to itself or to an element that
+  contains it (svgelements would recurse until Python's limit);
+* more than :data:`MAX_SVG_ELEMENTS` elements, more than :data:`MAX_SVG_NUMBERS` numbers in
+  the geometry or a depth past :data:`MAX_SVG_DEPTH` once every ``<use>`` is expanded.
+
+The lookup of a reference follows svgelements' own: the ``href`` (or ``xlink:href``) without its
+first character names an ``id``; the last element with that ``id`` wins.
+"""
+
+from __future__ import annotations
+
+import re
+from xml.etree import ElementTree
+
+__all__ = ["MAX_SVG_DEPTH", "MAX_SVG_ELEMENTS", "MAX_SVG_NUMBERS", "check_svg_expansion"]
+
+#: Most elements an SVG may hold, ``<use>`` copies counted (a drawn outline has a few dozen).
+MAX_SVG_ELEMENTS = 10_000
+#: Deepest nesting of elements, ``<use>`` copies counted.
+MAX_SVG_DEPTH = 64
+#: Most numbers in the geometry attributes (``d``, ``points``), ``<use>`` copies counted: eight
+#: per vertex of the largest outline read (:data:`~boomsim.models.bet.outline_io.MAX_VERTICES`).
+MAX_SVG_NUMBERS = 160_000
+
+_NUMBER = re.compile(rb"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+_HREFS = ("href", "{http://www.w3.org/1999/xlink}href")
+
+
+def _local(tag: object) -> str:
+    return tag.rsplit("}", 1)[-1] if isinstance(tag, str) else ""
+
+
+def _numbers(element: ElementTree.Element) -> int:
+    n = 0
+    for key in ("d", "points"):
+        value = element.get(key)
+        if value:
+            n += len(_NUMBER.findall(value.encode("utf-8", "replace")))
+    return n
+
+
+def _read_tree(data: bytes, error: type[Exception]) -> ElementTree.Element:
+    """The element tree, refused while it is read once it has too many elements or levels."""
+    parser = ElementTree.XMLPullParser(events=("start", "end"))
+    depth = count = 0
+    root = None
+    view = memoryview(data)
+    try:
+        for start in range(0, len(data), 1 << 16):
+            parser.feed(bytes(view[start : start + (1 << 16)]))
+            for event, element in parser.read_events():
+                if event == "end":
+                    depth -= 1
+                    continue
+                root = element if root is None else root
+                depth += 1
+                count += 1
+                if count > MAX_SVG_ELEMENTS:
+                    raise error(f"SVG: more than {MAX_SVG_ELEMENTS:,} elements (at most that many)")
+                if depth > MAX_SVG_DEPTH:
+                    raise error(f"SVG: elements nested deeper than {MAX_SVG_DEPTH} levels")
+        parser.close()
+    except ElementTree.ParseError as exc:
+        raise error(f"SVG: cannot be parsed (ParseError: {exc})") from None
+    if root is None:
+        raise error("SVG: no element in the file")
+    return root
+
+
+def check_svg_expansion(data: bytes, error: type[Exception] = ValueError) -> None:
+    """Raise ``error`` when the SVG in ``data`` expands past a bound (module docstring).
+
+    Parameters
+    ----------
+    data : bytes
+        The SVG file (already free of DOCTYPE and ENTITY declarations).
+    error : type
+        The exception raised, with a message that names the bound.
+    """
+    root = _read_tree(data, error)
+    by_id: dict[str, ElementTree.Element] = {}
+    for element in root.iter():
+        if "id" in element.attrib:
+            by_id[element.attrib["id"]] = element
+    done: dict[int, tuple[int, int, int]] = {}  # id(element) -> (elements, numbers, depth)
+    active: set[int] = set()
+    stack: list[tuple[ElementTree.Element, bool]] = [(root, False)]
+    while stack:  # post-order walk without recursion: children and targets before parents
+        element, ready = stack.pop()
+        key = id(element)
+        if key in done:
+            continue
+        parts = list(element)
+        target = _target(element, by_id)
+        if target is not None:
+            parts.append(target)
+        if not ready:
+            active.add(key)
+            stack.append((element, True))
+            for part in parts:
+                if id(part) in active:
+                    raise error(
+                        f"SVG: <use href={_href(element)!r}> refers to itself or to an element "
+                        "that contains it (a reference cycle)"
+                    )
+                if id(part) not in done:
+                    stack.append((part, False))
+            continue
+        active.discard(key)
+        elements, numbers, depth = 1, _numbers(element), 1
+        for part in parts:
+            e, n, d = done[id(part)]
+            elements, numbers, depth = elements + e, numbers + n, max(depth, d + 1)
+        done[key] = (elements, numbers, depth)
+        _check_totals(elements, numbers, depth, error)
+
+
+def _href(element: ElementTree.Element) -> str | None:
+    url = None
+    for name in _HREFS:  # svgelements: href wins over xlink:href
+        url = element.get(name, url)
+    return url
+
+
+def _target(element: ElementTree.Element, by_id) -> ElementTree.Element | None:
+    if _local(element.tag) != "use":
+        return None
+    url = _href(element)
+    return by_id.get(url[1:]) if url else None
+
+
+def _check_totals(elements: int, numbers: int, depth: int, error: type[Exception]) -> None:
+    if elements > MAX_SVG_ELEMENTS:
+        raise error(
+            f"SVG: its <use> references expand to more than {MAX_SVG_ELEMENTS:,} elements (at "
+            "most that many); draw the outline as one path"
+        )
+    if numbers > MAX_SVG_NUMBERS:
+        raise error(
+            f"SVG: the paths hold more than {MAX_SVG_NUMBERS:,} numbers, <use> copies counted "
+            "(at most that many); simplify the outline"
+        )
+    if depth > MAX_SVG_DEPTH:
+        raise error(f"SVG: <use> references nest deeper than {MAX_SVG_DEPTH} levels")

@@ -1,0 +1,119 @@
+"""Hostile outline files are refused before they cost (issue 19, part 2, items 1, 4 and 5).
+
+Each hostile file runs through ``boomsim planform from-outline`` in a child process bounded in
+time and memory (``_hostile.run_cli``): before the fix these ran minutes and grew to gigabytes.
+Oracle: the bound each file exceeds, counted by hand from how the file is built (``fan**levels``
+``<use>`` copies, the radius of the circle, the number of vertices written).
+"""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+import shapely
+from _hostile_outlines import (
+    csv_vertices,
+    deep_nesting,
+    dxf_huge_bulge,
+    dxf_huge_circle,
+    dxf_nested_inserts,
+    long_path,
+    many_elements,
+    use_bomb,
+    use_cycle,
+    use_self,
+)
+from _outline_shapes import rounded_v, svg
+
+from _hostile import run_cli
+from boomsim.models.bet._svg_scan import check_svg_expansion
+from boomsim.models.bet.outline_io import OutlineError, parse_outline
+
+HOSTILE = {
+    "use-bomb.svg": (use_bomb, r"<use> references expand to more than 10,000 elements"),
+    "use-cycle.svg": (use_cycle, r"refers to itself or to an element that contains it"),
+    "use-self.svg": (use_self, r"refers to itself or to an element that contains it"),
+    "deep.svg": (deep_nesting, r"nested deeper than 64 levels"),
+    "many.svg": (many_elements, r"more than 10,000 elements"),
+    "long-d.svg": (long_path, r"the paths hold more than 160,000 numbers"),
+    # 1e14 mm is 1e11 m; a bulge of 1e12 on a 300 mm chord is an arc of radius ~7.5e10 m.
+    "huge-circle.dxf": (dxf_huge_circle, r"DXF CIRCLE: a point lies 1e\+11 m from the drawing"),
+    "huge-bulge.dxf": (dxf_huge_bulge, r"DXF LWPOLYLINE: a point lies .* m from the drawing"),
+    "150k.csv": (csv_vertices, r"more than 20,000 vertices"),
+}
+
+
+@pytest.mark.parametrize("name", list(HOSTILE))
+def test_a_hostile_outline_is_refused_at_once(tmp_path, name):
+    make, message = HOSTILE[name]
+    (tmp_path / name).write_bytes(make())
+    result = run_cli("planform", "from-outline", name, "--out", "x.toml", cwd=tmp_path)
+    assert result.returncode == 2, result.stderr[-3000:]
+    assert "error:" in result.stderr and "Traceback" not in result.stderr
+    assert re.search(message, result.stderr.replace("\n", " ")), result.stderr
+    assert not (tmp_path / "x.toml").exists()
+
+
+def test_cocircular_vertices_are_not_a_quadratic_medial_axis(tmp_path):
+    # 19,000 vertices on one circle: GEOS's Voronoi diagram of them took minutes and the span
+    # (all pairs of hull vertices) 6 GB. A disc has no arms: refused, in bounded time.
+    (tmp_path / "disc.csv").write_bytes(csv_vertices(19_000))
+    result = run_cli("planform", "from-outline", "disc.csv", "--out", "x.toml", cwd=tmp_path)
+    assert result.returncode == 2, result.stderr[-3000:]
+    assert "no arms" in result.stderr
+
+
+def test_a_densely_drawn_outline_is_still_imported(tmp_path):
+    # The same V as the arm tests, its boundary cut into 19,000 vertices [mm].
+    dense = shapely.segmentize(rounded_v(), rounded_v().exterior.length / 19_000)
+    xy = np.asarray(dense.exterior.coords)[:-1] * 1000.0
+    (tmp_path / "v.csv").write_text("\n".join(f"{x:.6f},{y:.6f}" for x, y in xy))
+    result = run_cli("planform", "from-outline", "v.csv", "--out", "v.toml", "--json", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert len(xy) > 18_000 and (tmp_path / "v.toml").is_file()
+
+
+# ---------------------------------------------------------------------------------------------
+# What stays accepted (in process: these are small)
+
+
+def test_a_few_use_copies_are_expanded_as_before():
+    # A bar and two holes, the second hole a <use> copy of the first moved by 100 mm.
+    body = (
+        '<path d="M 10 10 L 310 10 L 310 50 L 10 50 Z"/>'
+        '<circle id="h" cx="60" cy="30" r="5"/><use href="#h" x="100"/>'
+    )
+    shape = parse_outline(svg(body), "svg")
+    assert len(shape.interiors) == 2
+    assert shape.area == pytest.approx(0.3 * 0.04 - 2 * np.pi * 0.005**2, rel=1e-2)
+
+
+def test_a_shared_reference_is_no_cycle():
+    # Two <use> of one element, one of them inside a group that is itself used: a diamond.
+    body = (
+        '<defs><path id="p" d="M0 0 L1 0 L1 1 Z"/><g id="g"><use href="#p"/></g></defs>'
+        '<use href="#p"/><use href="#g"/><use href="#g"/>'
+        + '<path d="M 10 10 L 310 10 L 310 50 Z"/>'
+    )
+    check_svg_expansion(svg(body), OutlineError)  # no error
+
+
+def test_bounds_count_use_copies_exactly():
+    # 10**4 copies of one path plus the groups and uses around them pass the element bound
+    # only while they stay under it: 4 levels of 3 pass, 4 levels of 10 do not.
+    check_svg_expansion(use_bomb(levels=4, fan=3), OutlineError)
+    with pytest.raises(OutlineError, match="expand to more than 10,000"):
+        check_svg_expansion(use_bomb(levels=4, fan=10), OutlineError)
+
+
+def test_dxf_block_references_are_not_followed():
+    # INSERTs are not read at all: nested blocks expand to nothing, the polyline is the outline.
+    shape = parse_outline(dxf_nested_inserts(), "dxf")
+    assert shape.area == pytest.approx(0.3 * 0.04, rel=1e-12)
+
+
+def test_a_dxf_circle_inside_the_extent_is_read():
+    shape = parse_outline(dxf_huge_circle(radius=150.0), "dxf")  # 300 mm across
+    assert shape.area == pytest.approx(np.pi * 0.15**2, rel=1e-3)
