@@ -10,7 +10,7 @@ from typing import Any
 
 from fastapi import Request
 
-from boomsim._config_text import kind_of
+from boomsim._config_text import kind_of, short_repr
 from boomsim.config import Config, ConfigError, config_from_dict, loads_json
 from boomsim.web._errors import ApiError, config_error_details
 from boomsim.web._limits import Limits, limit_errors
@@ -77,7 +77,7 @@ def only_keys(data: dict[str, Any], allowed: tuple[str, ...]) -> None:
 def validated_config(data: Any, limits: Limits | None) -> Config:
     """A validated config, checked against the server's caps (``limits``) when given."""
     if not isinstance(data, dict):
-        raise ApiError.one(422, "config", f"config must be a JSON object, got {data!r}")
+        raise ApiError.one(422, "config", f"config must be a JSON object, got {short_repr(data)}")
     try:
         config = config_from_dict(data)
     except ConfigError as exc:

@@ -26,6 +26,7 @@ from fastapi import FastAPI, Request
 from fastapi.responses import FileResponse, Response
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
+from boomsim._config_text import short_repr
 from boomsim._version import __version__
 from boomsim.config import (
     Config,
@@ -158,14 +159,16 @@ def _free_keys(free: Any) -> list[str]:
         return list(DEFAULT_FREE)
     if not isinstance(free, list) or not free or not all(isinstance(k, str) for k in free):
         raise ApiError.one(
-            422, "free", f"free must be a non-empty list of dotted keys, got {free!r}"
+            422, "free", f"free must be a non-empty list of dotted keys, got {short_repr(free)}"
         )
     for key in free:
         table, _, name = key.partition(".")
         node = Config.model_fields.get(table)
         fields = getattr(node.annotation, "model_fields", {}) if node else {}
         if name not in fields:
-            raise ApiError.one(422, "free", f"free: {key!r} is not a config key (table.key)")
+            raise ApiError.one(
+                422, "free", f"free: {short_repr(key)} is not a config key (table.key)"
+            )
     return free
 
 
@@ -379,7 +382,7 @@ def create_app(limits: Limits | None = None, warm_up: bool = False) -> FastAPI:
     def static(name: str) -> FileResponse:
         path = files.get(name)  # a fixed table of names: nothing else, no path is ever joined
         if path is None:
-            raise ApiError.one(404, "path", f"no such file: {name!r}")
+            raise ApiError.one(404, "path", f"no such file: {short_repr(name)}")
         return FileResponse(path)
 
     @app.get("/api/schema")

@@ -18,6 +18,7 @@ from typing import Any
 
 from fastapi import FastAPI, Request
 
+from boomsim._config_text import short_repr
 from boomsim.config import Config, ConfigError
 from boomsim.web._errors import ApiError, config_error_details
 from boomsim.web._requests import only_keys, parse_json_body, read_body
@@ -104,7 +105,9 @@ def _options(data: dict[str, Any], limits: FitLimits) -> dict[str, Any]:
     if free is not None:
         ok = isinstance(free, list) and free and all(isinstance(k, str) for k in free)
         if not ok:
-            raise ApiError.one(422, "free", f"free must be a non-empty list of keys, got {free!r}")
+            raise ApiError.one(
+                422, "free", f"free must be a non-empty list of keys, got {short_repr(free)}"
+            )
         if len(free) > limits.max_free:
             raise ApiError.one(
                 422, "free", f"free: {len(free)} keys, at most {limits.max_free} on this server"
@@ -118,12 +121,16 @@ def _options(data: dict[str, Any], limits: FitLimits) -> dict[str, Any]:
             raise ApiError.one(422, "body.frame", "frame: null, 'throw' or {key: number}")
     sigma = data.get("sigma_m")
     if sigma is not None and (isinstance(sigma, bool) or not isinstance(sigma, int | float)):
-        raise ApiError.one(422, "body.sigma_m", f"sigma_m must be a number, got {sigma!r}")
+        raise ApiError.one(
+            422, "body.sigma_m", f"sigma_m must be a number, got {short_repr(sigma)}"
+        )
     options: dict[str, Any] = {"frame": frame, "sigma_m": sigma}
     for key, default in (("loss", "linear"), ("start", "auto")):
         value = data.get(key, default)
         if not isinstance(value, str):
-            raise ApiError.one(422, f"body.{key}", f"{key} must be a string, got {value!r}")
+            raise ApiError.one(
+                422, f"body.{key}", f"{key} must be a string, got {short_repr(value)}"
+            )
         options[key] = value
     if free is not None:
         options["free"] = free
