@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
+from boomsim._io import atomic_file
 from boomsim.cli._common import (
     ConfigArg,
     PresetOpt,
@@ -34,18 +33,13 @@ _HEADER = """# boomsim config of a boomerang imported from a drawn outline ({sou
 
 
 def _write_atomic(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file in the same folder (all or nothing)."""
+    """Write ``text`` to ``path`` through a temporary file in the same folder (all or nothing),
+    with the permissions of any new file (``0o666`` less the umask), as every output has."""
     folder = path.parent if str(path.parent) else Path(".")
     if not folder.is_dir():
         raise OSError(f"--out {path}: folder {folder} does not exist")
-    fd, tmp = tempfile.mkstemp(prefix=".boomsim-", suffix=".toml", dir=folder)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with atomic_file(path) as tmp:
+        tmp.write_text(text, encoding="utf-8")
 
 
 def from_outline_command(
