@@ -19,7 +19,7 @@ import warnings
 import numpy as np
 
 import boomsim.airfoil as af
-from boomsim.airfoil._make_standard_table import LOW_RE_TABLE_RE, window_confidence
+from boomsim.airfoil._make_standard_table import TABLE_RE, window_confidence
 from boomsim.airfoil.published import PAPER_GROUP_XFOIL, VASSBERG_2012
 
 CHORD_M, SPEED_MPS, SPIN_HZ, RADIUS_M = 0.04, 20.0, 10.0, 0.15  # the paper's typical throw
@@ -164,7 +164,7 @@ def collect() -> dict:
         "standard": standard_rows(),
         "published": published_rows(),
         "camber": camber_rows(),
-        "low_re_confidence": {f"{re:g}": window_confidence(re) for re in LOW_RE_TABLE_RE},
+        "low_re_confidence": {f"{re:g}": window_confidence(re) for re in TABLE_RE},
     }
 
 

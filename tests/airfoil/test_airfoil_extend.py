@@ -59,7 +59,7 @@ def test_extension_rejects_bad_cd_max_and_narrow_window():
 def test_shipped_table_loads_without_neuralfoil_and_is_consistent():
     tables = af.load_standard_polar()
     assert {(p.flow, p.re) for p in tables} == {
-        (f, r) for f in ("forward", "reversed") for r in (3e4, 5e4, 1e5)
+        (f, r) for f in ("forward", "reversed") for r in (5e3, 1e4, 2e4, 3e4, 5e4, 1e5)
     }
     fwd, rev = af.section_polar_360("standard", re=5.3e4)
     assert fwd.re == 5e4 and fwd.flow == "forward" and rev.flow == "reversed"

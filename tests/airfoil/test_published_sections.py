@@ -93,21 +93,15 @@ def test_vassberg_flies_through_the_config() -> None:
 
 
 @needs_neuralfoil
-def test_low_re_table_extends_the_shipped_one() -> None:
-    from boomsim.airfoil._make_standard_table import LOW_RE_FILE, LOW_RE_TABLE_RE
+def test_shipped_table_reaches_down_to_the_inner_elements_re() -> None:
+    from boomsim.airfoil._make_standard_table import TABLE_RE, standard_polars_360
 
-    path = ROOT / "src" / "boomsim" / "data" / LOW_RE_FILE
-    low = af.read_polar_csv(path)
-    assert sorted({p.re for p in low}) == list(LOW_RE_TABLE_RE)
-    shipped = {(p.flow, p.re): p for p in af.load_standard_polar()}
-    for p in low:  # the shipped Re are reproduced exactly: a drop-in replacement
-        if (p.flow, p.re) in shipped:
-            np.testing.assert_allclose(p.cl, shipped[p.flow, p.re].cl, atol=1e-6)
-    # Oracle: NeuralFoil at the new lowest Re, recomputed (the table's own generator).
-    from boomsim.airfoil._make_standard_table import standard_polars_360
-
-    fwd, _ = standard_polars_360(LOW_RE_TABLE_RE[0])
-    table = {(p.flow, p.re): p for p in low}["forward", LOW_RE_TABLE_RE[0]]
+    shipped = af.load_standard_polar()
+    assert sorted({p.re for p in shipped}) == list(TABLE_RE)
+    assert min(TABLE_RE) <= 5e3  # docs/airfoil.md: inner elements fly at Re 1e4 and below
+    # Oracle: NeuralFoil at the lowest Re, recomputed (the table's own generator).
+    fwd, _ = standard_polars_360(TABLE_RE[0])
+    table = {(p.flow, p.re): p for p in shipped}["forward", TABLE_RE[0]]
     np.testing.assert_allclose(table.cl, fwd.cl, atol=2e-3)
 
 

@@ -1,15 +1,11 @@
 """Regenerate ``boomsim/data/standard_polar.csv`` (needs NeuralFoil).
 
-Run ``python -m boomsim.airfoil._make_standard_table [OUT.csv]``. The table holds, for
-Re = 3e4, 5e4 and 1e5, the forward and reversed NeuralFoil polars of the ``standard`` section over
-the window −15…15° (1° steps, ``model_size="xlarge"``), each extended to −180…180° by
-:func:`~boomsim.airfoil.extend_360` with the other flow's polar as its back half and
-``cd_max = 1.2``.
-
-``python -m boomsim.airfoil._make_standard_table --low-re [OUT.csv]`` writes the same table over
-:data:`LOW_RE_TABLE_RE` (down to 5e3, the Re that inner elements see) to
-``boomsim/data/standard_polar_lowre.csv``, with NeuralFoil's confidence per Re in its header. It
-is not the default section's table: it is offered for comparison (docs/airfoil.md, "Low Re").
+Run ``python -m boomsim.airfoil._make_standard_table [OUT.csv]``. The table holds, for each Re
+of :data:`TABLE_RE` (5e3 to 1e5: down to the Re that a blade's inner elements see), the forward
+and reversed NeuralFoil polars of the ``standard`` section over the window −15…15° (1° steps,
+``model_size="xlarge"``), each extended to −180…180° by :func:`~boomsim.airfoil.extend_360` with
+the other flow's polar as its back half and ``cd_max = 1.2``; NeuralFoil's confidence per Re is
+written in its header (docs/airfoil.md, "Low Re").
 """
 
 from __future__ import annotations
@@ -27,10 +23,8 @@ from boomsim.airfoil.section import standard_section
 from boomsim.airfoil.sources import compute_polar
 from boomsim.airfoil.table import write_polar_csv
 
-TABLE_RE = (3.0e4, 5.0e4, 1.0e5)
-#: Reynolds numbers of the low-Re table: the shipped three and the inner elements' range below.
-LOW_RE_TABLE_RE = (5.0e3, 1.0e4, 2.0e4, 3.0e4, 5.0e4, 1.0e5)
-LOW_RE_FILE = "standard_polar_lowre.csv"
+#: Reynolds numbers of the table: a blade's tip to its inner elements (docs/airfoil.md, "Low Re").
+TABLE_RE = (5.0e3, 1.0e4, 2.0e4, 3.0e4, 5.0e4, 1.0e5)
 WINDOW_DEG = np.arange(-15.0, 15.5, 1.0)
 
 
@@ -60,26 +54,21 @@ def window_confidence(re: float) -> tuple[float, float, float, float]:
 
 def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
-    low_re = "--low-re" in args
-    args = [a for a in args if a != "--low-re"]
     data = Path(__file__).resolve().parent.parent / "data"
-    out = Path(args[0]) if args else data / (LOW_RE_FILE if low_re else "standard_polar.csv")
+    out = Path(args[0]) if args else data / "standard_polar.csv"
     polars: list[Polar] = []
-    for re in LOW_RE_TABLE_RE if low_re else TABLE_RE:
+    for re in TABLE_RE:
         polars.extend(standard_polars_360(re))
-    conf = ""
-    if low_re:
-        conf = "# NOT the shipped default table. NeuralFoil confidence over the window, per Re\n"
-        conf += "# (forward min/median, reversed min/median):\n"
-        for re in LOW_RE_TABLE_RE:
-            c = window_confidence(re)
-            conf += f"#   Re {re:.0e}: {c[0]:.2f}/{c[1]:.2f}, {c[2]:.2f}/{c[3]:.2f}\n"
+    conf = "# NeuralFoil confidence over the window, per Re (forward min/median, reversed min/median):\n"
+    for re in TABLE_RE:
+        c = window_confidence(re)
+        conf += f"#   Re {re:.0e}: {c[0]:.2f}/{c[1]:.2f}, {c[2]:.2f}/{c[3]:.2f}\n"
     header = (
         "# boomsim standard section (boomsim.airfoil.standard_section()), NeuralFoil xlarge,\n"
         "# window -15..15 deg, extend_360 (Viterna-Corrigan, cd_max = 1.2) to -180..180 deg.\n"
         "# alpha_deg in the frame of the section as the flow meets it; cl up-positive;\n"
         "# cm about that frame's quarter chord. Regenerate: python -m "
-        "boomsim.airfoil._make_standard_table" + (" --low-re\n" if low_re else "\n") + conf
+        "boomsim.airfoil._make_standard_table\n" + conf
     )
     out.write_text(header + write_polar_csv(polars))
     return 0

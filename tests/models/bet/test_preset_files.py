@@ -15,7 +15,9 @@ keep flying as they do now. They were re-recorded once more when the inertia inv
 release attitude stopped calling BLAS (docs/testing.md).
 
 The flights are compared with the per-flight tolerances of ``tests/_pins.py`` (measured by
-``scripts/measure_pin_sensitivity.py``), so that the pins hold on any machine.
+``scripts/measure_pin_sensitivity.py``), so that the pins hold on any machine. Re-record the
+6-DOF entries after an intended physics change with
+``PYTHONPATH=tests .venv/bin/python tests/models/bet/test_preset_files.py``.
 """
 
 from __future__ import annotations
@@ -126,3 +128,19 @@ def test_no_preset_sets_an_arm_section(name):
     ``section`` in a shipped preset file would be silently ignored: none may have one."""
     arms = tomllib.loads(preset_text(name))["boomerang"]["arms"]
     assert all("section" not in arm for arm in arms)
+
+
+if __name__ == "__main__":  # re-record the 6-DOF entries (only for an intended physics change)
+    import sys
+
+    import boomsim
+
+    path = _pins.DATA / "preset_summaries_before.json"
+    for key, changes in _pins.preset_flights().items():
+        summary = boomsim.simulate(boomsim.override(default_config(), changes)).summary()
+        if key.endswith("|bet"):
+            PINS[key] = summary
+        elif _pins.summary_mismatches(summary, PINS[key], TOLERANCES.get(key)):
+            sys.exit(f"{key}: the paper model moved; its entries pin the old code: look first")
+    path.write_text(json.dumps(PINS, indent=1, sort_keys=True) + "\n")
+    print(f"wrote {path}", file=sys.stderr)
