@@ -1,0 +1,150 @@
+"""Verification of the vortex-lattice oracle (uvlm.py) against classic published cases.
+
+Oracles: the finite-wing lift slope (Helmbold 1942, the lifting-line family: Prandtl's
+``2πα/(1 + 2/A)`` for the elliptic wing), Wagner's (1925) indicial lift in R. T. Jones's (1938)
+two-exponential fit, blade-element momentum theory in hover with Prandtl's tip loss (Leishman,
+"Principles of Helicopter Aerodynamics", 2nd ed., 2006, §3.3–3.8), and the mirror symmetry of the
+equations.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import uvlm
+
+RHO = 1.225
+
+
+def _wing(aspect, n_span, alpha, dt, n_steps, chord=1.0, speed=1.0):
+    """Impulsively started flat rectangular wing (span along Y, air along +X)."""
+    span = aspect * chord
+    wing = [uvlm.Blade((0.0, -span / 2, 0.0), math.pi / 2, span, chord, alpha)]
+    r = uvlm.simulate(
+        wing,
+        [speed, 0.0, 0.0],
+        0.0,
+        dt,
+        n_steps,
+        rho=RHO,
+        opts=uvlm.Options(n_span=n_span, n_chord=4, descent=0.0),
+    )
+    q_s = 0.5 * RHO * speed**2 * span * chord
+    return r, r.force[:, 2] / q_s, r.force[:, 0] / q_s
+
+
+def test_impulsive_wing_steady_lift_and_induced_drag():
+    """Aspect ratio 8, α = 5°, 20 chords after the start: measured CLα = 4.72/rad against
+    Helmbold's 2πA/(2 + √(A² + 4)) = 4.91 (−3.7 %; tolerance 5 %, about 1 % of which is the
+    Wagner tail not yet reached) and below Prandtl's elliptic-wing 5.03; the Kutta–Joukowski
+    induced drag gives a span efficiency CL²/(πA·CDi) = 1.02 (rectangular wing ≈ 0.95–1; tolerance
+    0.9–1.1)."""
+    aspect, alpha = 8.0, math.radians(5.0)
+    _, cl, cd = _wing(aspect, 16, alpha, 0.25, 80)
+    helmbold = 2 * math.pi * aspect / (2 + math.sqrt(aspect**2 + 4))
+    prandtl = 2 * math.pi / (1 + 2 / aspect)
+    cla = cl[-1] / alpha
+    assert abs(cla / helmbold - 1) < 0.05
+    assert cla < prandtl
+    efficiency = cl[-1] ** 2 / (math.pi * aspect * cd[-1])
+    assert 0.9 < efficiency < 1.1
+
+
+def test_impulsive_wing_follows_wagner():
+    """Aspect ratio 20: the mid-span circulation's rise after the impulsive start, divided by its
+    value 12 chords later, against Wagner's φ(s) (Jones's fit, s in semichords) divided alike,
+    at 1, 2 and 4 chords travelled: within 0.05."""
+    aspect, alpha, dt = 20.0, math.radians(5.0), 0.25
+    r, _, _ = _wing(aspect, 24, alpha, dt, 48)
+    g_mid = r.gamma[:, 0, 12, -1]
+    s_chords = r.t  # U = c = 1
+
+    def wagner(s_semichords):
+        return 1 - 0.165 * math.exp(-0.0455 * s_semichords) - 0.335 * math.exp(-0.3 * s_semichords)
+
+    final = wagner(2 * s_chords[-1])
+    for chords in (1.0, 2.0, 4.0):
+        i = int(np.argmin(abs(s_chords - chords)))
+        assert abs(g_mid[i] / g_mid[-1] - wagner(2 * chords) / final) < 0.05
+
+
+def _bemt_hover(n_blades, radius, root, chord, pitch, omega, tip_loss):
+    """Thrust [N] of blade-element momentum theory, flat plate (a = 2π), hover, annuli with or
+    without Prandtl's tip loss F (Leishman Eqs 3.126–3.131)."""
+    sigma = n_blades * chord / (math.pi * radius)
+    x = np.linspace(root / radius, 1.0, 4001)[:-1]
+    lam = np.full_like(x, 0.05)
+    f_tip = np.ones_like(x)
+    for _ in range(200):
+        if tip_loss:
+            f_tip = 2 / math.pi * np.arccos(np.exp(-0.5 * n_blades * (1 - x) / lam))
+        new = (
+            sigma
+            * 2
+            * math.pi
+            / (16 * f_tip)
+            * (np.sqrt(1 + 32 * f_tip * pitch * x / (sigma * 2 * math.pi)) - 1)
+        )
+        lam = 0.5 * (lam + new)
+    ct = np.trapezoid(4 * f_tip * lam**2 * x, x)
+    return RHO * math.pi * radius**2 * (omega * radius) ** 2 * ct
+
+
+@pytest.mark.slow
+def test_hover_rotor_against_momentum_theory():
+    """Two-bladed rotor, R = 1 m, c = 0.06 m (blade aspect ratio 14), root cut-out 0.15 m, pitch
+    8°, Ω = 30 rad/s, 5 revolutions: thrust 10.85 N against blade-element momentum theory with
+    Prandtl's tip loss 10.76 N (+0.8 %; tolerance 5 %) and with uniform inflow and no tip loss
+    11.21 N (UVLM lower, within 8 %); the wake's own disc-mean inflow 1.08 m/s against momentum
+    theory's ``√(T/(2ρA))`` = 1.19 m/s (−8.7 %; tolerance 10 %); no in-plane force."""
+    radius, root, chord, pitch, omega = 1.0, 0.15, 0.06, math.radians(8.0), 30.0
+    blades = [
+        uvlm.Blade((root * math.cos(a), root * math.sin(a), 0.0), a, radius - root, chord, pitch)
+        for a in (0.0, math.pi)
+    ]
+    n_rev, n_per_rev = 5, 30
+    r = uvlm.simulate(
+        blades,
+        [0.0, 0.0, 0.0],
+        omega,
+        2 * math.pi / omega / n_per_rev,
+        n_rev * n_per_rev,
+        rho=RHO,
+        opts=uvlm.Options(n_span=12, n_chord=4),
+        loads_from=(n_rev - 1) * n_per_rev,
+    )
+    last = slice((n_rev - 1) * n_per_rev, None)
+    thrust = r.force[last, 2].mean()
+    with_loss = _bemt_hover(2, radius, root, chord, pitch, omega, tip_loss=True)
+    uniform = _bemt_hover(2, radius, root, chord, pitch, omega, tip_loss=False)
+    assert abs(thrust / with_loss - 1) < 0.05
+    assert 0.92 < thrust / uniform < 1.0
+    v_momentum = math.sqrt(thrust / (2 * RHO * math.pi * radius**2))
+    assert abs(r.descent[last].mean() / v_momentum - 1) < 0.10
+    assert np.max(np.abs(r.force[last, :2].mean(axis=0))) < 1e-6 * thrust
+
+
+def test_mirror_image_gives_mirrored_loads():
+    """The mirror image y → −y (arms mirrored, leading edges t = d × z, spin −Ω) in the same
+    air gives the same lift, H force and pitching moment and the opposite side force, rolling
+    moment and spin torque, step by step (to round-off), at μ = 1 and 5° incidence."""
+    omega, radius, speed = 100.0, 0.15, 15.0
+    right, left = [], []
+    for a in (0.0, math.pi):
+        root = (0.01 * math.cos(a), 0.01 * math.sin(a), 0.0)
+        right.append(uvlm.Blade(root, a, 0.14, 0.04, math.radians(5.0)))
+        left.append(
+            uvlm.Blade((root[0], -root[1], 0.0), -a, 0.14, 0.04, math.radians(5.0), handed=-1.0)
+        )
+    v = speed * np.array([math.cos(0.09), 0.0, math.sin(0.09)])
+    opts = uvlm.Options(n_span=5, n_chord=2)
+    dt = 2 * math.pi / omega / 24
+    r = uvlm.simulate(right, v, omega, dt, 30, opts=opts)
+    m = uvlm.simulate(left, v, -omega, dt, 30, opts=opts)
+    sign = np.array([1.0, -1.0, 1.0])
+    scale = np.max(np.abs(r.force[1:]))
+    np.testing.assert_allclose(m.force[1:], r.force[1:] * sign, atol=1e-9 * scale)
+    np.testing.assert_allclose(m.moment[1:], -r.moment[1:] * sign, atol=1e-9 * scale * radius)
+    assert abs(r.moment[1:, 0]).max() > 1e-3 * scale * radius  # a rolling moment to mirror
