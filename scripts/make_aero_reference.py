@@ -1,0 +1,167 @@
+"""Make the aerodynamic reference of docs/validation-aero.md: vortex-lattice revolution means.
+
+Runs the unsteady vortex-lattice oracle (``tests/reference/uvlm.py``) for the two flat-plate
+boomerangs of ``tests/reference/_boomerangs.py`` over advance ratio μ = V/(ΩR) and disc
+incidence at one speed, and writes the revolution-averaged loads (the last of ``n_rev``
+revolutions, after the wake has developed) with their inputs to
+``tests/data/aero_reference/uvlm_reference.json``. ``--convergence`` instead reruns one state
+with a finer step, more strips, a longer wake and one more revolution
+(``uvlm_convergence.json``). ``--table`` runs nothing: it prints the comparison of the
+blade-element model's inflow options with the stored reference as the Markdown tables of
+docs/validation-aero.md.
+
+Usage: ``python scripts/make_aero_reference.py [--convergence | --table]`` (the reference
+takes about 20 min on one core, the convergence check 3 min, the table seconds).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests" / "reference"))
+
+import _boomerangs as B  # noqa: E402
+import uvlm  # noqa: E402
+
+OUT = ROOT / "tests" / "data" / "aero_reference"
+SPEED_MPS = 20.0
+ADVANCE_RATIOS = (0.6, 1.0, 1.5, 2.5)
+INCIDENCES_DEG = (0.0, 5.0, 10.0)
+
+#: Discretisation of the reference runs.
+SETTINGS = dict(
+    n_span=12,  # strips per blade
+    n_chord=4,  # panels per strip
+    step_chords=0.5,  # the fastest point (tip, advancing) moves this many chords per step
+    wake_radii=10.0,  # wake kept while it is within this many tip radii downstream (U·age)
+    n_rev=3,  # revolutions run; loads averaged over the last one
+)
+
+
+def run_state(b, mu, incidence_deg, s=SETTINGS):
+    """Revolution mean of the lattice's loads at one state, and its run data."""
+    radius = b.tip_radius_m
+    vi = B.v_inf(SPEED_MPS, incidence_deg)
+    omega = vi[0] / (mu * radius)  # μ from the in-plane speed U·cos α
+    period = 2.0 * math.pi / omega
+    n_per_rev = math.ceil(period * (SPEED_MPS + omega * radius) / (s["step_chords"] * b.chord_m))
+    dt = period / n_per_rev
+    opts = uvlm.Options(
+        n_span=s["n_span"], n_chord=s["n_chord"], wake_age_s=s["wake_radii"] * radius / SPEED_MPS
+    )
+    n_rev = s["n_rev"]
+    t0 = time.perf_counter()
+    r = uvlm.simulate(
+        B.uvlm_blades(b),
+        vi,
+        omega,
+        dt,
+        n_rev * n_per_rev,
+        rho=B.RHO,
+        opts=opts,
+        loads_from=(n_rev - 1) * n_per_rev,
+    )
+    last = slice((n_rev - 1) * n_per_rev, n_rev * n_per_rev)
+    loads = B.loads_dict(r.force[last].mean(axis=0), r.moment[last].mean(axis=0))
+    return {
+        "boomerang": b.name,
+        "advance_ratio": mu,
+        "incidence_deg": incidence_deg,
+        "speed_mps": SPEED_MPS,
+        "spin_radps": omega,
+        "steps_per_rev": n_per_rev,
+        "wake_descent_mps": float(r.descent[last].mean()),
+        "seconds": round(time.perf_counter() - t0, 1),
+        "loads": loads,
+    }
+
+
+def _header(settings):
+    return {
+        "what": "revolution-averaged loads of flat-plate boomerangs from the unsteady "
+        "vortex-lattice oracle tests/reference/uvlm.py (docs/validation-aero.md)",
+        "made_by": "scripts/make_aero_reference.py",
+        "frame": "disc frame: X back (downstream), Y advancing side, Z disc normal; moments "
+        "about the centre; air arrives at U(cos a, 0, sin a); spin about +Z",
+        "units": "N, N*m, m/s, rad/s, deg",
+        "rho_kgpm3": B.RHO,
+        "settings": settings,
+        "boomerangs": {k: vars(v) for k, v in B.BOOMERANGS.items()},
+    }
+
+
+def print_tables():
+    """The comparison tables of docs/validation-aero.md (Markdown, to stdout)."""
+    reference = json.loads((OUT / "uvlm_reference.json").read_text())
+    diag = {
+        "uniform, lift × 1/(1+2/A)": ("uniform", B.lifting_line_factor),
+        "pitt-peters, lift × 1/(1+2/A)": ("pitt-peters", B.lifting_line_factor),
+    }
+    table = B.compare(reference, diag)
+    names = list(B.BOOMERANGS)
+    print("| inflow option | boomerang | " + " | ".join(B.LOADS) + " |")
+    print("|---|---|" + "---|" * len(B.LOADS))
+    for option, per in table.items():
+        for bname in names:
+            err = per[bname]["error"]
+            print(f"| {option} | {bname} | " + " | ".join(f"{err[k]:.2f}" for k in B.LOADS) + " |")
+    print()
+    print("| boomerang | μ | α [°] | lift UVLM [N] | " + " | ".join(table) + " |")
+    print("|---|---|---|---|" + "---|" * len(table))
+    for bname in names:
+        states = [s for s in reference["states"] if s["boomerang"] == bname]
+        for i, s in enumerate(states):
+            ref = s["loads"]["lift"]
+            cells = [f"{table[o][bname]['bet'][i]['lift'] / ref - 1:+.0%}" for o in table]
+            print(
+                f"| {bname} | {s['advance_ratio']} | {s['incidence_deg']:.0f} | {ref:.3f} | "
+                + " | ".join(cells)
+                + " |"
+            )
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--convergence", action="store_true")
+    ap.add_argument("--table", action="store_true")
+    args = ap.parse_args(argv)
+    if args.table:
+        print_tables()
+        return
+    OUT.mkdir(parents=True, exist_ok=True)
+    if args.convergence:
+        b = B.BOOMERANGS["two-blader"]
+        variants = {
+            "base": {},
+            "step_chords=0.25": {"step_chords": 0.25},
+            "n_span=18": {"n_span": 18},
+            "n_chord=6": {"n_chord": 6},
+            "wake_radii=20": {"wake_radii": 20.0},
+            "n_rev=4": {"n_rev": 4},
+        }
+        rows = {}
+        for name, change in variants.items():
+            rows[name] = run_state(b, 1.0, 5.0, {**SETTINGS, **change})
+            print(name, rows[name]["seconds"], rows[name]["loads"], flush=True)
+        doc = {**_header(SETTINGS), "state": "two-blader, mu = 1, incidence 5 deg", "runs": rows}
+        (OUT / "uvlm_convergence.json").write_text(json.dumps(doc, indent=1) + "\n")
+        return
+    rows = []
+    for b in B.BOOMERANGS.values():
+        for mu in ADVANCE_RATIOS:
+            for inc in INCIDENCES_DEG:
+                row = run_state(b, mu, inc)
+                rows.append(row)
+                print(b.name, mu, inc, row["seconds"], row["loads"], flush=True)
+    doc = {**_header(SETTINGS), "states": rows}
+    (OUT / "uvlm_reference.json").write_text(json.dumps(doc, indent=1) + "\n")
+
+
+if __name__ == "__main__":
+    main()

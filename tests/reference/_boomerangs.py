@@ -1,0 +1,202 @@
+"""The two flat-plate boomerangs of the aerodynamic reference and their loads in both models.
+
+Shared by ``scripts/make_aero_reference.py`` (which runs the vortex lattice, :mod:`uvlm`) and
+``test_inflow_choice.py`` (which evaluates the blade-element model at the same states).
+
+Geometry: radial flat-plate arms like the presets ``paper-typical`` (two arms at 0° and 180°,
+tip radius 0.15 m, chord 0.04 m, pitch 5°) and ``triblader-98g`` (three arms at 120°, tip radius
+0.208 m, chord 0.04 m). Both are flat plates pitched 5° (the tri-blader preset's zero pitch
+and cambered section become the same 5° flat plate: a camberless plate needs a pitch to lift),
+and both arms start at a small root offset (0.01 m, 0.02 m) so that the vortex lattices of
+neighbouring arms do not overlap at the hub; the blade-element model gets the same arms.
+
+Section of the blade-element model: the thin flat plate, ``LinearSection(Cl0+ = 2π·θ,
+Clα+ = 2π, k0 = −1, kα = +1, Cd0 = 0)`` with the lift's in-plane part kept (lift ⟂ the flow,
+like the lattice's Kutta–Joukowski force): in reversed flow the plate is pitched nose down
+(k0 = −1) and keeps its lift slope (kα = +1).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import uvlm
+
+from boomsim.geometry.elements import discretize, mass_properties
+from boomsim.geometry.planform import Arm, Planform
+from boomsim.models.bet import kernel as _k
+from boomsim.models.bet.params import Air, BetOptions, LinearSection, pack_params
+
+RHO = 1.225  # [kg/m³], the config's sea-level density
+
+
+@dataclass(frozen=True)
+class Boomerang:
+    """A flat-plate boomerang of radial arms (SI)."""
+
+    name: str
+    preset: str
+    n_arms: int
+    tip_radius_m: float
+    chord_m: float
+    pitch_deg: float
+    root_offset_m: float
+    mass_kg: float
+
+    def azimuths(self) -> list[float]:
+        return [2.0 * math.pi * k / self.n_arms for k in range(self.n_arms)]
+
+
+BOOMERANGS = {
+    "two-blader": Boomerang("two-blader", "paper-typical", 2, 0.15, 0.04, 5.0, 0.01, 0.05),
+    "tri-blader": Boomerang("tri-blader", "triblader-98g", 3, 0.208, 0.04, 5.0, 0.02, 0.0978),
+}
+
+#: The blade-element model's inflow options compared (name → BetOptions fields).
+INFLOW_OPTIONS = {
+    "none": dict(induced_inflow=False, inflow_gradient=False),
+    "uniform": dict(induced_inflow=True, inflow_gradient=False),
+    "pitt-peters": dict(induced_inflow=True, inflow_gradient=True),
+}
+
+#: Loads compared: disc-frame force and moment components (X back, Y advancing, Z normal).
+LOADS = ("lift", "h_force", "side_force", "roll", "pitch", "spin_torque")
+
+
+def uvlm_blades(b: Boomerang) -> list[uvlm.Blade]:
+    """The lattice's blades (body frame, right-handed, spin about +Z)."""
+    r0, length = b.root_offset_m, b.tip_radius_m - b.root_offset_m
+    return [
+        uvlm.Blade(
+            (r0 * math.cos(a), r0 * math.sin(a), 0.0),
+            a,
+            length,
+            b.chord_m,
+            math.radians(b.pitch_deg),
+        )
+        for a in b.azimuths()
+    ]
+
+
+def planform(b: Boomerang) -> Planform:
+    """The same arms as a boomsim planform."""
+    r0 = b.root_offset_m
+    arms = tuple(
+        Arm(
+            length_m=b.tip_radius_m - r0,
+            root_chord_m=b.chord_m,
+            root_pitch_deg=b.pitch_deg,
+            azimuth_deg=math.degrees(a),
+            root_offset_m=(r0 * math.cos(a), r0 * math.sin(a)),
+        )
+        for a in b.azimuths()
+    )
+    return Planform(arms=arms, thickness_m=0.002, mass_kg=b.mass_kg)
+
+
+def blade_aspect_ratio(b: Boomerang) -> float:
+    """Aspect ratio of one arm as a wing, span²/area = (R − r_0)/c [-]."""
+    return (b.tip_radius_m - b.root_offset_m) / b.chord_m
+
+
+def lifting_line_factor(b: Boomerang) -> float:
+    """Prandtl's lifting-line factor ``1/(1 + 2/A)`` of one arm's aspect ratio (a diagnostic)."""
+    return 1.0 / (1.0 + 2.0 / blade_aspect_ratio(b))
+
+
+def bet_params(b: Boomerang, option: str, n_elements: int = 40, lift_factor: float = 1.0):
+    """Kernel parameters of the blade-element model with the flat-plate section.
+
+    ``lift_factor`` scales the section's lift (a diagnostic only, e.g. the lifting-line factor
+    ``1/(1 + 2/A)`` of one arm's aspect ratio ``A``; not a model option).
+    """
+    p = planform(b)
+    theta = math.radians(b.pitch_deg)
+    a = 2.0 * math.pi * lift_factor
+    section = LinearSection(
+        cl0_plus=a * theta, cla_plus_per_rad=a, k0=-1.0, ka=1.0, cd0=0.0, in_plane_lift=True
+    )
+    geometry = discretize(p, n_elements, "midpoint")
+    return pack_params(
+        geometry,
+        mass_properties(p),
+        section,
+        Air(density_kgpm3=RHO),
+        options=BetOptions(**INFLOW_OPTIONS[option]),
+    )
+
+
+def v_inf(speed_mps: float, incidence_deg: float) -> np.ndarray:
+    """Air velocity relative to the centre, disc frame: ``U·(cos α, 0, sin α)`` [m/s]."""
+    a = math.radians(incidence_deg)
+    return speed_mps * np.array([math.cos(a), 0.0, math.sin(a)])
+
+
+def _rot(psi: float) -> np.ndarray:
+    c, s = math.cos(psi), math.sin(psi)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def bet_average(params, speed_mps, incidence_deg, omega_radps, n_azimuth=360) -> dict:
+    """Revolution mean of the blade-element loads (disc frame, about the centre of mass).
+
+    At body rotation ψ about Z the centre moves through the air with ``−v_inf`` (disc frame),
+    i.e. ``R(ψ)ᵀ(−v_inf)`` in the body frame; the element sum (``kernel.body_loads``, induced
+    inflow included when the option is on) is turned back to the disc frame.
+    """
+    vi = v_inf(speed_mps, incidence_deg)
+    f = np.zeros(3)
+    m = np.zeros(3)
+    for psi in 2.0 * math.pi * np.arange(n_azimuth) / n_azimuth:
+        rot = _rot(psi)
+        vb = rot.T @ (-vi)
+        out = _k.body_loads(params, vb[0], vb[1], vb[2], 0.0, 0.0, float(omega_radps))
+        f += rot @ np.array(out[0:3])
+        m += rot @ np.array(out[3:6])
+    return loads_dict(f / n_azimuth, m / n_azimuth)
+
+
+def loads_dict(force, moment) -> dict:
+    """The compared loads by name [N, N·m]."""
+    return {
+        "lift": float(force[2]),
+        "h_force": float(force[0]),
+        "side_force": float(force[1]),
+        "roll": float(moment[0]),
+        "pitch": float(moment[1]),
+        "spin_torque": float(moment[2]),
+    }
+
+
+def compare(reference: dict, lift_factor: dict | None = None) -> dict:
+    """Blade-element loads at the reference's states, per inflow option, and their errors.
+
+    Returns ``{option: {boomerang: {"bet": [loads per state], "error": {load: e}}}}`` with the
+    normalised RMS error over the boomerang's states
+    ``e = √(Σ (bet − ref)²) / √(Σ ref²)`` of each load (a load that changes sign between states
+    is measured against its own spread, not state by state). ``lift_factor``: extra
+    diagnostic rows ``{name: (option, factor per boomerang)}``.
+    """
+    rows = [(o, o, None) for o in INFLOW_OPTIONS]
+    for name, (option, factor) in (lift_factor or {}).items():
+        rows.append((name, option, factor))
+    out = {}
+    for name, option, factor in rows:
+        out[name] = {}
+        for bname, b in BOOMERANGS.items():
+            states = [s for s in reference["states"] if s["boomerang"] == bname]
+            f = 1.0 if factor is None else factor(b)
+            params = bet_params(b, option, lift_factor=f)
+            bet = [
+                bet_average(params, s["speed_mps"], s["incidence_deg"], s["spin_radps"])
+                for s in states
+            ]
+            err = {}
+            for load in LOADS:
+                ref = np.array([s["loads"][load] for s in states])
+                val = np.array([x[load] for x in bet])
+                err[load] = float(np.sqrt(np.sum((val - ref) ** 2) / np.sum(ref**2)))
+            out[name][bname] = {"bet": bet, "error": err}
+    return out
