@@ -11,7 +11,7 @@ blade-element model's inflow options with the stored reference as the Markdown t
 docs/validation-aero.md.
 
 Usage: ``python scripts/make_aero_reference.py [--convergence | --table]`` (the reference
-takes about 20 min on one core, the convergence check 3 min, the table seconds).
+takes about 30 min on one core, the convergence check 6 min, the table seconds).
 """
 
 from __future__ import annotations
