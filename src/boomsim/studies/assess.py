@@ -3,7 +3,10 @@
 1. **Find a throw.** :func:`boomsim.studies.tune` searches the thrower's envelope
    (:data:`ENVELOPE`: speed 15–30 m/s, spin 5–15 rev/s, launch angle (layover) 55–85°, elevation
    0–20°, disc incidence 0–10°; the paper model has no elevation or incidence and searches the
-   first three) for the throw that comes back closest to the thrower after a full flight.
+   first three) for the throw that comes back closest to the thrower after a full flight. The
+   search covers the whole envelope and never starts from the config's throw, so one design gets
+   one verdict: :data:`GLOBAL_POINTS` throws of a Sobol sequence spread over the envelope, then
+   local searches from the best three (``tuning.nfev`` flights in all, said in the message).
 2. **Throw it N times** (default 200) with a thrower's dispersion (:data:`DISPERSION`, 1σ:
    speed and spin 5 % of the throw's, launch angle, elevation and incidence 2°, all normal and
    independent; seed 0), as a Monte Carlo study on every core.
@@ -25,6 +28,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -53,6 +57,9 @@ DISPERSION: dict[str, tuple[str, float]] = {
     "throw.elevation_deg": ("absolute", 2.0),
     "throw.disc_aoa_deg": ("absolute", 2.0),
 }
+#: Throws of the global stage of the search, per number of searched keys: 2^6 for the 6-DOF
+#: model's five, 2^5 for the paper model's three (a Sobol sequence is balanced at powers of 2).
+GLOBAL_POINTS = {5: 64, 3: 32}
 #: A throw is caught when it comes back within this distance of the thrower [m].
 CATCH_RADIUS_M = 2.0
 _PAPER_KEYS = ("throw.speed_mps", "throw.spin_hz", "throw.launch_angle_deg")
@@ -97,6 +104,24 @@ class AssessResult:
     tuning: TuneResult
     dispersion: MonteCarloResult
     n_failed: int = 0
+
+    def _repr_html_(self) -> str:
+        """Jupyter's view: the throw found and the verdict, a compact table (escaped)."""
+        from boomsim.studies._views import assess_view
+
+        return assess_view(self)
+
+    def report(self, path: str | Path) -> Path:
+        """Write a self-contained HTML report of the assessment (``docs/reports.md``).
+
+        Parameters
+        ----------
+        path : str or Path
+            The ``.html`` file; its folder must exist. Written whole or not at all.
+        """
+        from boomsim.studies._report import assess_report
+
+        return assess_report(self).write(path)
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready: the keys of the issue plus ``model``, ``n``, ``n_failed``, ``pressed``,
@@ -161,7 +186,13 @@ def _dispersion(throw: dict[str, float]) -> dict[str, Normal]:
     return out
 
 
-def _message(returned, throw, flight, catch_rate, pressed, n, n_failed) -> str:
+def _message(returned, throw, flight, catch_rate, pressed, n, n_failed, searched) -> str:
+    return _verdict(returned, throw, flight, catch_rate, pressed, n, n_failed) + (
+        f" (The search flew {searched} throws spread over the whole envelope.)"
+    )
+
+
+def _verdict(returned, throw, flight, catch_rate, pressed, n, n_failed) -> str:
     words = throwers_words(throw)
     s = flight.summary()
     failed = f" {n_failed} of the {n} failed in the solver." if n_failed else ""
@@ -203,8 +234,8 @@ def assess(
     Parameters
     ----------
     config : Config
-        The boomerang and model (``model.name``); its throw is where the search starts (clipped
-        into the envelope).
+        The boomerang and model (``model.name``); its throw is not used: the search covers the
+        envelope (module docstring).
     n : int
         Dispersed throws (default 200).
     seed : int
@@ -231,6 +262,7 @@ def assess(
         target_m=0.5,
         max_flights=int(max_flights),
         unreturned="turned_back",
+        global_points=GLOBAL_POINTS[len(keys)],
     )
     throw = {k: float(v) for k, v in tuning.values.items()}
     flight = tuning.flight
@@ -256,7 +288,9 @@ def assess(
         max_height_m=float(np.max(flight.series["z_m"])),
         flight_time_s=float(s["flight_time_s"]),
         pressed=pressed,
-        message=_message(returned, throw, flight, catch_rate, pressed, int(n), n_failed),
+        message=_message(
+            returned, throw, flight, catch_rate, pressed, int(n), n_failed, tuning.nfev
+        ),
         tuning=tuning,
         dispersion=mc,
         n_failed=n_failed,

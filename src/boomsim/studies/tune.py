@@ -37,6 +37,10 @@ TABLE1_BOUNDS: dict[str, tuple[float, float]] = {
 }
 #: The paper's level-flight model needs θ < 90° (Eq. 21): its upper bound on the launch angle.
 PAPER_MAX_LAUNCH_ANGLE_DEG = 89.5
+#: The global search (``tune(..., global_points=N)``): the Sobol sequence's seed, and how many
+#: of its best points start a local search.
+GLOBAL_SEED = 20190
+GLOBAL_STARTS = 3
 DEFAULT_FREE = (
     "throw.speed_mps",
     "throw.spin_hz",
@@ -122,6 +126,7 @@ def tune(
     tol_m: float | None = None,
     max_flights: int = 3000,
     unreturned: str = "distance",
+    global_points: int = 0,
 ) -> TuneResult:
     """Find values of the ``free`` keys that make the throw come back to the thrower.
 
@@ -149,6 +154,11 @@ def tune(
         by that distance over the farthest distance reached (``"turned_back"``: the throw that
         came back the largest share of the way out; among throws that did not turn back at
         all, the one that stayed up longest: one second counts as 2 % of the way).
+    global_points : int
+        0 (default): search from the config's values first. Otherwise a search that does not
+        depend on them: this many points of a scrambled Sobol sequence (fixed seed) spread over
+        the bounds, flown as one batch, then local searches from the best :data:`GLOBAL_STARTS`
+        of them (the config's values are not used).
 
     Returns
     -------
@@ -164,6 +174,10 @@ def tune(
         _check_positive("tol_m", tol_m, "(0, inf) m")
     if isinstance(max_flights, bool) or not isinstance(max_flights, int) or max_flights < 1:
         raise ValueError(f"max_flights = {max_flights!r}: a whole number, allowed range [1, inf)")
+    if isinstance(global_points, bool) or not isinstance(global_points, int) or global_points < 0:
+        raise ValueError(
+            f"global_points = {global_points!r}: a whole number, allowed range [0, inf)"
+        )
     if isinstance(free, str):
         raise TypeError(f"free must be a sequence of dotted keys, got the text {free!r}")
     free = list(dict.fromkeys(free))
@@ -181,7 +195,10 @@ def tune(
     )
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        search.run(u0)
+        if global_points:
+            search.run_global(global_points)
+        else:
+            search.run(u0)
         values = search.changes(search.best_u)
         tuned = override(config, values)
         from boomsim.simulate import simulate
@@ -325,6 +342,20 @@ class _Search:
                 "adaptive": len(self.free) > 2,
             },
         )
+
+    def run_global(self, n_points: int) -> None:
+        """Fly ``n_points`` of a scrambled Sobol sequence over the box (seed
+        :data:`GLOBAL_SEED`), then search locally from the best :data:`GLOBAL_STARTS`: the
+        outcome depends on the bounds and the budget, never on a starting point."""
+        from scipy.stats import qmc
+
+        sampler = qmc.Sobol(d=len(self.free), scramble=True, seed=GLOBAL_SEED)
+        starts = list(sampler.random(n_points))
+        ranked = np.argsort(self.scores(starts), kind="stable")
+        for i in ranked[:GLOBAL_STARTS]:
+            if self.found or self.flights >= self.max_flights:
+                break
+            self.local(starts[i])
 
     def run(self, u0: np.ndarray) -> None:
         """Search from ``u0``, then (if needed) from the best points of a 5^n grid."""
