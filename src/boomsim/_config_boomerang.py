@@ -16,7 +16,7 @@ from pydantic import Field, model_validator
 from boomsim._config_node import _Node
 from boomsim.catalog import preset_names
 
-__all__ = ["DERIVED_KEYS", "Arm", "Boomerang"]
+__all__ = ["DERIVED_KEYS", "MAX_MASSES", "AddedMass", "Arm", "Boomerang"]
 
 
 class Arm(_Node):
@@ -84,6 +84,34 @@ class Arm(_Node):
         return self
 
 
+#: Most ``[[boomerang.masses]]`` entries a boomerang may carry.
+MAX_MASSES = 32
+
+
+class AddedMass(_Node):
+    """A point mass fixed to the boomerang: a coin, lead, a tip weight (docs/planform.md)."""
+
+    mass_kg: float = Field(gt=0.0, le=1.0, description="its mass [kg]", allow_inf_nan=False)
+    position_m: tuple[float, ...] = Field(
+        min_length=2,
+        max_length=3,
+        description="(x, y) or (x, y, z) from the reference point, body frame [m]",
+    )
+    label: str | None = Field(None, max_length=80, description="what it is: 'tip weight arm 2'")
+
+    @model_validator(mode="after")
+    def _bounded_position(self) -> AddedMass:
+        if not all(math.isfinite(v) and abs(v) <= 1.0 for v in self.position_m):
+            raise ValueError(f"position_m = {list(self.position_m)}: each in [-1, 1] m")
+        return self
+
+    @property
+    def position_b(self) -> tuple[float, float, float]:
+        """``(x, y, z)`` [m], body frame (``z = 0`` when only ``(x, y)`` is given)."""
+        p = self.position_m
+        return (p[0], p[1], p[2] if len(p) == 3 else 0.0)
+
+
 #: One ring of an outline: 3 to 20,000 (x, y) vertices [m].
 Ring = Annotated[tuple[tuple[float, float], ...], Field(min_length=3, max_length=20_000)]
 
@@ -146,6 +174,11 @@ class Boomerang(_Node):
         description="plan outline (x, y) rings [m], the first the outside, the others holes; "
         "for drawings only",
     )
+    masses: tuple[AddedMass, ...] | None = Field(
+        None,
+        max_length=MAX_MASSES,
+        description="point masses added to the planform (coins, lead, tip weights)",
+    )
     description: str | None = Field(None, max_length=300, description="one line for listings")
 
     @model_validator(mode="after")
@@ -184,26 +217,53 @@ class Boomerang(_Node):
         return self.chord_m / 4.0 if self.lift_offset_m is None else self.lift_offset_m
 
     @property
+    def added_mass_kg(self) -> float:
+        """Σ of ``masses`` [kg] (0 without them)."""
+        return float(sum(m.mass_kg for m in self.masses or ()))
+
+    @property
+    def total_mass_kg(self) -> float:
+        """The mass that flies [kg]: ``mass_kg`` (the bare boomerang) plus ``masses``."""
+        return self.mass_kg + self.added_mass_kg
+
+    @property
     def iz_kgm2(self) -> float:
-        """I_z [kg m²]: given, else the planform's (arms or preset), else N radial rods: m·R²/3."""
-        if self.inertia_z_kgm2 is not None:
-            return self.inertia_z_kgm2
-        if self.arms is not None or self.preset is not None:
+        """I_z [kg m²] with the added masses: given, else the planform's (arms or preset), else N
+        radial rods: m·R²/3 (:func:`boomsim.geometry.boomerang.boomerang_inertia`)."""
+        if self.masses:
             from boomsim.geometry.boomerang import boomerang_inertia
 
             return boomerang_inertia(self)[0]
-        return self.mass_kg * self.radius_m**2 / 3.0
+        return self._bare_inertia()[0]
 
     @property
     def ix_kgm2(self) -> float:
-        """I_x = I_y [kg m²]: given, else the planform's spin average, else I_z/2 (thin plate)."""
-        if self.inertia_x_kgm2 is not None:
-            return self.inertia_x_kgm2
-        if (self.arms is not None or self.preset is not None) and self.inertia_z_kgm2 is None:
+        """I_x = I_y [kg m²] with the added masses: given, else the planform's spin average, else
+        I_z/2 (thin plate)."""
+        if self.masses:
             from boomsim.geometry.boomerang import boomerang_inertia
 
             return boomerang_inertia(self)[1]
-        return self.iz_kgm2 / 2.0
+        return self._bare_inertia()[1]
+
+    def _bare_inertia(self) -> tuple[float, float]:
+        """``(I_z, I_x)`` [kg m²] of the boomerang without ``masses`` (the paper model's)."""
+        planform = self.arms is not None or self.preset is not None
+        if self.inertia_z_kgm2 is not None:
+            iz = self.inertia_z_kgm2
+        elif planform:
+            from boomsim.geometry.boomerang import boomerang_inertia
+
+            iz = boomerang_inertia(self, added=False)[0]
+        else:
+            iz = self.mass_kg * self.radius_m**2 / 3.0
+        if self.inertia_x_kgm2 is not None:
+            return iz, self.inertia_x_kgm2
+        if planform and self.inertia_z_kgm2 is None:
+            from boomsim.geometry.boomerang import boomerang_inertia
+
+            return iz, boomerang_inertia(self, added=False)[1]
+        return iz, iz / 2.0
 
 
 def _check_arms(b: Boomerang, given: set[str]) -> None:

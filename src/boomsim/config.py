@@ -23,7 +23,7 @@ from pydantic import (
     model_validator,
 )
 
-from boomsim._config_boomerang import DERIVED_KEYS, Arm, Boomerang
+from boomsim._config_boomerang import DERIVED_KEYS, AddedMass, Arm, Boomerang
 from boomsim._config_node import _Node
 from boomsim._config_text import (
     MAX_DEPTH,
@@ -42,6 +42,7 @@ __all__ = [
     "DERIVED_KEYS",
     "MAX_DEPTH",
     "MAX_NUMBER_DIGITS",
+    "AddedMass",
     "Air",
     "Arm",
     "Boomerang",
@@ -448,5 +449,6 @@ PLANFORM_KEYS = (
     "inertia_z_kgm2",
     "inertia_x_kgm2",
     "outline_m",
+    "masses",
     "description",
 )

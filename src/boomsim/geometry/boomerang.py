@@ -17,6 +17,7 @@ __all__ = [
     "boomerang_planform",
     "paper_keys",
     "planform_keys",
+    "with_point_masses",
 ]
 
 
@@ -45,12 +46,52 @@ def boomerang_planform(b: Any):
     return replace(planform, **changes) if changes else planform
 
 
-def boomerang_mass(b: Any, planform: Any):
-    """Mass properties of a ``boomerang`` node's planform with its measured overrides.
+def _shift(d: np.ndarray) -> np.ndarray:
+    """``|d|²·1 − d dᵀ``: the parallel-axis term of a unit mass at ``d`` [m²]."""
+    return float(d @ d) * np.eye(3) - np.outer(d, d)
+
+
+def with_point_masses(mass: Any, masses: Any) -> Any:
+    """``mass`` (a ``MassProperties``) with point masses added (parallel-axis theorem).
+
+    Parameters
+    ----------
+    mass : MassProperties
+        The body: ``mass_kg`` [kg], ``com_b`` [m] and ``inertia_b`` about it [kg m²], body axes.
+    masses : iterable of (float, array_like)
+        ``(m_i, r_i)``: each point's mass [kg] and position ``(x, y, z)`` [m], body frame.
+
+    Returns
+    -------
+    MassProperties
+        ``M = m + Σ m_i``, centre ``(m·c + Σ m_i r_i)/M`` and the tensor about it:
+        ``I + m·S(c − c') + Σ m_i S(r_i − c')`` with ``S(d) = |d|²·1 − d dᵀ``.
+    """
+    from boomsim.geometry.elements import MassProperties
+
+    points = [(float(m), np.asarray(r, dtype=float)) for m, r in masses]
+    if not points:
+        return mass
+    total = mass.mass_kg + sum(m for m, _ in points)
+    com = (mass.mass_kg * mass.com_b + sum(m * r for m, r in points)) / total
+    inertia = mass.inertia_b + mass.mass_kg * _shift(mass.com_b - com)
+    for m, r in points:
+        inertia = inertia + m * _shift(r - com)
+    return MassProperties(mass_kg=float(total), com_b=com, inertia_b=inertia)
+
+
+def _points(b: Any) -> list:
+    return [(m.mass_kg, m.position_b) for m in getattr(b, "masses", None) or ()]
+
+
+def boomerang_mass(b: Any, planform: Any, *, added: bool = True):
+    """Mass properties of a ``boomerang`` node's planform with its overrides and added masses.
 
     ``com_m`` moves the centre of mass (the strips' inertia is carried to it by the parallel-axis
     theorem), ``inertia_kgm2`` replaces the tensor, ``inertia_z_kgm2``/``inertia_x_kgm2`` make it
-    ``diag(I_x, I_x, I_z)`` (``I_x`` default ``I_z/2``). Returns a ``MassProperties``.
+    ``diag(I_x, I_x, I_z)`` (``I_x`` default ``I_z/2``): all of them, like ``mass_kg``, describe
+    the bare boomerang. Then (unless ``added`` is false) the ``masses`` are added to it as point
+    masses (:func:`with_point_masses`). Returns a ``MassProperties``.
     """
     from boomsim.geometry.elements import MassProperties, mass_properties
 
@@ -69,13 +110,27 @@ def boomerang_mass(b: Any, planform: Any):
         iz = b.inertia_z_kgm2 if b.inertia_z_kgm2 is not None else inertia[2, 2]
         ix = b.inertia_x_kgm2 if b.inertia_x_kgm2 is not None else iz / 2.0
         inertia = np.diag([ix, ix, iz])
-    return MassProperties(mass_kg=mass.mass_kg, com_b=com, inertia_b=inertia)
+    bare = MassProperties(mass_kg=mass.mass_kg, com_b=com, inertia_b=inertia)
+    return with_point_masses(bare, _points(b)) if added else bare
 
 
-def boomerang_inertia(b: Any) -> tuple[float, float]:
-    """``(I_z, I_x)`` [kg m²] of a ``boomerang`` node's planform: its tensor spin-averaged."""
+def boomerang_inertia(b: Any, *, added: bool = True) -> tuple[float, float]:
+    """``(I_z, I_x)`` [kg m²] of a ``boomerang`` node: its tensor spin-averaged.
+
+    With ``arms`` or ``preset`` the planform's (:func:`boomerang_mass`); with the paper model's
+    radial blades the bare ``diag(I_x, I_x, I_z)`` of ``Boomerang.iz_kgm2``/``ix_kgm2`` at
+    ``com_m`` (else the hub), with the ``masses`` added (unless ``added`` is false).
+    """
+    from boomsim.geometry.elements import MassProperties
+
     planform = boomerang_planform(b)
-    inertia = boomerang_mass(b, planform).inertia_b
+    if planform is not None:
+        inertia = boomerang_mass(b, planform, added=added).inertia_b
+    else:
+        iz, ix = b._bare_inertia()
+        com = np.array([*(b.com_m or (0.0, 0.0)), 0.0])
+        bare = MassProperties(mass_kg=b.mass_kg, com_b=com, inertia_b=np.diag([ix, ix, iz]))
+        inertia = (with_point_masses(bare, _points(b)) if added else bare).inertia_b
     return float(inertia[2, 2]), float(0.5 * (inertia[0, 0] + inertia[1, 1]))
 
 
@@ -107,4 +162,6 @@ def paper_keys(b: Any) -> dict[str, Any]:
     """:func:`planform_keys` of a ``boomerang`` node with ``arms`` or ``preset``."""
     planform = boomerang_planform(b)
     com = None if b.com_m is None else np.array([b.com_m[0], b.com_m[1], 0.0])
+    if _points(b):  # the paper model's radius is measured from the loaded centre of mass
+        com = boomerang_mass(b, planform).com_b
     return planform_keys(planform, com)

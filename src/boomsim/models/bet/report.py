@@ -8,7 +8,8 @@ left-handed throw is drawn as the boomerang the thrower holds, the mirror image 
 right-handed twin that the config describes (``docs/conventions.md``).
 
 Mass properties are the boomerang's own: the measured or outline values where the config gives
-them (``com_m``, ``inertia_kgm2``), else the element strips'. The area is the outline's where the
+them (``com_m``, ``inertia_kgm2``), else the element strips', with the added point masses
+(``masses``: coins, lead, tip weights) on top. The area is the outline's where the
 config has one (``outline_m``), else the strips' (arms that overlap at the hub count twice).
 """
 
@@ -111,7 +112,9 @@ def planform_report(boomerang: dict[str, Any] | Config) -> dict[str, Any]:
         the centre of mass, body axes) [kg m²], ``span_m`` [m], ``arms`` (each arm's keys plus
         ``root_m``, ``tip_m``, ``leading_edge_m``, ``trailing_edge_m``, ``strips_m``), and
         ``handedness``, ``outline_m`` (or None), ``mass_source`` ("given" or "strips"),
-        ``description``, ``paper_model`` (the derived blades, radius, chord, pitch).
+        ``description``, ``paper_model`` (the derived blades, radius, chord, pitch), ``masses``
+        (each added mass's ``mass_kg``, ``position_m`` ``[x, y, z]`` and ``label``) and
+        ``added_mass_kg`` (their sum, part of ``mass_kg``).
     """
     from boomsim.geometry.boomerang import boomerang_mass
     from boomsim.models.bet.model import planform_of
@@ -159,4 +162,13 @@ def planform_report(boomerang: dict[str, Any] | Config) -> dict[str, Any]:
         "mass_source": "given" if given else "strips",
         "description": b.description or planform.description or "",
         "paper_model": {k: getattr(b, k) for k in ("blades", "radius_m", "chord_m", "pitch_deg")},
+        "masses": [
+            {
+                "mass_kg": m.mass_kg,
+                "position_m": [*_xy(np.array(m.position_b), mirror), m.position_b[2]],
+                "label": m.label or "",
+            }
+            for m in b.masses or ()
+        ],
+        "added_mass_kg": b.added_mass_kg,
     }

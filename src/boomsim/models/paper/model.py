@@ -140,7 +140,7 @@ def params_and_state(config: Config) -> tuple[kp.Params, np.ndarray, float]:
     heading = common.right_handed_heading(throw)
     p = kp.Params(
         g=air.gravity_mps2,
-        mass=b.mass_kg,
+        mass=b.total_mass_kg,  # the bare boomerang and its added masses
         iz=b.iz_kgm2,
         ix=b.ix_kgm2,
         blades=float(b.blades),
