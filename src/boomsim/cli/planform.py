@@ -1,4 +1,5 @@
-"""``boomsim planform``: import a drawn outline, show a planform; ``boomsim assess``."""
+"""``boomsim planform``: import a drawn outline, show a planform, export a cutting template;
+``boomsim assess``."""
 
 from __future__ import annotations
 
@@ -20,7 +21,7 @@ from boomsim.cli._common import (
 )
 
 planform_app = typer.Typer(
-    help="Your own boomerang: import a drawn outline, look at a planform.",
+    help="Your own boomerang: import a drawn outline, look at a planform, export a template.",
     no_args_is_help=True,
 )
 
@@ -158,10 +159,64 @@ def show_command(
     _print_report(report, report["description"] or "planform")
 
 
+#: The formats ``planform export`` writes.
+EXPORT_FORMATS = ("svg", "dxf", "pdf", "stl")
+
+
+def export_command(
+    config_path: ConfigArg = None,
+    out_path: Annotated[
+        Path | None, typer.Option("--out", help="The file to write (.svg, .dxf, .pdf, .stl).")
+    ] = None,
+    fmt: Annotated[
+        str | None,
+        typer.Option("--format", help="svg | dxf | pdf | stl (default: the --out suffix)."),
+    ] = None,
+    left: Annotated[
+        bool,
+        typer.Option("--left", help="Mirror it for a left-hander (as a left-hander holds it)."),
+    ] = False,
+    sets: SetOpt = None,
+    preset: PresetOpt = None,
+) -> None:
+    """A 1:1 cutting template: SVG/PDF to print, DXF to cut, STL to print in 3D (nothing written
+    on an error)."""
+    from boomsim.models.bet.report import planform_report
+    from boomsim.models.bet.template import cutting_template, template_svg
+
+    if out_path is None:
+        raise ValueError("--out: name the file to write (e.g. --out template.svg)")
+    kind = (fmt if fmt is not None else out_path.suffix.lstrip(".")).lower()
+    if kind not in EXPORT_FORMATS:
+        given = f"--format = {fmt!r}" if fmt is not None else f"--out {out_path.name}"
+        raise ValueError(f"{given}: unknown format (allowed: {', '.join(EXPORT_FORMATS)})")
+    changes = ["throw.handedness=left"] if left else []
+    config = build_config(config_path, None, [*(sets or []), *changes], preset)
+    template = cutting_template(planform_report(config), config.boomerang.thickness_m)
+    if kind == "pdf":
+        from boomsim.plotting.template import save_template_pdf
+
+        with atomic_file(out_path) as tmp:
+            save_template_pdf(template, tmp)
+    elif kind == "svg":
+        _write_atomic(out_path, template_svg(template))
+    elif kind == "dxf":
+        from boomsim.models.bet.template_files import template_dxf
+
+        _write_atomic(out_path, template_dxf(template))
+    else:
+        from boomsim.models.bet.template_files import template_stl
+
+        with atomic_file(out_path) as tmp:
+            tmp.write_bytes(template_stl(template))
+    wrote([out_path])
+
+
 def register(app: typer.Typer) -> None:
-    """Add ``planform from-outline``, ``planform show`` and ``assess`` to the ``boomsim`` app."""
+    """Add ``planform from-outline``, ``show``, ``export`` and ``assess`` to the ``boomsim`` app."""
     planform_app.command("from-outline")(user_errors(from_outline_command))
     planform_app.command("show")(user_errors(show_command))
+    planform_app.command("export")(user_errors(export_command))
     app.add_typer(planform_app, name="planform")
     from boomsim.cli.assess import assess_command
 
