@@ -184,6 +184,37 @@ class Flight:
         }
         return make_summary(values)
 
+    def _repr_html_(self) -> str:
+        """Jupyter's view: the summary table beside a small top view (escaped, inline SVG)."""
+        from boomsim._html import html_table, top_view_svg, view
+
+        s = self.series
+        table = html_table(self.summary().items(), ("key", "value"))
+        title = f"Flight ({self.config.model.name} model): {self.status}"
+        return view(title, table, top_view_svg(s["x_m"], s["y_m"]), note=self.message)
+
+    def report(self, path: str | Path, *, title: str = "boomsim flight") -> Path:
+        """Write a self-contained HTML report of the flight (only delegates).
+
+        :func:`boomsim.plotting.report.flight_report`: the 3D path, top view, layover, the
+        summary, the config as TOML and the version, every script inlined (opens offline).
+
+        Parameters
+        ----------
+        path : str or Path
+            The ``.html`` file; its folder must exist. Written whole or not at all.
+        title : str
+            The page's title (escaped).
+
+        Returns
+        -------
+        Path
+            ``path``.
+        """
+        # Found by name when called, like animate: the result layer does not depend on plotting.
+        report = importlib.import_module("boomsim.plotting.report")
+        return report.flight_report({self.config.model.name: self}, title=title).write(path)
+
     def to_dataframe(self) -> pd.DataFrame:
         """The time series as a table, one row per output time."""
         import pandas as pd

@@ -222,6 +222,28 @@ KnownThrowOpt = Annotated[
 ]
 
 
+ReportOpt = Annotated[
+    Path | None,
+    typer.Option(
+        "--report",
+        help="Also write one self-contained HTML report (plots, summary, config; opens offline).",
+        metavar="FILE.html",
+    ),
+]
+
+
+def check_report(path: Path | None) -> None:
+    """Refuse a ``--report`` path that is not ``.html`` before anything is flown."""
+    if path is not None and path.suffix.lower() not in (".html", ".htm"):
+        raise ValueError(f"--report {path}: the report is an HTML file, its name ends in .html")
+
+
+def write_report(report, path: Path) -> Path:
+    """Write a :class:`boomsim.plotting.report.Report` to ``path`` (its folder made if missing)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    return report.write(path)
+
+
 def summary_table(summary: dict, title: str):
     from rich.table import Table
 

@@ -11,11 +11,15 @@ from boomsim.cli._common import (
     ConfigArg,
     ModelOpt,
     PresetOpt,
+    ReportOpt,
     SetOpt,
     build_config,
+    check_report,
     err,
     out,
     print_json,
+    write_report,
+    wrote,
 )
 
 
@@ -27,12 +31,14 @@ def assess_command(
     n: Annotated[int, typer.Option("--n", help="Dispersed throws.", min=1, max=100_000)] = 200,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the dispersion.")] = 0,
     json_out: Annotated[bool, typer.Option("--json", help="Print the answer as JSON.")] = False,
+    report: ReportOpt = None,
 ) -> None:
     """Find a throw inside the thrower's envelope, throw it N times with a thrower's scatter.
 
     Exit status 1 when no throw inside the envelope comes back (README, "Command line")."""
     from boomsim.studies.assess import assess
 
+    check_report(report)
     config = build_config(config_path, model, sets, preset)
     if not json_out:
         err.print(
@@ -44,6 +50,10 @@ def assess_command(
         print_json(result.to_dict())
     else:
         _print(result)
+    if report is not None:
+        from boomsim.studies._report import assess_report
+
+        wrote([write_report(assess_report(result), report)])
     if not result.returned:  # README: exit 1 when the command ran but found no return
         raise typer.Exit(code=EXIT_FAILED)
 

@@ -13,13 +13,16 @@ from boomsim.cli._common import (
     ConfigArg,
     KnownThrowOpt,
     PresetOpt,
+    ReportOpt,
     SetOpt,
     build_config,
+    check_report,
     fail,
     note,
     out,
     print_json,
     user_errors,
+    write_report,
     wrote,
 )
 
@@ -141,6 +144,7 @@ def compare_command(
         Path("out")
     ),
     json_out: Annotated[bool, typer.Option("--json", help="Print both summaries as JSON.")] = False,
+    report: ReportOpt = None,
 ) -> None:
     """Fly the same throw with both models; plot them side by side and tabulate the differences."""
     import warnings
@@ -152,6 +156,7 @@ def compare_command(
     from boomsim.plotting.flight import plot_ground_track, plot_theta
     from boomsim.simulate import simulate
 
+    check_report(report)
     config = build_config(config_path, None, sets, preset, known_throw)
     flights = {}
     for name in ("paper", "bet"):
@@ -173,9 +178,15 @@ def compare_command(
             fig.savefig(tmp, dpi=110)
     finally:
         plt.close(fig)
+    written = [png]
+    if report is not None:
+        from boomsim.plotting.report import flight_report
+
+        page = flight_report(flights, title="boomsim compare: paper model vs 6-DOF model")
+        written.append(write_report(page, report))
     if json_out:
         print_json(summaries)
-        wrote([png])
+        wrote(written)
         return
     table = Table(title="paper model vs 6-DOF blade-element model", header_style="bold")
     for column in ("key", "paper", "bet", "bet − paper"):
@@ -186,7 +197,7 @@ def compare_command(
         fmt = lambda v: f"{v:.4g}" if isinstance(v, float) else str(v)  # noqa: E731
         table.add_row(key, fmt(a), fmt(b), diff)
     out.print(table)
-    wrote([png])
+    wrote(written)
 
 
 def register(app: typer.Typer) -> None:

@@ -21,14 +21,17 @@ from boomsim.cli._common import (
     ConfigArg,
     ModelOpt,
     PresetOpt,
+    ReportOpt,
     SetOpt,
     build_config,
+    check_report,
     err,
     note,
     out,
     print_json,
     user_errors,
     warn,
+    write_report,
 )
 
 
@@ -124,11 +127,13 @@ def fit_command(
         bool, typer.Option("--json", help="Print only the result as JSON.")
     ] = False,
     no_plots: Annotated[bool, typer.Option("--no-plots", help="Do not draw the plots.")] = False,
+    report: ReportOpt = None,
 ) -> None:
     """Fit launch conditions and section numbers to a measured track, with error bars."""
     from boomsim.studies.fit import fit
     from boomsim.studies.track import load_track
 
+    check_report(report)
     with warnings.catch_warnings(record=True) as caught:  # shown only with a result
         warnings.simplefilter("always")
         config = build_config(config_path, model, sets, preset)
@@ -144,6 +149,10 @@ def fit_command(
                 start=start,
             )
         written = _write(result, out_dir, plots=not no_plots)
+        if report is not None:
+            from boomsim.studies._report import fit_report
+
+            written.append(write_report(fit_report(result), report))
     if json_out:
         print_json(result.to_dict())
     else:

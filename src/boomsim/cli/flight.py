@@ -15,8 +15,10 @@ from boomsim.cli._common import (
     KnownThrowOpt,
     ModelOpt,
     PresetOpt,
+    ReportOpt,
     SetOpt,
     build_config,
+    check_report,
     fail,
     note,
     out,
@@ -25,6 +27,7 @@ from boomsim.cli._common import (
     summary_table,
     user_errors,
     warn,
+    write_report,
     wrote,
 )
 
@@ -81,6 +84,7 @@ def fly(
     max_frames: Annotated[
         int, typer.Option("--max-frames", help="Most frames of the --animate file.", min=2)
     ] = 150,
+    report: ReportOpt = None,
 ) -> None:
     """Fly one throw: summary table, plots and the flight table (CSV + JSON metadata) in --out.
 
@@ -92,6 +96,7 @@ def fly(
 
     if animate is not None:
         _check_animate(animate)
+    check_report(report)
     config = build_config(config_path, model, sets, preset, known_throw)
     if not json_out:
         note(f"flying ({config.model.name} model) …")
@@ -106,6 +111,11 @@ def fly(
             save_flight_plots(flight, staged.folder)
         if animate is not None:
             outside += _write_animation(flight, animate, out_dir, staged.folder, max_frames)
+    if report is not None:
+        from boomsim.plotting.report import flight_report
+
+        title = f"boomsim fly ({flight.config.model.name} model): {flight.status}"
+        outside.append(write_report(flight_report({"flight": flight}, title=title), report))
     if json_out:
         print_json(summary)
     else:

@@ -21,8 +21,10 @@ from boomsim.cli._common import (
     KnownThrowOpt,
     ModelOpt,
     PresetOpt,
+    ReportOpt,
     SetOpt,
     build_config,
+    check_report,
     err,
     fail,
     note,
@@ -31,6 +33,7 @@ from boomsim.cli._common import (
     summary_table,
     user_errors,
     warn,
+    write_report,
     wrote,
 )
 
@@ -197,6 +200,7 @@ def sweep(
     ] = None,
     json_out: JsonOpt = False,
     no_progress: NoProgressOpt = False,
+    report: ReportOpt = None,
 ) -> None:
     """Fly the full grid of the --vary values: one row per case in --out."""
     from boomsim.studies import grid as make_grid
@@ -209,6 +213,7 @@ def sweep(
     config = build_config(config_path, model, sets, preset, known_throw)
     grid = _keyed(vary, parse_vary, "--vary")
     _check_out(out_path)
+    check_report(report)
     if plot is not None:
         _check_metric(plot)
     count = check_case_count("sweep", len(make_grid(grid)), max_cases)
@@ -228,6 +233,7 @@ def sweep(
         from boomsim.studies.plots import save_axes
 
         png = save_axes(result.plot(plot), out_path.with_name(f"{out_path.stem}_{plot}.png"))
+    page = _report(report, "sweep_report", result, metric=plot or "miss_distance_m")
     table = result.table
     info = {
         "out": str(result.out),
@@ -248,8 +254,17 @@ def sweep(
         out.print(str(result.out))
         if png is not None:
             out.print(str(png))
-    wrote([p for p in (result.out, png) if p is not None])
+    wrote([p for p in (result.out, png, page) if p is not None])
     _report_failures("sweep", result)
+
+
+def _report(path: Path | None, builder: str, result, **options) -> Path | None:
+    """Write the study's ``--report`` page with ``boomsim.studies._report.<builder>``."""
+    if path is None:
+        return None
+    from boomsim.studies import _report as pages
+
+    return write_report(getattr(pages, builder)(result, **options), path)
 
 
 def _keyed(items: list[str], parse: Callable[[str], tuple[str, Any]], option: str) -> dict:
@@ -300,6 +315,7 @@ def montecarlo(
     ] = Path("mc.parquet"),
     json_out: JsonOpt = False,
     no_progress: NoProgressOpt = False,
+    report: ReportOpt = None,
 ) -> None:
     """Throw --n times with dispersed inputs: percentiles, catch-point scatter and ellipse (png)."""
     from boomsim.studies import montecarlo as run_mc
@@ -317,6 +333,7 @@ def montecarlo(
     config = build_config(config_path, model, sets, preset, known_throw)
     dists = _keyed(disperse, parse_disperse, "--disperse")
     _check_out(out_path)
+    check_report(report)
     check_case_count("montecarlo", n, max_cases)
     with _study_run("montecarlo", n, out_path, not no_progress) as progress:
         result = run_mc(
@@ -332,6 +349,7 @@ def montecarlo(
             max_cases=max_cases,
         )
     png = save_axes(result.plot(), out_path.with_name(f"{out_path.stem}_catch.png"))
+    page = _report(report, "montecarlo_report", result)
     data = result.to_dict()
     data["plot"] = str(png)
     if json_out:
@@ -352,7 +370,7 @@ def montecarlo(
         f"{result.n} throws ({result.computed} computed, {result.resumed} resumed): "
         f"{result.n_returned} returned, {result.n_errors} failed"
     )
-    wrote([p for p in (result.out, png) if p is not None])
+    wrote([p for p in (result.out, png, page) if p is not None])
     _report_failures("montecarlo", result)
 
 

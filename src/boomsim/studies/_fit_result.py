@@ -151,6 +151,24 @@ class FitResult:
 
         return save_fit_plots(self, out_dir)
 
+    def _repr_html_(self) -> str:
+        """Jupyter's view: a compact summary table (escaped)."""
+        from boomsim.studies._views import fit_view
+
+        return fit_view(self)
+
+    def report(self, path: str | Path) -> Path:
+        """Write a self-contained HTML report of the fit (see ``docs/reports.md``).
+
+        Parameters
+        ----------
+        path : str or Path
+            The ``.html`` file; its folder must exist. Written whole or not at all.
+        """
+        from boomsim.studies._report import fit_report
+
+        return fit_report(self).write(path)
+
 
 def _clean(value: float) -> float | None:
     value = float(value)

@@ -221,6 +221,26 @@ class MonteCarloResult(StudyTable):
 
         return plot_catch(self.table, self.ellipse, ax=ax)
 
+    def _repr_html_(self) -> str:
+        """Jupyter's view: a compact summary table (escaped)."""
+        from boomsim.studies._views import montecarlo_view
+
+        return montecarlo_view(self)
+
+    def report(self, path: str | Path) -> Path:
+        """Write a self-contained HTML report of the study (``docs/reports.md``).
+
+        The page also flies the nominal throw once to show its path.
+
+        Parameters
+        ----------
+        path : str or Path
+            The ``.html`` file; its folder must exist. Written whole or not at all.
+        """
+        from boomsim.studies._report import montecarlo_report
+
+        return montecarlo_report(self).write(path)
+
 
 def montecarlo(
     config: Config,

@@ -186,6 +186,28 @@ class SweepResult(StudyTable):
 
         return plot_sweep(self.table, self.keys, metric, ax=ax)
 
+    def _repr_html_(self) -> str:
+        """Jupyter's view: a compact summary table (escaped)."""
+        from boomsim.studies._views import sweep_view
+
+        return sweep_view(self)
+
+    def report(self, path: str | Path, metric: str = "miss_distance_m") -> Path:
+        """Write a self-contained HTML report of the sweep (``docs/reports.md``).
+
+        The page also flies the base config once to show its path.
+
+        Parameters
+        ----------
+        path : str or Path
+            The ``.html`` file; its folder must exist. Written whole or not at all.
+        metric : str
+            The summary key drawn over the grid.
+        """
+        from boomsim.studies._report import sweep_report
+
+        return sweep_report(self, metric=metric).write(path)
+
 
 def _python(value: Any) -> Any:
     return value.item() if isinstance(value, np.generic) else value
