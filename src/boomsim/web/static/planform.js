@@ -21,7 +21,8 @@
     ["section", "this arm's section, a named one (blank: the [section] table; 6-DOF model)"],
   ];
   const OWN_KEYS = { mass_kg: "#pf-mass", thickness_m: "#pf-thickness", description: "#pf-description" };
-  const KEPT = ["com_m", "inertia_kgm2", "outline_m"]; // carried as given (an outline's plate)
+  // carried as given: an outline's plate, and the added point masses ([[boomerang.masses]])
+  const KEPT = ["com_m", "inertia_kgm2", "outline_m", "masses"];
   const ARM_COLORS = ["#1f6feb", "#2e7d32", "#8e24aa", "#ef6c00", "#00838f", "#6d4c41", "#c2185b", "#546e7a"];
 
   let page = null; // app.js's helpers (init)
@@ -174,10 +175,14 @@
 
   function showKept() {
     const given = ["com_m", "inertia_kgm2"].filter((k) => k in pf.kept);
-    $("#pf-kept").hidden = given.length === 0;
-    $("#pf-kept-text").textContent = given.length
-      ? `${given.join(" and ")} given (the outline's plate or measured): arm edits change the drawing and the aerodynamics, not these.`
-      : "";
+    const masses = (pf.kept.masses || []).length;
+    $("#pf-kept").hidden = given.length === 0 && masses === 0;
+    const parts = [];
+    if (given.length) {
+      parts.push(`${given.join(" and ")} given (the outline's plate or measured): arm edits change the drawing and the aerodynamics, not these.`);
+    }
+    if (masses) parts.push(`${masses} added mass${masses > 1 ? "es" : ""} (boomerang.masses) carried as given: edit them in the config file.`);
+    $("#pf-kept-text").textContent = parts.join(" ");
   }
 
   // --- the drawing and the mass properties ---------------------------------------------------
@@ -212,7 +217,9 @@
     }
     box.textContent = "";
     pf.report = result.data;
-    if (pf.report.density_kgpm3 !== undefined) $("#pf-mass").value = pf.report.mass_kg.toPrecision(6);
+    if (pf.report.density_kgpm3 !== undefined) { // the plate's: the added masses are not in mass_kg
+      $("#pf-mass").value = (pf.report.mass_kg - (pf.report.added_mass_kg || 0)).toPrecision(6);
+    }
     drawPlanform(pf.report);
     drawProps(pf.report);
   }
@@ -273,6 +280,12 @@
       marker: { symbol: "triangle-up", size: 10, color: "#c62828", angle: (heading * 180) / Math.PI } });
     traces.push({ name: "centre of mass", type: "scatter", mode: "markers", x: [report.com_m[0]], y: [report.com_m[1]],
       marker: { symbol: "circle-cross-open", size: 14, color: "#000", line: { width: 2 } } });
+    const masses = report.masses || [];
+    if (masses.length) { // labels stay out of the plot (plotly reads tags in its text): the table names them
+      traces.push({ name: "added masses", type: "scatter", mode: "markers", hoverinfo: "name",
+        x: masses.map((m) => m.position_m[0]), y: masses.map((m) => m.position_m[1]),
+        marker: { symbol: "x-thin-open", size: 10, color: "#6a1b9a", line: { width: 2 } } });
+    }
     traces.push({ name: "reference point", type: "scatter", mode: "markers", x: [0], y: [0], hoverinfo: "name",
       marker: { symbol: "cross-thin-open", size: 10, color: "#777", line: { width: 1 } } });
     const title = `${report.handedness}-handed, seen from the top · span ${(span * 1000).toFixed(0)} mm`;
@@ -289,7 +302,8 @@
     const i = report.inertia_kgm2;
     const rows = [
       ["mass_kg", "mass", `${(report.mass_kg * 1000).toFixed(1)} g`,
-        report.density_kgpm3 !== undefined ? `plate at ${report.density_kgpm3} kg/m³` : "given"],
+        (report.density_kgpm3 !== undefined ? `plate at ${report.density_kgpm3} kg/m³` : "given") +
+        (report.added_mass_kg ? ` + ${(report.added_mass_kg * 1000).toFixed(1)} g added` : "")],
       ["area_m2", "area", `${(report.area_m2 * 1e4).toFixed(1)} cm²`, report.outline_m ? "outline" : "strips"],
       ["span_m", "span", `${(report.span_m * 1000).toFixed(1)} mm`, "tip to tip"],
       ["com_m", "centre of mass", `(${(report.com_m[0] * 1000).toFixed(1)}, ${(report.com_m[1] * 1000).toFixed(1)}) mm`,
@@ -299,6 +313,10 @@
       ["I_zz", "I_zz", `${fmt(i[2][2])} kg m²`, "about the disc normal"],
       ["I_xy", "I_xy", `${fmt(i[0][1])} kg m²`, `inertia: ${report.mass_source}`],
     ];
+    (report.masses || []).forEach((m, k) => {
+      rows.push([`masses[${k}]`, `added mass ${k + 1}`, `${(m.mass_kg * 1000).toFixed(1)} g`,
+        `at (${(m.position_m[0] * 1000).toFixed(1)}, ${(m.position_m[1] * 1000).toFixed(1)}) mm ${m.label}`.trim()]);
+    });
     const body = $("#pf-props tbody");
     body.replaceChildren();
     for (const [key, label, value, note] of rows) {
