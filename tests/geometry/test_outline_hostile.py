@@ -13,6 +13,9 @@ import re
 import numpy as np
 import pytest
 import shapely
+from _outline_shapes import rounded_v, svg
+
+from _hostile import run_cli
 from _hostile_outlines import (
     csv_vertices,
     deep_nesting,
@@ -25,9 +28,6 @@ from _hostile_outlines import (
     use_cycle,
     use_self,
 )
-from _outline_shapes import rounded_v, svg
-
-from _hostile import run_cli
 from boomsim.models.bet._svg_scan import check_svg_expansion
 from boomsim.models.bet.outline_io import OutlineError, parse_outline
 
@@ -117,3 +117,94 @@ def test_dxf_block_references_are_not_followed():
 def test_a_dxf_circle_inside_the_extent_is_read():
     shape = parse_outline(dxf_huge_circle(radius=150.0), "dxf")  # 300 mm across
     assert shape.area == pytest.approx(np.pi * 0.15**2, rel=1e-3)
+
+
+#: A shape the import fuzzer drew (issue 19, part 2): a notch so narrow that the Voronoi edges
+#: inside it do not join, so the medial axis has two pieces [mm, about the origin].
+SPLIT_AXIS = [
+    (20.0000, 2.5000),
+    (20.0000, -2.5000),
+    (15.1523, -2.5000),
+    (35.3055, -55.0008),
+    (10.5656, -64.4975),
+    (-7.0551, -18.5939),
+    (-10.9378, -25.8962),
+    (-15.3526, -23.5489),
+    (-9.4293, -12.4089),
+    (-11.0976, -8.0629),
+    (-23.8814, 2.2892),
+    (-7.2044, 22.8836),
+    (2.3047, 15.1833),
+    (3.8027, 19.7937),
+    (8.5580, 18.2486),
+    (6.5150, 11.9609),
+    (6.4228, 12.0162),
+    (5.2141, 12.5879),
+    (3.9551, 13.0383),
+    (2.6581, 13.3632),
+    (1.3355, 13.5594),
+    (0.0000, 13.6250),
+    (-1.3355, 13.5594),
+    (-2.6581, 13.3632),
+    (-3.9551, 13.0383),
+    (-5.2141, 12.5879),
+    (-6.4228, 12.0162),
+    (-7.5696, 11.3288),
+    (-8.6436, 10.5323),
+    (-9.6343, 9.6343),
+    (-10.5323, 8.6436),
+    (-11.3288, 7.5696),
+    (-12.0162, 6.4228),
+    (-12.5879, 5.2141),
+    (-13.0383, 3.9551),
+    (-13.3632, 2.6581),
+    (-13.5594, 1.3355),
+    (-13.6250, 0.0000),
+    (-13.5594, -1.3355),
+    (-13.3632, -2.6581),
+    (-13.0383, -3.9551),
+    (-12.5879, -5.2141),
+    (-12.0162, -6.4228),
+    (-11.3288, -7.5696),
+    (-10.5323, -8.6436),
+    (-9.6343, -9.6343),
+    (-8.6436, -10.5323),
+    (-7.5696, -11.3288),
+    (-6.4228, -12.0162),
+    (-5.2141, -12.5879),
+    (-3.9551, -13.0383),
+    (-2.6581, -13.3632),
+    (-1.3355, -13.5594),
+    (0.0000, -13.6250),
+    (1.3355, -13.5594),
+    (2.6581, -13.3632),
+    (3.9551, -13.0383),
+    (5.2141, -12.5879),
+    (6.4228, -12.0162),
+    (7.5696, -11.3288),
+    (8.6436, -10.5323),
+    (9.6343, -9.6343),
+    (10.5323, -8.6436),
+    (11.3288, -7.5696),
+    (12.0162, -6.4228),
+    (12.5879, -5.2141),
+    (13.0383, -3.9551),
+    (13.3632, -2.6581),
+    (13.5594, -1.3355),
+    (13.6250, 0.0000),
+    (13.5594, 1.3355),
+    (13.3867, 2.5000),
+]
+
+
+def test_a_centreline_in_pieces_is_one_clear_error():
+    # Before: KeyError 289 from the shortest path between the pieces (the web answered 500).
+    from boomsim.models.bet.from_outline import outline_boomerang
+
+    d = "M " + " L ".join(f"{x + 500:.4f} {y + 500:.4f}" for x, y in SPLIT_AXIS) + " Z"
+    data = (
+        '<svg xmlns="http://www.w3.org/2000/svg" width="1000mm" height="1000mm" '
+        f'viewBox="0 0 1000 1000"><path d="{d}"/></svg>'
+    ).encode()
+    with pytest.raises(OutlineError, match="centreline falls apart in pieces"):
+        outline_boomerang(parse_outline(data, "svg"))

@@ -202,6 +202,11 @@ def _shortest_path(adjacency, start: int, goal: int) -> list[int]:
                 dist[nb] = d + length
                 back[nb] = node
                 heapq.heappush(queue, (d + length, nb))
+    if goal != start and goal not in back:
+        raise ValueError(
+            "the outline's centreline falls apart in pieces (the shape is too thin somewhere to "
+            "follow); draw it with smoother edges or fewer narrow notches"
+        )
     path = [goal]
     while path[-1] != start:
         path.append(back[path[-1]])

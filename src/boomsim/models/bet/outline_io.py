@@ -303,6 +303,11 @@ def _polygon_of(rings: list[np.ndarray], open_paths: list[str]):
         )
     polys = []
     for i, ring in enumerate(rings):
+        if not np.all(np.isfinite(ring)):
+            raise OutlineError(
+                f"outline ring {i + 1} has a coordinate that is not a finite number (a size "
+                "past 1e308 overflows)"
+            )
         poly = Polygon(ring)
         if not poly.is_valid:
             why = explain_validity(poly)
