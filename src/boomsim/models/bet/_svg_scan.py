@@ -22,6 +22,8 @@ first character names an ``id``; the last element with that ``id`` wins.
 from __future__ import annotations
 
 import re
+from collections.abc import Iterator
+from typing import Any
 from xml.etree import ElementTree
 
 __all__ = ["MAX_SVG_DEPTH", "MAX_SVG_ELEMENTS", "MAX_SVG_NUMBERS", "check_svg_expansion"]
@@ -51,27 +53,32 @@ def _numbers(element: ElementTree.Element) -> int:
     return n
 
 
+def _events(data: bytes) -> Iterator[tuple[str, Any]]:
+    """``(event, element)`` of the XML, fed to the parser 64 kB at a time."""
+    parser: ElementTree.XMLPullParser = ElementTree.XMLPullParser(events=("start", "end"))
+    for start in range(0, len(data), 1 << 16):
+        parser.feed(data[start : start + (1 << 16)])
+        yield from parser.read_events()  # type: ignore[misc]
+    parser.close()
+    yield from parser.read_events()  # type: ignore[misc]
+
+
 def _read_tree(data: bytes, error: type[Exception]) -> ElementTree.Element:
     """The element tree, refused while it is read once it has too many elements or levels."""
-    parser = ElementTree.XMLPullParser(events=("start", "end"))
     depth = count = 0
-    root = None
-    view = memoryview(data)
+    root: ElementTree.Element | None = None
     try:
-        for start in range(0, len(data), 1 << 16):
-            parser.feed(bytes(view[start : start + (1 << 16)]))
-            for event, element in parser.read_events():
-                if event == "end":
-                    depth -= 1
-                    continue
-                root = element if root is None else root
-                depth += 1
-                count += 1
-                if count > MAX_SVG_ELEMENTS:
-                    raise error(f"SVG: more than {MAX_SVG_ELEMENTS:,} elements (at most that many)")
-                if depth > MAX_SVG_DEPTH:
-                    raise error(f"SVG: elements nested deeper than {MAX_SVG_DEPTH} levels")
-        parser.close()
+        for event, element in _events(data):
+            if event == "end":
+                depth -= 1
+                continue
+            root = element if root is None else root
+            depth += 1
+            count += 1
+            if count > MAX_SVG_ELEMENTS:
+                raise error(f"SVG: more than {MAX_SVG_ELEMENTS:,} elements (at most that many)")
+            if depth > MAX_SVG_DEPTH:
+                raise error(f"SVG: elements nested deeper than {MAX_SVG_DEPTH} levels")
     except ElementTree.ParseError as exc:
         raise error(f"SVG: cannot be parsed (ParseError: {exc})") from None
     if root is None:
