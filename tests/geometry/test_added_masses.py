@@ -168,3 +168,31 @@ def test_the_cli_takes_masses_from_set_and_refuses_a_bad_one():
     result = runner.invoke(app, ["planform", "show", "--preset", "paper-v120", "--set", bad])
     assert result.exit_code == 2
     assert "boomerang.masses[0].mass_kg" in result.output
+
+
+def test_a_mass_at_the_centre_is_the_heavier_measured_boomerang_to_both_models():
+    """A mass m at the bare centre of mass gives both models the numbers of the same boomerang
+    given as measured: ``mass_kg + m`` with the bare ``com_m`` and ``inertia_kgm2`` (parallel
+    axes with zero arm). Compared where the models take them: the 6-DOF kernel's parameters
+    (mass, tensor, element positions) and the paper model's (the masses agree to the last bits:
+    a flight would only echo them at the integrator's tolerance)."""
+    from boomsim.models.bet.model import params_of
+
+    bare = mass_properties_of(config_from_dict({"boomerang": {"preset": "paper-v120"}}))
+    com = [float(bare.com_b[0]), float(bare.com_b[1])]
+    loaded = {"preset": "paper-v120", "masses": [{"mass_kg": 0.01, "position_m": com}]}
+    measured = {
+        "preset": "paper-v120",
+        "mass_kg": bare.mass_kg + 0.01,
+        "com_m": com,
+        "inertia_kgm2": bare.inertia_b.tolist(),
+    }
+    configs = [
+        config_from_dict({"boomerang": b, "model": {"name": "bet"}}) for b in (loaded, measured)
+    ]
+    a, b = (params_of(c) for c in configs)
+    assert float(a.mass) == pytest.approx(float(b.mass), rel=1e-14)
+    np.testing.assert_allclose(a.inertia_b, b.inertia_b, rtol=1e-14, atol=1e-20)
+    np.testing.assert_allclose(a.elements, b.elements, rtol=1e-12, atol=1e-15)
+    paper_a, paper_b = (params_and_state(c)[0] for c in configs)
+    np.testing.assert_allclose(np.array(paper_a, float), np.array(paper_b, float), rtol=1e-12)
