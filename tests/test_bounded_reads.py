@@ -137,3 +137,24 @@ def test_an_arm_section_that_is_a_device_or_fifo_exits_2(tmp_path, section):
     assert result.returncode == 2, result.stderr[-2000:]
     assert f"boomerang.arms[0].section = '{section}'" in result.stderr
     assert "not a regular file" in result.stderr
+
+
+def test_a_parquet_track_is_refused_by_its_metadata_before_it_is_decompressed(
+    tmp_path, monkeypatch
+):
+    # 300,000 rows of one number: a few kB of run-length encoding. Oracle: the row count the
+    # file's own metadata states, and that pandas is never asked to decompress it.
+    import numpy as np
+    import pandas as pd
+
+    n = 300_000
+    frame = pd.DataFrame({"t_s": np.arange(n) * 1e-3, "x_m": np.zeros(n), "y_m": np.zeros(n)})
+    path = tmp_path / "long.parquet"
+    frame.to_parquet(path)
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("read_parquet was called")
+
+    monkeypatch.setattr(pd, "read_parquet", refuse)
+    with pytest.raises(TrackError, match=r"long\.parquet: 300,000 samples, at most 200,000"):
+        load_track(path)

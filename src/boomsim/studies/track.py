@@ -221,6 +221,25 @@ def track_from_frame(table: pd.DataFrame, source: str = "table") -> Track:
     return Track(t_s=t, positions_m=positions, sigma_m=sigma, source=source)
 
 
+def _check_parquet(data: io.BytesIO, name: str) -> None:
+    """Refuse, from its metadata alone, a Parquet file of too many rows or one that would grow
+    past :data:`MAX_TRACK_BYTES` × 4 once decompressed (a few bytes of run-length encoding can
+    stand for gigabytes of one repeated number)."""
+    import pyarrow.parquet as pq
+
+    meta = pq.ParquetFile(data).metadata
+    data.seek(0)
+    if meta.num_rows > MAX_POINTS:
+        raise TrackError(
+            f"track {name}: {meta.num_rows:,} samples, at most {MAX_POINTS:,} (thin the track)"
+        )
+    size = sum(meta.row_group(i).total_byte_size for i in range(meta.num_row_groups))
+    if size > 4 * MAX_TRACK_BYTES:
+        raise TrackError(
+            f"track {name}: {size:,} bytes once decompressed, at most {4 * MAX_TRACK_BYTES:,}"
+        )
+
+
 def load_track(path: str | Path) -> Track:
     """Read a track from a CSV (``.csv``, ``.txt``) or Parquet (``.parquet``) file.
 
@@ -243,6 +262,7 @@ def load_track(path: str | Path) -> Track:
     )
     try:
         if suffix == ".parquet":
+            _check_parquet(data, name)
             table = pd.read_parquet(data)
         else:
             table = pd.read_csv(data, comment="#", skipinitialspace=True)
