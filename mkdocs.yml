@@ -41,6 +41,7 @@ nav:
       - Studies: studies.md
       - Fitting a track: fitting.md
       - Browser app: web.md
+      - Reports and notebooks: reports.md
   - Validation:
       - Validation: validation.md
       - Aerodynamic reference: validation-aero.md
