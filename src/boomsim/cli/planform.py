@@ -118,9 +118,11 @@ def _print_report(report: dict, title: str) -> None:
     out.print(table)
     i = report["inertia_kgm2"]
     com = report["com_m"]
+    n = len(report.get("masses") or ())
+    added = f" (with {n} added, {report['added_mass_kg'] * 1000:.1f} g)" if n else ""
     out.print(
         f"{report['handedness']}-handed · span {report['span_m'] * 1000:.0f} mm · "
-        f"area {report['area_m2'] * 1e4:.1f} cm² · mass {report['mass_kg'] * 1000:.1f} g · "
+        f"area {report['area_m2'] * 1e4:.1f} cm² · mass {report['mass_kg'] * 1000:.1f} g{added} · "
         f"centre of mass ({com[0] * 1000:.1f}, {com[1] * 1000:.1f}) mm · "
         f"I_xx {i[0][0]:.3g}, I_yy {i[1][1]:.3g}, I_zz {i[2][2]:.3g}, I_xy {i[0][1]:.3g} kg m² "
         f"({report['mass_source']})",

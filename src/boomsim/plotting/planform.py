@@ -112,6 +112,10 @@ def plot_planform(report: dict[str, Any], ax=None):
     )
     ax.plot(*com, marker="+", ms=9, color="k", mew=1.5)
     ax.plot(0, 0, marker="x", ms=6, color=_ARM, ls="none", label="reference point (hub)")
+    masses = report.get("masses") or []
+    if masses:  # [[boomerang.masses]]: coins, lead, tip weights
+        xy = np.array([m["position_m"][:2] for m in masses]) * _MM
+        ax.plot(*xy.T, marker="X", ms=8, color="#6a1b9a", ls="none", label="added masses")
     points = np.concatenate([np.array(a["strips_m"]).reshape(-1, 2) for a in report["arms"]])
     if report.get("outline_m"):
         points = np.concatenate([points, np.array(report["outline_m"][0])])
