@@ -51,7 +51,7 @@ def assess_command(
     else:
         _print(result)
     if report is not None:
-        from boomsim.studies._report import assess_report
+        from boomsim.studies.reports import assess_report
 
         wrote([write_report(assess_report(result), report)])
     if not result.returned:  # README: exit 1 when the command ran but found no return

@@ -150,7 +150,7 @@ def fit_command(
             )
         written = _write(result, out_dir, plots=not no_plots)
         if report is not None:
-            from boomsim.studies._report import fit_report
+            from boomsim.studies.reports import fit_report
 
             written.append(write_report(fit_report(result), report))
     if json_out:

@@ -259,10 +259,10 @@ def sweep(
 
 
 def _report(path: Path | None, builder: str, result, **options) -> Path | None:
-    """Write the study's ``--report`` page with ``boomsim.studies._report.<builder>``."""
+    """Write the study's ``--report`` page with ``boomsim.studies.reports.<builder>``."""
     if path is None:
         return None
-    from boomsim.studies import _report as pages
+    from boomsim.studies import reports as pages
 
     return write_report(getattr(pages, builder)(result, **options), path)
 

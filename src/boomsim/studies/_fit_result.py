@@ -165,7 +165,7 @@ class FitResult:
         path : str or Path
             The ``.html`` file; its folder must exist. Written whole or not at all.
         """
-        from boomsim.studies._report import fit_report
+        from boomsim.studies.reports import fit_report
 
         return fit_report(self).write(path)
 

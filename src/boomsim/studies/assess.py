@@ -119,7 +119,7 @@ class AssessResult:
         path : str or Path
             The ``.html`` file; its folder must exist. Written whole or not at all.
         """
-        from boomsim.studies._report import assess_report
+        from boomsim.studies.reports import assess_report
 
         return assess_report(self).write(path)
 

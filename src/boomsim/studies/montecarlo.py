@@ -237,7 +237,7 @@ class MonteCarloResult(StudyTable):
         path : str or Path
             The ``.html`` file; its folder must exist. Written whole or not at all.
         """
-        from boomsim.studies._report import montecarlo_report
+        from boomsim.studies.reports import montecarlo_report
 
         return montecarlo_report(self).write(path)
 

@@ -204,7 +204,7 @@ class SweepResult(StudyTable):
         metric : str
             The summary key drawn over the grid.
         """
-        from boomsim.studies._report import sweep_report
+        from boomsim.studies.reports import sweep_report
 
         return sweep_report(self, metric=metric).write(path)
 
