@@ -237,7 +237,10 @@ class Model(_Node):
     element_placement: Literal["gauss", "midpoint"] = Field(
         "gauss", description="6-DOF span rule: Gauss-Legendre stations or equal intervals"
     )
-    induced_inflow: bool = Field(False, description="6-DOF momentum-theory inflow")
+    induced_inflow: bool = Field(
+        True,
+        description="6-DOF uniform momentum-theory inflow (default on: docs/validation-aero.md)",
+    )
     inflow_gradient: bool = Field(
         False, description="6-DOF: Pitt-Peters fore-aft gradient on the induced inflow"
     )

@@ -17,24 +17,24 @@ __all__ = [
 ]
 
 #: Thrower's launches that bring a preset back to the thrower in the 6-DOF model (default
-#: tolerances, 360° polars of the standard section at each element's Reynolds number, with its
-#: pitching moment), found with :func:`boomsim.studies.tune`
+#: tolerances and options: uniform induced inflow, 360° polars of the standard section at each
+#: element's Reynolds number, with its pitching moment), found with :func:`boomsim.studies.tune`
 #: over speed, spin, launch angle, elevation and disc incidence (docs/model.md). Values are
 #: rounded as printed; each returns within 0.5 m (tested).
 RETURNING_THROWS: dict[str, dict[str, float]] = {
     "paper-v120": {
-        "speed_mps": 29.8,
-        "spin_hz": 18.2,
-        "launch_angle_deg": 72.5,
-        "elevation_deg": 5.2,
-        "disc_aoa_deg": 2.1,
+        "speed_mps": 31.0,
+        "spin_hz": 19.4,
+        "launch_angle_deg": 74.1,
+        "elevation_deg": 4.0,
+        "disc_aoa_deg": 1.4,
     },
     "azuma-120": {
-        "speed_mps": 33.8,
-        "spin_hz": 8.9,
-        "launch_angle_deg": 73.4,
-        "elevation_deg": 15.7,
-        "disc_aoa_deg": 0.2,
+        "speed_mps": 32.3,
+        "spin_hz": 10.4,
+        "launch_angle_deg": 76.0,
+        "elevation_deg": 17.8,
+        "disc_aoa_deg": 0.0,
     },
 }
 

@@ -17,4 +17,7 @@ def test_readme_python_example_runs(capsys, tmp_path, monkeypatch):
         for block in blocks:
             exec(compile(block, "README.md", "exec"), {})
     printed = capsys.readouterr().out.split("\n")
-    assert float(printed[1]) < 0.15  # the 6-DOF return of paper-v120, "0.08 m"
+    # the 6-DOF return of paper-v120: the number the README's comment prints, to its rounding
+    said = re.search(r"the 6-DOF blade-element model: ([0-9.]+) m", README.read_text())
+    assert said, "README says what the 6-DOF return misses by"
+    assert abs(float(printed[1]) - float(said.group(1))) <= 0.005

@@ -21,9 +21,7 @@ STARTS = (
 
 
 def test_verdict_does_not_depend_on_the_starting_throw():
-    results = [
-        assess(override(default_config(), start), n=8, backend="serial") for start in STARTS
-    ]
+    results = [assess(override(default_config(), start), n=8, backend="serial") for start in STARTS]
     first = results[0]
     assert first.tuning.nfev >= GLOBAL_POINTS[3]
     for other in results[1:]:

@@ -59,7 +59,8 @@ def main(argv: list[str] | None = None) -> int:
     polars: list[Polar] = []
     for re in TABLE_RE:
         polars.extend(standard_polars_360(re))
-    conf = "# NeuralFoil confidence over the window, per Re (forward min/median, reversed min/median):\n"
+    conf = "# NeuralFoil confidence over the window, per Re "
+    conf += "(forward min/median, reversed min/median):\n"
     for re in TABLE_RE:
         c = window_confidence(re)
         conf += f"#   Re {re:.0e}: {c[0]:.2f}/{c[1]:.2f}, {c[2]:.2f}/{c[3]:.2f}\n"

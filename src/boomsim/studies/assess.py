@@ -6,7 +6,8 @@
    first three) for the throw that comes back closest to the thrower after a full flight. The
    search covers the whole envelope and never starts from the config's throw, so one design gets
    one verdict: :data:`GLOBAL_POINTS` throws of a Sobol sequence spread over the envelope, then
-   local searches from the best three (``tuning.nfev`` flights in all, said in the message).
+   local searches from the best five (``tuning.nfev`` flights in all, at most ``max_flights``,
+   said in the message).
 2. **Throw it N times** (default 200) with a thrower's dispersion (:data:`DISPERSION`, 1σ:
    speed and spin 5 % of the throw's, launch angle, elevation and incidence 2°, all normal and
    independent; seed 0), as a Monte Carlo study on every core.
@@ -57,9 +58,13 @@ DISPERSION: dict[str, tuple[str, float]] = {
     "throw.elevation_deg": ("absolute", 2.0),
     "throw.disc_aoa_deg": ("absolute", 2.0),
 }
-#: Throws of the global stage of the search, per number of searched keys: 2^6 for the 6-DOF
-#: model's five, 2^5 for the paper model's three (a Sobol sequence is balanced at powers of 2).
-GLOBAL_POINTS = {5: 64, 3: 32}
+#: Throws of the global stage of the search, per number of searched keys: 2^8 for the 6-DOF
+#: model's five, 2^6 for the paper model's three (a Sobol sequence is balanced at powers of 2).
+#: 2^7 missed the example two-blader's narrow return basin (its local searches ended 12 m off);
+#: 2^8 finds it after 306 flights (docs/planform.md, "Will it come back?").
+GLOBAL_POINTS = {5: 256, 3: 64}
+#: Flights the search may fly by default (the CLI's and the page's).
+MAX_FLIGHTS = 1000
 #: A throw is caught when it comes back within this distance of the thrower [m].
 CATCH_RADIUS_M = 2.0
 _PAPER_KEYS = ("throw.speed_mps", "throw.spin_hz", "throw.launch_angle_deg")
@@ -226,7 +231,7 @@ def assess(
     n: int = 200,
     seed: int = 0,
     *,
-    max_flights: int = 300,
+    max_flights: int = MAX_FLIGHTS,
     backend: str | None = None,
 ) -> AssessResult:
     """Judge a design for returnability inside :data:`ENVELOPE` (module docstring).
@@ -241,7 +246,8 @@ def assess(
     seed : int
         Seed of the dispersion.
     max_flights : int
-        Flights the search may fly (default 300).
+        Flights the search may fly (default 1000; a 6-DOF search of 1000 takes about 15 s on 2
+        cores).
     backend : str, optional
         Backend of the dispersed throws (default "parallel": every core).
 

@@ -40,7 +40,7 @@ PAPER_MAX_LAUNCH_ANGLE_DEG = 89.5
 #: The global search (``tune(..., global_points=N)``): the Sobol sequence's seed, and how many
 #: of its best points start a local search.
 GLOBAL_SEED = 20190
-GLOBAL_STARTS = 3
+GLOBAL_STARTS = 5
 DEFAULT_FREE = (
     "throw.speed_mps",
     "throw.spin_hz",

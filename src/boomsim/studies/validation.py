@@ -376,6 +376,7 @@ def _balance() -> list[Outcome]:
             "section.k0": 1.0,
             "section.k_alpha": 1.0,
             "section.cd0": 0.0,
+            "model.induced_inflow": False,  # the closed form has no induced inflow
         },
     ).to_dict()
     data["boomerang"] = tomllib.loads(preset_text("paper-typical"))["boomerang"]
@@ -390,7 +391,7 @@ def _balance() -> list[Outcome]:
             "launch balance, thin blades",
             "thin-blade theory: spin-phase averages of the lift and the rolling moment",
             "paper-typical planform with chord 4 mm, linear section Cl0 0.4, k0 = kα = +1, "
-            "no drag, the paper's throw (20 m/s, 10 rev/s)",
+            "no drag, no induced inflow, the paper's throw (20 m/s, 10 rev/s)",
             "precession rate / turn rate at release",
             f"{theory:.4f} (closed form), ±{BALANCE_RTOL:.1%}",
             theory * (1.0 - BALANCE_RTOL),

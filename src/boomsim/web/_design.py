@@ -249,7 +249,10 @@ def add_design_routes(app: FastAPI, runner: Any, limits: Limits) -> None:
         only_keys(data, ("config", "n"))
         config = validated_config(data.get("config", {}), limits)
         n = _assess_n(data.get("n"), limits)
-        max_flights = min(300, limits.max_tune_flights)
+        from boomsim.studies.assess import MAX_FLIGHTS
+
+        # the CLI's search (the same verdict), unless the server's limit is lower
+        max_flights = min(MAX_FLIGHTS, limits.max_tune_flights)
         return await runner.run(
             _assess, config, n, max_flights, timeout_s=limits.assess_timeout_s, what="assessment"
         )

@@ -185,16 +185,20 @@ def test_an_arm_flies_a_polar_table_or_a_selig_file(tmp_path):
 
 
 def test_elements_point_at_their_arm_section_tables():
-    """Arm 0 (standard, 3 Re tables) uses tables 0–5 (forward 0–2, reversed 3–5), arm 1 (flat
-    plate, 1 table) tables 6 and 7."""
+    """Arm 0 (standard, n Re tables) uses tables 0 … 2n−1 (forward 0 … n−1, reversed n … 2n−1),
+    arm 1 (flat plate, 1 table) tables 2n and 2n + 1."""
+    from boomsim.airfoil._make_standard_table import TABLE_RE
+
+    n = len(TABLE_RE)
     config = config_from_dict(_data((None, "flat-plate")))
     params, geometry, _ = _params(config)
     ranges = params.elements[:, 16:18]
     per_arm = (int(np.sum(geometry.arm == 0)), 1)
-    assert np.array_equal(ranges[geometry.arm == 0], np.tile([0.0, 3.0], per_arm))
-    assert np.array_equal(ranges[geometry.arm == 1], np.tile([6.0, 1.0], per_arm))
-    assert params.log_re.size == 8 and params.log_re[6] == params.log_re[7] == 0.0
-    assert np.array_equal(params.log_re[:3], params.log_re[3:6])
+    assert np.array_equal(ranges[geometry.arm == 0], np.tile([0.0, float(n)], per_arm))
+    assert np.array_equal(ranges[geometry.arm == 1], np.tile([2.0 * n, 1.0], per_arm))
+    assert params.log_re.size == 2 * n + 2
+    assert params.log_re[2 * n] == params.log_re[2 * n + 1] == 0.0
+    assert np.array_equal(params.log_re[:n], params.log_re[n : 2 * n])
 
 
 def test_a_flat_plate_arm_changes_the_flight():
@@ -286,15 +290,15 @@ def _example(arm0_section):
 
 def test_the_documented_example_returns():
     """docs/planform.md: the classic two-blader with a symmetric NACA 0012 first arm returns
-    (a regression pin of the documented numbers, 0.2 m, 3.8 s, 20.4 m, to their rounding); and
+    (a regression pin of the documented numbers, 0.8 m, 3.9 s, 20.5 m, to their rounding); and
     thin-airfoil theory sees only the camber line, so a flat plate flies it to the last bit (an
     oracle: the two symmetric sections have the same thin-airfoil polars)."""
     naca, plate = _example("naca0012"), _example("flat-plate")
     s = naca.summary()
     assert s["returned"] is True
-    assert s["miss_distance_m"] == pytest.approx(0.2, abs=0.05)
-    assert s["flight_time_s"] == pytest.approx(3.8, abs=0.05)
-    assert s["max_range_m"] == pytest.approx(20.4, abs=0.05)
+    assert s["miss_distance_m"] == pytest.approx(0.8, abs=0.05)
+    assert s["flight_time_s"] == pytest.approx(3.9, abs=0.05)
+    assert s["max_range_m"] == pytest.approx(20.5, abs=0.05)
     assert np.array_equal(naca.state, plate.state)
 
 

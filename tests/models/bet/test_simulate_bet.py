@@ -99,6 +99,7 @@ def test_blade_element_loads_average_to_compare_averaging():
             "section.mode": "constants",
             "model.elements_per_blade": 200,
             "model.element_placement": "midpoint",  # compare_averaging's span rule
+            "model.induced_inflow": False,  # compare_averaging's closed forms have none
         },
     )
     spin_hz = 10.0

@@ -235,8 +235,9 @@ def simulate_bet(config: Config) -> Flight:
 
 
 def _constant_params(config: Config, n_elements: int):
-    """Params of the config with its section as linear constants (for the comparisons; the
-    constants are one section for the whole boomerang: per-arm sections are left out)."""
+    """Params of the config with its section as linear constants and no induced inflow (for
+    the comparisons with the paper's closed forms, which have neither; the constants are one
+    section for the whole boomerang: per-arm sections are left out)."""
     from boomsim.config import config_from_dict, override
 
     if config.own_section_arms():
@@ -244,7 +245,7 @@ def _constant_params(config: Config, n_elements: int):
         for arm in data["boomerang"]["arms"]:
             arm.pop("section", None)
         config = config_from_dict(data)
-    linear = override(config, {"section.mode": "constants"})
+    linear = override(config, {"section.mode": "constants", "model.induced_inflow": False})
     return _params(linear, n_elements)
 
 
