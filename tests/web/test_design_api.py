@@ -160,21 +160,21 @@ TWO_SHAPES = b"""<svg xmlns="http://www.w3.org/2000/svg" width="400mm" height="4
 @pytest.mark.parametrize(
     ("query", "body", "loc", "text"),
     [
-        ("filename=a.svg", BILLION_LAUGHS, "outline", "DOCTYPE/ENTITY"),
-        ("filename=a.svg", EXTERNAL, "outline", "DOCTYPE/ENTITY"),
-        ("filename=a.svg", b"<svg xmlns='http://www.w3.org/2000/svg'/>", "outline", "path"),
-        ("filename=a.svg", b"<svg><path d='M0 0", "outline", "SVG"),
-        ("filename=a.svg", TWO_SHAPES, "outline", "not one piece"),
-        ("filename=a.csv", b"0,0\n100,100\n0,100\n100,0\n", "outline", "self-intersecting"),
-        ("filename=a.csv", b"0,0\n1,0\n", "outline", ""),
-        ("filename=a.dxf", b"\x00\x01 not a dxf" * 20, "outline", "DXF"),
-        ("filename=a.svg&scale=0.01", SVG, "outline", "span"),
+        ("filename=a.svg", BILLION_LAUGHS, "body", "DOCTYPE/ENTITY"),
+        ("filename=a.svg", EXTERNAL, "body", "DOCTYPE/ENTITY"),
+        ("filename=a.svg", b"<svg xmlns='http://www.w3.org/2000/svg'/>", "body", "path"),
+        ("filename=a.svg", b"<svg><path d='M0 0", "body", "SVG"),
+        ("filename=a.svg", TWO_SHAPES, "body", "not one piece"),
+        ("filename=a.csv", b"0,0\n100,100\n0,100\n100,0\n", "body", "self-intersecting"),
+        ("filename=a.csv", b"0,0\n1,0\n", "body", ""),
+        ("filename=a.dxf", b"\x00\x01 not a dxf" * 20, "body", "DXF"),
+        ("filename=a.svg&scale=0.01", SVG, "body", "span"),
         ("filename=a.svg&scale=nan", SVG, "scale", "finite"),
-        ("filename=a.svg&units=furlong", SVG, "outline", "unit"),
-        ("filename=a.svg&thickness_m=1", SVG, "outline", "thickness"),
+        ("filename=a.svg&units=furlong", SVG, "units", "unit"),
+        ("filename=a.svg&thickness_m=1", SVG, "thickness_m", "thickness"),
         ("filename=a.exe", SVG, "filename", ".svg, .dxf or .csv"),
         ("filename=a.svg&path=/etc", SVG, "path", "unknown parameter"),
-        ("filename=a.svg", b"   ", "outline", "empty"),
+        ("filename=a.svg", b"   ", "body", "empty"),
     ],
 )
 def test_bad_outlines_are_a_clear_422(client, query, body, loc, text):
@@ -183,6 +183,7 @@ def test_bad_outlines_are_a_clear_422(client, query, body, loc, text):
     assert locs(response) == [loc]
     assert text.lower() in response.json()["detail"][0]["msg"].lower()
     assert "root:" not in response.text  # nothing of /etc/passwd comes back
+    assert " --" not in response.json()["detail"][0]["msg"]  # no command-line flag on the web
 
 
 def test_outline_size_is_bounded(make_client):
@@ -242,15 +243,19 @@ def test_release_normal_and_heading_symmetry(client):
     assert np.allclose(normals["left"] * [1, -1, 1], normals["right"], atol=1e-9)
     turned = client.post("/api/fly", json=_example_throw(**base, heading_deg=40.0)).json()
     # The same flight up to the integrator's tolerances, which the spinning disc's wobble grows
-    # over the flight: measured max 5e-4 in the first 0.5 s, 2.6e-2 by the end (3.2 s); a normal
-    # left unrotated would be off by up to sin 40° = 0.64.
+    # over the flight: measured (uniform induced inflow, the default) 8e-4 in the first 0.5 s,
+    # 1.5e-2 by 2.5 s and 7.4e-2 over the last half second, as the disc tumbles to the ground
+    # (2.95 s); the bounds are about twice those. A normal left unrotated would be off by up to
+    # sin 40° = 0.64.
     turned_n = np.array(turned["attitude"]["normal_t"])
     # ... which can also move the end event across one output time (one sample less or more)
     m = min(len(turned_n), len(normals["right"]))
     assert abs(len(turned_n) - len(normals["right"])) <= 1
     diff = np.abs(turned_n[:m] - normals["right"][:m]).max(axis=1)
-    assert diff.max() < 0.05
-    assert diff[np.array(turned["attitude"]["t_s"])[:m] <= 0.5].max() < 1e-3
+    t_s = np.array(turned["attitude"]["t_s"])[:m]
+    assert diff.max() < 0.15
+    assert diff[t_s <= 2.5].max() < 0.03
+    assert diff[t_s <= 0.5].max() < 1e-3
 
 
 def test_paper_flight_has_no_attitude(client):

@@ -14,6 +14,7 @@ from boomsim.cli._common import (
     PresetOpt,
     SetOpt,
     build_config,
+    fail,
     out,
     print_json,
     user_errors,
@@ -81,15 +82,18 @@ def from_outline_command(
         raise OutlineError("--mass-kg and --density: give one of them")
     if out_path.suffix.lower() != ".toml":
         raise OutlineError(f"--out {out_path}: the config file must end in .toml")
-    polygon = load_outline(file, units=units, scale=scale)
-    imported = outline_boomerang(
-        polygon,
-        thickness_m=thickness_m,
-        mass_kg=mass_kg,
-        density_kgpm3=density,
-        pitch_deg=pitch_deg,
-        handedness=handedness,
-    )
+    try:
+        polygon = load_outline(file, units=units, scale=scale)
+        imported = outline_boomerang(
+            polygon,
+            thickness_m=thickness_m,
+            mass_kg=mass_kg,
+            density_kgpm3=density,
+            pitch_deg=pitch_deg,
+            handedness=handedness,
+        )
+    except OutlineError as exc:  # options named as this command's flags
+        raise fail(exc.render("cli")) from None
     config = config_from_dict(imported.config)  # validate before anything is written
     report = planform_report(config)
     text = _HEADER.format(source=file.name) + config_toml(imported.config)

@@ -171,13 +171,13 @@ def _import_outline(
         if exc.reason == "timeout":
             raise ApiError.one(
                 504,
-                "outline",
+                "body",
                 f"the outline import did not finish within {budget_s:g} s, this server's limit "
                 "(Limits.outline_timeout_s); it was stopped. Simplify the drawing",
             ) from None
         raise ApiError.one(
             422,
-            "outline",
+            "body",
             f"the outline import {exc} and was stopped (this server allows it "
             f"{budget_bytes / 1e6:.0f} MB, Limits.outline_memory_bytes); simplify the drawing",
         ) from None
@@ -235,7 +235,7 @@ def add_design_routes(app: FastAPI, runner: Any, limits: Limits) -> None:
         options = _outline_options(request)
         data = await read_body(request, limits, max_bytes=limits.max_outline_bytes)
         if not data.strip():
-            raise ApiError.one(422, "outline", "the outline file is empty")
+            raise ApiError.one(422, "body", "the outline file is empty")
         room = limits.max_body_bytes - 8 * 1024
         wait_s = limits.outline_timeout_s + 10.0  # the worker's own budget answers first
         return await runner.run(

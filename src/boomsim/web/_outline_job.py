@@ -23,8 +23,9 @@ from boomsim.models.bet.report import planform_report
 __all__ = ["import_outline"]
 
 
-def _refused(message: str) -> tuple[str, list[dict[str, str]]]:
-    return "refused", [{"loc": "outline", "msg": message}]
+def _refused(message: str, loc: str = "body") -> tuple[str, list[dict[str, str]]]:
+    """A 422's details: ``loc`` the query parameter at fault, or ``"body"`` (the file)."""
+    return "refused", [{"loc": loc, "msg": message}]
 
 
 def import_outline(data: bytes, options: dict[str, Any], max_table_bytes: int) -> tuple[str, Any]:
@@ -52,8 +53,8 @@ def import_outline(data: bytes, options: dict[str, Any], max_table_bytes: int) -
             data, opts.pop("kind"), units=opts.pop("units"), scale=opts.pop("scale", 1.0)
         )
         imported = outline_boomerang(polygon, **opts)
-    except OutlineError as exc:
-        return _refused(str(exc))
+    except OutlineError as exc:  # options named as the query parameters
+        return _refused(exc.render("api"), exc.param or "body")
     tables = imported.config
     size = len(json.dumps(tables))
     if size > max_table_bytes:

@@ -55,15 +55,22 @@ class OutlineBoomerang:
 
 def _check_inputs(thickness_m, mass_kg, density_kgpm3, pitch_deg, handedness) -> None:
     if not (isinstance(thickness_m, int | float) and 0 < thickness_m <= 0.03):
-        raise OutlineError(f"--thickness-m = {thickness_m!r}: allowed range (0, 0.03] m")
+        raise OutlineError(
+            f"{{thickness_m}} = {thickness_m!r}: allowed range (0, 0.03] m", "thickness_m"
+        )
     if mass_kg is not None and not (0 < mass_kg <= 1.0):
-        raise OutlineError(f"--mass-kg = {mass_kg!r}: allowed range (0, 1] kg")
+        raise OutlineError(f"{{mass_kg}} = {mass_kg!r}: allowed range (0, 1] kg", "mass_kg")
     if density_kgpm3 is not None and not (50.0 <= density_kgpm3 <= 3000.0):
-        raise OutlineError(f"--density = {density_kgpm3!r}: allowed range [50, 3000] kg/m³")
+        raise OutlineError(
+            f"{{density_kgpm3}} = {density_kgpm3!r}: allowed range [50, 3000] kg/m³",
+            "density_kgpm3",
+        )
     if not (-20.0 <= pitch_deg <= 20.0):
-        raise OutlineError(f"--pitch-deg = {pitch_deg!r}: allowed range [-20, 20] deg")
+        raise OutlineError(
+            f"{{pitch_deg}} = {pitch_deg!r}: allowed range [-20, 20] deg", "pitch_deg"
+        )
     if handedness not in ("right", "left"):
-        raise OutlineError(f"--handedness = {handedness!r}: allowed right or left")
+        raise OutlineError(f"{{handedness}} = {handedness!r}: allowed right or left", "handedness")
 
 
 def _rings(polygon, tolerance: float) -> list[list[list[float]]]:
@@ -139,7 +146,7 @@ def outline_boomerang(
     if not (lo <= span <= hi):
         raise OutlineError(
             f"outline span = {span:.4g} m: a boomerang spans {lo:g}–{hi:g} m tip to tip; check "
-            "--units and --scale (e.g. --units mm)"
+            "{units} and {scale} (e.g. {units} mm)"
         )
     if handedness == "left":
         polygon = affinity.scale(polygon, xfact=1.0, yfact=-1.0, origin=(0.0, 0.0))

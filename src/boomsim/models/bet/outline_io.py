@@ -70,8 +70,53 @@ _DXF_INSUNITS = {1: "in", 4: "mm", 5: "cm", 6: "m"}
 _KINDS = ("svg", "dxf", "csv")
 
 
+#: How the import's options are named, by where they are set: the command line's flags and the
+#: web API's query parameters (``{units}`` in a message stands for the option).
+OPTION_NAMES = {
+    "cli": {
+        "units": "--units",
+        "scale": "--scale",
+        "thickness_m": "--thickness-m",
+        "mass_kg": "--mass-kg",
+        "density_kgpm3": "--density",
+        "pitch_deg": "--pitch-deg",
+        "handedness": "--handedness",
+    },
+    "api": {
+        "units": "units",
+        "scale": "scale",
+        "thickness_m": "thickness_m",
+        "mass_kg": "mass_kg",
+        "density_kgpm3": "density_kgpm3",
+        "pitch_deg": "pitch_deg",
+        "handedness": "handedness",
+    },
+}
+
+
 class OutlineError(ValueError):
-    """An outline that cannot be read or is not a boomerang; the message names the problem."""
+    """An outline that cannot be read or is not a boomerang; the message names the problem.
+
+    ``param`` is the import option the error is about (a key of ``OPTION_NAMES["api"]``), or
+    None when it is about the file. The message names options as ``{units}``, ``{scale}``, …;
+    :meth:`render` writes them as the command line's flags or the API's query parameters, and
+    ``str()`` as the API's.
+    """
+
+    def __init__(self, message: str, param: str | None = None) -> None:
+        super().__init__(message)
+        self.template = message
+        self.param = param
+
+    def render(self, where: str = "api") -> str:
+        """The message with each ``{option}`` as ``where`` ("cli" or "api") names it."""
+        text = self.template
+        for key, name in OPTION_NAMES[where].items():
+            text = text.replace("{" + key + "}", name)
+        return text
+
+    def __str__(self) -> str:
+        return self.render("api")
 
 
 class _Vertices:
@@ -97,15 +142,17 @@ def _check_extent(xy: np.ndarray, metres: float, what: str) -> None:
     if not far <= MAX_EXTENT_M:
         raise OutlineError(
             f"{what}: a point lies {far:.3g} m from the drawing's origin (at most "
-            f"{MAX_EXTENT_M:g} m; a boomerang spans under 2 m); check --units and --scale"
+            f"{MAX_EXTENT_M:g} m; a boomerang spans under 2 m); check {{units}} and {{scale}}"
         )
 
 
 def _check_units(units: str | None, scale: float) -> None:
     if units is not None and units not in UNITS_M:
-        raise OutlineError(f"--units = {units!r}: unknown unit (allowed: {', '.join(UNITS_M)})")
+        raise OutlineError(
+            f"{{units}} = {units!r}: unknown unit (allowed: {', '.join(UNITS_M)})", "units"
+        )
     if not (isinstance(scale, int | float) and math.isfinite(scale) and 0 < scale <= 1e6):
-        raise OutlineError(f"--scale = {scale!r}: must be a number in (0, 1e6]")
+        raise OutlineError(f"{{scale}} = {scale!r}: must be a number in (0, 1e6]", "scale")
 
 
 def _svg_rings(data: bytes, metres) -> tuple[list[np.ndarray], list[str], str]:
