@@ -225,6 +225,21 @@ def _fly(config: Config) -> Any:
     return simulate(config)
 
 
+#: Frames of the page's "Download GIF" (``POST /api/animation.gif``): a bounded render.
+ANIMATION_FRAMES = 60
+
+
+def _animation_gif(config: Config) -> bytes:
+    """Fly ``config`` and draw it as a GIF of at most :data:`ANIMATION_FRAMES` frames, written
+    in a private temporary folder and answered as bytes (nothing is left on disk)."""
+    import tempfile
+
+    flight = simulate(config)
+    with tempfile.TemporaryDirectory(prefix="boomsim-gif-") as tmp:
+        path = flight.animate(Path(tmp) / "flight.gif", max_frames=ANIMATION_FRAMES, dpi=80)
+        return path.read_bytes()
+
+
 def _tune(config: Config, free: list[str], max_flights: int) -> Any:
     from boomsim.studies import tune
 
@@ -423,6 +438,21 @@ def create_app(limits: Limits | None = None, warm_up: bool = False) -> FastAPI:
         config = validated_config(await read_json_object(request, limits), limits)
         flight = await runner.run(_fly, config, timeout_s=limits.flight_timeout_s, what="flight")
         return _download(flight.to_dataframe().to_csv(index=False), "text/csv", "flight.csv")
+
+    @app.post("/api/animation.gif")
+    async def animation_gif(request: Request) -> Response:
+        """Fly a config and answer it as a GIF (``boomsim fly --animate``, at most
+        :data:`ANIMATION_FRAMES` frames; the tuner's wall-clock limit, drawing takes longer
+        than flying)."""
+        config = validated_config(await read_json_object(request, limits), limits)
+        data = await runner.run(
+            _animation_gif, config, timeout_s=limits.tune_timeout_s, what="animation"
+        )
+        return Response(
+            data,
+            media_type="image/gif",
+            headers={"Content-Disposition": 'attachment; filename="flight.gif"'},
+        )
 
     @app.post("/api/config.toml")
     async def config_toml(request: Request) -> Response:

@@ -385,6 +385,27 @@ async function download(path, config, filename, type) {
   saveBlob(new Blob([result.data], { type }), filename);
 }
 
+// A binary download (the GIF): the answer is read as a blob, never as text.
+async function downloadBinary(path, config, filename) {
+  setStatus(`drawing ${filename}…`);
+  const init = {
+    method: "POST",
+    headers: { "Content-Type": "application/json" },
+    body: JSON.stringify(config),
+  };
+  const { response } = await fetchRetrying(path, init);
+  if (!response.ok) {
+    const type = response.headers.get("Content-Type") || "";
+    const data = type.includes("json") ? await response.json() : await response.text();
+    const result = { ok: false, status: response.status, data };
+    const loose = response.status === 422 ? showErrors(data.detail) : [];
+    setStatus(`no download: ${loose.join("; ") || errorText(result)}`, true);
+    return;
+  }
+  saveBlob(await response.blob(), filename);
+  setStatus(`${filename} downloaded`);
+}
+
 async function loadToml() {
   const box = $("#toml-error");
   box.textContent = "";
@@ -513,6 +534,8 @@ async function start() {
     download("/api/config.toml", readForm(), "boomsim.toml", "application/toml"));
   $("#download-csv").addEventListener("click", () =>
     download("/api/flight.csv", state.current ? state.current.config : readForm(), "flight.csv", "text/csv"));
+  $("#download-gif").addEventListener("click", () =>
+    downloadBinary("/api/animation.gif", state.current ? state.current.config : readForm(), "flight.gif"));
   $("#load-toml").addEventListener("click", loadToml);
   document.body.dataset.ready = "1";
   setStatus("ready: press Throw");
