@@ -181,6 +181,18 @@ def _table1(model: str) -> list[Outcome]:
     return [
         _outcome(
             "reference",
+            f"Table 1 throw comes back ({model})",
+            source,
+            inputs,
+            "came back (1) or not (0)",
+            "the typical throw returns",
+            1.0,
+            1.0,
+            1.0 if summary["returned"] else 0.0,
+            note=end,
+        ),
+        _outcome(
+            "reference",
             f"Table 1 end speed ({model})",
             source,
             inputs,
@@ -266,12 +278,15 @@ def _practice() -> list[Outcome]:
     ]
 
 
-#: Vassberg's (2012) linear section fit for a boomerang blade, flown on Azuma's two-blader.
+#: Vassberg's (2012) linear section fit for a boomerang blade, flown on Azuma's two-blader. His
+#: model has one force law for both flows (no reversal): k0 = kα = +1 in boomsim's terms.
 VASSBERG_SECTION = {
     "section.mode": "constants",
     "section.cl0_plus": 0.3484,
     "section.cla_plus_per_rad": 5.7,
     "section.cd0": 0.02,
+    "section.k0": 1.0,
+    "section.k_alpha": 1.0,
 }
 AZUMA_THROW = {
     "throw.speed_mps": 25.0,
@@ -283,29 +298,43 @@ AZUMA_TIME_S = (4.0, 6.0)
 
 
 def _azuma() -> list[Outcome]:
-    changes = {
+    base = {
         "model.name": "bet",
         "boomerang.preset": "azuma-120",
-        **VASSBERG_SECTION,
         **AZUMA_THROW,
         "solver.max_time_s": 10.0,
     }
-    summary = _fly(changes).summary()
-    return [
-        _outcome(
-            "reference",
-            "Azuma's two-blader, Vassberg's section",
-            "Azuma et al. (2004): flights of about 5 s; section: Vassberg (2012) "
-            "Cl0 0.3484, Clα 5.7/rad, Cd0 0.02",
-            "azuma-120 preset, 25 m/s, 10 rev/s, θ 71.5°, released at 1.5 m; k0 = kα = −1 "
-            "(the paper's reversed flow: Vassberg gives none); no section moment",
-            "flight time [s]",
-            "about 5 s",
-            *AZUMA_TIME_S,
-            summary["flight_time_s"],
-            note=f"ended: {summary['end_reason']}",
+    sections = {
+        "Vassberg's constants": (
+            VASSBERG_SECTION,
+            "Vassberg's linear fit as he flew it: one force law in both flows (k0 = kα = +1), "
+            "no stall, no section moment",
+        ),
+        "the vassberg-2012 section": (
+            {"section.name": "vassberg-2012"},
+            "the same fit as a 360° table (docs/airfoil.md): stall past ±10°, drag "
+            "0.02 + 0.115·|α|, his moment Cm = −0.09 − 0.29α",
+        ),
+    }
+    rows = []
+    for label, (section, how) in sections.items():
+        summary = _fly({**base, **section}).summary()
+        rows.append(
+            _outcome(
+                "reference",
+                f"Azuma's two-blader, {label}",
+                "Azuma et al. (2004): flights of about 5 s; section: Vassberg (2012) "
+                "Cl0 0.3484, Clα 5.7/rad, Cd0 0.02",
+                f"azuma-120 preset, 25 m/s, 10 rev/s, θ 71.5°, released at 1.5 m; {how}",
+                "flight time [s]",
+                "about 5 s",
+                *AZUMA_TIME_S,
+                summary["flight_time_s"],
+                note=f"ended: {summary['end_reason']}, {summary['miss_distance_m']:.1f} m from "
+                "the thrower",
+            )
         )
-    ]
+    return rows
 
 
 def launch_balance(config: Config, n_phase: int = 72) -> tuple[float, float]:
