@@ -202,7 +202,9 @@ def track_from_frame(table: pd.DataFrame, source: str = "table") -> Track:
     needed = ("t_s", "x_m", "y_m")
     missing = [c for c in needed if c not in columns]
     if missing:
-        found = ", ".join(columns[:12]) + (" ..." if len(columns) > 12 else "") or "none"
+        # a column name is the file's text: a line break or a control character is shown escaped
+        names = [str(c) if str(c).isprintable() else repr(str(c)) for c in columns[:12]]
+        found = ", ".join(names) + (" ..." if len(columns) > 12 else "") or "none"
         raise TrackError(
             f"{where}: missing column {', '.join(missing)} (needs t_s, x_m, y_m; optional z_m, "
             f"sigma_m or sigma_x_m/sigma_y_m/sigma_z_m; found {found})"
