@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterable
 from dataclasses import asdict, dataclass
+from typing import Any
 
 import numpy as np
 
@@ -304,7 +305,7 @@ def _azuma() -> list[Outcome]:
         **AZUMA_THROW,
         "solver.max_time_s": 10.0,
     }
-    sections = {
+    sections: dict[str, tuple[dict[str, Any], str]] = {
         "Vassberg's constants": (
             VASSBERG_SECTION,
             "Vassberg's linear fit as he flew it: one force law in both flows (k0 = kα = +1), "

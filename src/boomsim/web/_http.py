@@ -34,7 +34,7 @@ def _protocol_class() -> type:
     try:
         from uvicorn.protocols.http.httptools_impl import HttpToolsProtocol as Base
     except ImportError:
-        from uvicorn.protocols.http.h11_impl import H11Protocol as Base
+        from uvicorn.protocols.http.h11_impl import H11Protocol as Base  # type: ignore[assignment]
 
     class JsonBadRequestProtocol(Base):  # type: ignore[misc, valid-type]
         def send_400_response(self, msg: str) -> None:

@@ -74,10 +74,31 @@ def _check_inputs(thickness_m, mass_kg, density_kgpm3, pitch_deg, handedness) ->
 
 
 def _rings(polygon, tolerance: float) -> list[list[list[float]]]:
-    """The outline's rings for the drawing (simplified to ``tolerance``, rounded to 1 µm)."""
+    """The outline's rings for the drawing (simplified to ``tolerance``, rounded to 1 µm).
+
+    Rounding can make two parts of a ring closer than 1 µm touch (a slit drawn finer than the
+    rounding): then the rings are kept unrounded, and a ring that is still not simple is an
+    :class:`OutlineError` (the config's own check, ``check_plate``, would refuse it).
+    """
+    from shapely.geometry import Polygon
+
+    from boomsim.geometry.massprops import check_plate
+
     simple = polygon.simplify(tolerance, preserve_topology=True)
-    rings = [simple.exterior, *simple.interiors]
-    return [[[round(x, 6), round(y, 6)] for x, y in np.asarray(r.coords)[:-1, :2]] for r in rings]
+    coords = [np.asarray(r.coords)[:-1, :2] for r in (simple.exterior, *simple.interiors)]
+    for digits in (6, None):
+        rings = [
+            [[round(x, digits) if digits else float(x), round(y, digits) if digits else float(y)]
+             for x, y in ring]
+            for ring in coords
+        ]  # fmt: skip
+        try:
+            check_plate(Polygon(rings[0], rings[1:]), "the outline")
+        except ValueError as exc:
+            problem = exc
+            continue
+        return rings
+    raise OutlineError(f"{problem}; draw the outline without parts that touch")
 
 
 def _arm_table(arm, pitch_deg: float) -> dict[str, Any]:
