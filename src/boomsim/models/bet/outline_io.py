@@ -138,7 +138,8 @@ def _check_extent(xy: np.ndarray, metres: float, what: str) -> None:
     """Refuse points farther than :data:`MAX_EXTENT_M` from the origin (``metres`` per unit)."""
     if len(xy) == 0:
         return
-    far = float(np.max(np.abs(xy))) * metres
+    with np.errstate(over="ignore"):  # 1e308 drawing units × a scale: inf, refused below
+        far = float(np.max(np.abs(xy))) * metres
     if not far <= MAX_EXTENT_M:
         raise OutlineError(
             f"{what}: a point lies {far:.3g} m from the drawing's origin (at most "
@@ -420,7 +421,16 @@ def parse_outline(data: bytes, kind: str, *, units: str | None = None, scale: fl
     shape = _polygon_of(rings, open_paths)
     factor = metres(default_units)
     y_sign = -1.0 if kind == "svg" else 1.0
-    return affinity.scale(shape, xfact=factor, yfact=y_sign * factor, origin=(0.0, 0.0))
+    with np.errstate(over="ignore", invalid="ignore"):
+        out = affinity.scale(shape, xfact=factor, yfact=y_sign * factor, origin=(0.0, 0.0))
+    # a drawing's finite numbers times the units and the scale can overflow (1e308 × 1e6): an
+    # infinite polygon has no area to check; its span, refused later, would read "inf"
+    if not np.all(np.isfinite(out.bounds)):
+        raise OutlineError(
+            "the outline's coordinates overflow once converted to metres (a number near 1e308 "
+            "in the file); check {units} and {scale}"
+        )
+    return out
 
 
 def load_outline(path: str | Path, *, units: str | None = None, scale: float = 1.0):

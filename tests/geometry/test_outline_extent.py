@@ -1,0 +1,29 @@
+"""An outline's coordinates stay finite in metres after its units and scale (found by the CSV
+fuzzer: ``1e308`` drawing units × ``scale = 1e6`` overflowed to an infinite polygon whose area was
+NaN).
+
+Oracle: the refusal itself (one OutlineError naming the overflow), and a plain outline's area.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from boomsim.models.bet.outline_io import OutlineError, parse_outline
+
+
+@pytest.mark.parametrize(
+    ("data", "scale"),
+    [
+        (b"0.0,0.0\n-1.0,1e+308\n1.0,1.0\n", 1e6),
+        (b"0.0,0.0\n0.0,1e+308\n1.0,0.0\n", 1e6),
+    ],
+)
+def test_coordinates_that_overflow_in_metres_are_refused(data, scale):
+    with pytest.raises(OutlineError, match="overflow once converted to metres"):
+        parse_outline(data, "csv", scale=scale)
+
+
+def test_an_outline_inside_the_extent_is_read():
+    shape = parse_outline(b"0,0\n300,0\n300,40\n0,40\n", "csv")  # 0.3 m × 0.04 m in mm
+    assert shape.area == pytest.approx(0.3 * 0.04, rel=1e-12)
