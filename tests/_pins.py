@@ -138,8 +138,17 @@ def fingerprint() -> dict[str, str]:
         features = llvm.get_host_cpu_features().flatten()
     except RuntimeError:  # some hosts do not report features
         features = ""
+    import os
+
     blas = np.show_config(mode="dicts").get("Build Dependencies", {}).get("blas", {})
+    # what the environment can change (the emulated machines of docs/testing.md)
+    chosen = {
+        name: os.environ.get(name, "")
+        for name in ("NUMBA_CPU_NAME", "NUMBA_CPU_FEATURES", "OPENBLAS_CORETYPE")
+    }
+    chosen["NPY_DISABLE_CPU_FEATURES"] = os.environ.get("NPY_DISABLE_CPU_FEATURES", "")
     return {
+        **chosen,
         "boomsim": __version__,
         "python": platform.python_version(),
         "libc": " ".join(platform.libc_ver()),
@@ -148,7 +157,7 @@ def fingerprint() -> dict[str, str]:
         "cpu_features": features,
         "numpy": np.__version__,
         "numba": numba.__version__,
-        "llvmlite": llvm.llvm_version_info.__repr__(),
+        "llvm": repr(llvm.llvm_version_info),
         "scipy": scipy.__version__,
         "blas": f"{blas.get('name', '?')} {blas.get('version', '?')}",
     }

@@ -388,8 +388,9 @@ def thin_blade_balance(config: Config) -> float:
 
 #: Agreement of the element sum with the thin-blade closed form for blades of chord R/37.5: the
 #: span rule integrates the quadratic span loading exactly, and the force's quarter-chord lever
-#: (which the closed form leaves out) is 0.02 % there; at the paper's chord (R/3.75) it is 2 %.
-BALANCE_RTOL = 0.002
+#: (which the closed form leaves out) is 0.02 % there (measured); at the paper's chord (R/3.75)
+#: it is 2 %. The band is 2.5 times the measured 0.02 %.
+BALANCE_RTOL = 5e-4
 
 
 def _balance() -> list[Outcome]:
@@ -423,7 +424,7 @@ def _balance() -> list[Outcome]:
             "paper-typical planform with chord 4 mm, linear section Cl0 0.4, k0 = kα = +1, "
             "no drag, no induced inflow, the paper's throw (20 m/s, 10 rev/s)",
             "precession rate / turn rate at release",
-            f"{theory:.4f} (closed form), ±{BALANCE_RTOL:.1%}",
+            f"{theory:.4f} (closed form), ±{BALANCE_RTOL:.2%}",
             theory * (1.0 - BALANCE_RTOL),
             theory * (1.0 + BALANCE_RTOL),
             precession / turn,

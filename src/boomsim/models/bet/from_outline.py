@@ -85,13 +85,9 @@ def _rings(polygon, tolerance: float) -> list[list[list[float]]]:
     from boomsim.geometry.massprops import check_plate
 
     simple = polygon.simplify(tolerance, preserve_topology=True)
-    coords = [np.asarray(r.coords)[:-1, :2] for r in (simple.exterior, *simple.interiors)]
-    for digits in (6, None):
-        rings = [
-            [[round(x, digits) if digits else float(x), round(y, digits) if digits else float(y)]
-             for x, y in ring]
-            for ring in coords
-        ]  # fmt: skip
+    coords = [np.asarray(r.coords)[:-1, :2].tolist() for r in (simple.exterior, *simple.interiors)]
+    rounded = [[[round(x, 6), round(y, 6)] for x, y in ring] for ring in coords]
+    for rings in (rounded, coords):
         try:
             check_plate(Polygon(rings[0], rings[1:]), "the outline")
         except ValueError as exc:
