@@ -20,7 +20,7 @@ from boomsim.config import Config, config_from_dict
 if TYPE_CHECKING:  # pandas costs half a second to import: only where a table is made
     import pandas as pd
 
-__all__ = ["SUMMARY_KEYS", "Flight", "SavedFlight", "load_flight", "make_summary"]
+__all__ = ["SUMMARY_KEYS", "SUMMARY_LABELS", "Flight", "SavedFlight", "load_flight", "make_summary"]
 
 
 class SavedFlight(NamedTuple):
@@ -54,6 +54,27 @@ SUMMARY_KEYS = (
     "max_misalignment_deg",
     "model",
 )
+
+#: Each key of :data:`SUMMARY_KEYS` as a designer's table labels it, with its unit. The values are
+#: where the boomerang came back (closest to the thrower after its turn), or where it ended.
+SUMMARY_LABELS = {
+    "returned": "came back",
+    "flight_time_s": "flight time [s]",
+    "end_reason": "how it ended",
+    "miss_distance_m": "miss distance from the thrower [m]",
+    "theta_return_deg": "disc angle θ at the end [°]",
+    "speed_return_mps": "speed at the end [m/s]",
+    "spin_return_hz": "spin at the end [rev/s]",
+    "theta_launch_deg": "launch angle θ [°]",
+    "max_range_m": "farthest from the thrower [m]",
+    "x_max_m": "farthest ahead, x max [m]",
+    "x_min_m": "farthest behind, x min [m]",
+    "y_max_m": "farthest left, y max [m]",
+    "y_min_m": "farthest right, y min [m]",
+    "cl0_plus_used": "Cl0+ used (section, leading-edge flow)",
+    "max_misalignment_deg": "largest misalignment, heading − φ [°]",
+    "model": "model",
+}
 
 #: Series of ``Flight.series`` (and columns of ``to_dataframe()``), with units in their names.
 SERIES_KEYS = (

@@ -31,6 +31,8 @@ import typer
 from rich.console import Console
 from rich.text import Text
 
+from boomsim._format import name_arms
+
 #: Exit statuses of every command (module docstring).
 EXIT_FAILED, EXIT_USAGE, EXIT_INTERNAL, EXIT_INTERRUPTED = 1, 2, 70, 130
 
@@ -55,7 +57,7 @@ def _show_warning(message, category, filename, lineno, file=None, line=None):
 
 def warn(message: str) -> None:
     """One ``warning:`` line on stderr."""
-    err.print(styled("warning:", "yellow", message), soft_wrap=True)
+    err.print(styled("warning:", "yellow", name_arms(message)), soft_wrap=True)
 
 
 def note(message: str) -> None:
@@ -71,8 +73,11 @@ def wrote(paths: Iterable[Path | str]) -> None:
 
 
 def fail(message: str, code: int = EXIT_USAGE) -> typer.Exit:
-    """Print one ``error:`` line on stderr and return the exit to raise (status 2: bad input)."""
-    err.print(styled("error:", "red", message), soft_wrap=True)
+    """Print one ``error:`` line on stderr and return the exit to raise (status 2: bad input).
+
+    An arm's key is followed by its number as the tables count arms:
+    ``boomerang.arms[1].root_chord_m (arm 2) = -1: …`` (:func:`boomsim._format.name_arms`)."""
+    err.print(styled("error:", "red", name_arms(message)), soft_wrap=True)
     return typer.Exit(code=code)
 
 
@@ -244,15 +249,25 @@ def write_report(report, path: Path) -> Path:
     return report.write(path)
 
 
+#: Summary keys of an angle θ, each followed in a table by the layover a thrower speaks of.
+_THETA_KEYS = {"theta_launch_deg": "layover at launch", "theta_return_deg": "layover at the end"}
+
+
 def summary_table(summary: dict, title: str):
+    """A flight's summary as a designer reads it: labels with units (``SUMMARY_LABELS``), numbers
+    rounded (:func:`boomsim._format.number`), and the layover ``90° − θ`` beside each θ."""
     from rich.table import Table
 
+    from boomsim._format import key_label, layover_deg, number
+    from boomsim.flight import SUMMARY_LABELS
+
     table = Table(title=title, show_header=True, header_style="bold")
-    table.add_column("key")
+    table.add_column("quantity")
     table.add_column("value", justify="right")
     for key, value in summary.items():
-        text = f"{value:.4g}" if isinstance(value, float) else str(value)
-        table.add_row(key, text)
+        table.add_row(SUMMARY_LABELS.get(key, key_label(key)), number(value))
+        if key in _THETA_KEYS and isinstance(value, float):
+            table.add_row(f"{_THETA_KEYS[key]}, 90° − θ [°]", number(layover_deg(value)))
     return table
 
 

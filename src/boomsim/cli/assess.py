@@ -58,20 +58,37 @@ def assess_command(
         raise typer.Exit(code=EXIT_FAILED)
 
 
+#: The answer's keys as the table labels them (the JSON keeps the keys).
+_LABELS = {
+    "miss_p50_m": "miss distance, median of the throws [m]",
+    "miss_p95_m": "miss distance, 95 % of the throws within [m]",
+    "max_range_m": "farthest from the thrower [m]",
+    "max_height_m": "highest above the ground [m]",
+    "flight_time_s": "flight time [s]",
+}
+
+
 def _print(result) -> None:
     from rich.table import Table
 
+    from boomsim._format import key_label, layover_deg, number
+    from boomsim.studies.assess import CATCH_RADIUS_M
+
     data = result.to_dict()
-    table = Table(title="boomsim assess", header_style="bold")
-    table.add_column("key")
+    table = Table(title=f"boomsim assess ({data['model']} model)", header_style="bold")
+    table.add_column("the throw found")
     table.add_column("value", justify="right")
     for key, value in data["throw"].items():
-        table.add_row(key, f"{value:.3g}")
-    table.add_row("returned", str(data["returned"]))
-    keys = ("catch_rate", "miss_p50_m", "miss_p95_m", "max_range_m", "max_height_m")
-    for key in (*keys, "flight_time_s"):
-        table.add_row(key, "—" if data[key] is None else f"{data[key]:.3g}")  # None: no value
+        table.add_row(key_label(key), number(value, 3))
+        if key == "throw.launch_angle_deg":
+            table.add_row("layover, 90° − θ [°]", number(layover_deg(value), 3))
+    table.add_row("comes back", number(data["returned"]))
+    rate = data["catch_rate"]
+    caught = "—" if rate is None else f"{number(100 * rate, 3)} % of {data['n']}"
+    table.add_row(f"caught within {number(CATCH_RADIUS_M)} m, with a thrower's scatter", caught)
+    for key, label in _LABELS.items():
+        table.add_row(label, number(data[key], 3))  # None: no value
     if data["n_failed"]:
-        table.add_row("n_failed", str(data["n_failed"]))
+        table.add_row("throws the solver failed on", str(data["n_failed"]))
     out.print(table)
     out.print(result.message, soft_wrap=True)

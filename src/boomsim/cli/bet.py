@@ -37,8 +37,6 @@ def presets_command(
     """List the reference boomerangs (use one with --preset NAME)."""
     import sys
 
-    from rich.table import Table
-
     from boomsim.presets import RETURNING_THROWS, preset_boomerang, preset_text, presets
 
     if show is not None:
@@ -56,32 +54,39 @@ def presets_command(
     if json_out:
         print_json(rows)
         return
-    table = Table(title="boomsim presets", header_style="bold")
-    columns = ("name", "blades", "radius_m", "chord_m", "mass_kg", "6-DOF return", "description")
-    for column in columns:
-        table.add_column(column)
+    _print_presets(rows)
+
+
+def _print_presets(rows: dict) -> None:
+    """The presets as a short table that fits 80 columns, then one plain line per description and
+    known throw: readable on a terminal and piped alike (no cell is wrapped or cut short)."""
+    from rich import box
+    from rich.table import Table
+
+    from boomsim._format import number, throw_words
+
+    table = Table(title="boomsim presets", header_style="bold", box=box.SIMPLE_HEAD, pad_edge=False)
+    table.add_column("name", no_wrap=True)
+    for column in ("blades", "radius [mm]", "chord [mm]", "mass [g]", "6-DOF return"):
+        table.add_column(column, justify="right", overflow="fold")
     for name, row in rows.items():
-        throw = row["returning_throw"]
-        known = "—"
-        if throw:
-            known = (
-                f"{throw['speed_mps']:g} m/s, {throw['spin_hz']:g} Hz, "
-                f"θ {throw['launch_angle_deg']:g}°, el {throw['elevation_deg']:g}°, "
-                f"aoa {throw['disc_aoa_deg']:g}°"
-            )
         table.add_row(
             name,
             str(row["blades"]),
-            f"{row['radius_m']:.3f}",
-            f"{row['chord_m']:.4f}",
-            f"{row['mass_kg']:.4f}",
-            known,
-            row["description"],
+            number(row["radius_m"] * 1000, 3),
+            number(row["chord_m"] * 1000, 3),
+            number(row["mass_kg"] * 1000, 3),
+            "known" if row["returning_throw"] else "—",
         )
     out.print(table)
-    for name in RETURNING_THROWS:
-        out.print(f"fly a known 6-DOF return: boomsim fly --preset {name} --known-throw")
-        break
+    for name, row in rows.items():
+        out.print(f"{name}: {row['description']}", soft_wrap=True)
+        if row["returning_throw"]:
+            out.print(
+                f"  known 6-DOF return: {throw_words(row['returning_throw'])}"
+                f" (boomsim fly --preset {name} --known-throw)",
+                soft_wrap=True,
+            )
 
 
 #: Largest relative error of the revolution average against the closed forms that passes.

@@ -34,6 +34,7 @@ from typing import Any
 
 import numpy as np
 
+from boomsim._format import layover_deg
 from boomsim.config import Config
 from boomsim.models.common import GAVE_UP
 from boomsim.studies.distributions import Normal
@@ -175,7 +176,9 @@ def throwers_words(throw: dict[str, float]) -> str:
         parts.append(f"with {throw['throw.spin_hz']:.1f} rev/s of spin")
     if "throw.launch_angle_deg" in throw:
         theta = throw["throw.launch_angle_deg"]
-        parts.append(f"laid over {90 - theta:.0f}° from vertical (launch angle {theta:.0f}°)")
+        parts.append(
+            f"laid over {layover_deg(theta):.0f}° from vertical (launch angle {theta:.0f}°)"
+        )
     if "throw.elevation_deg" in throw:
         parts.append(f"aimed {throw['throw.elevation_deg']:.0f}° above the horizon")
     if "throw.disc_aoa_deg" in throw:
