@@ -105,33 +105,65 @@ def from_outline_command(
 
 
 def _print_report(report: dict, title: str) -> None:
+    """The planform as a maker reads it: one row per arm (numbered from 1, as errors and the
+    drawing number them), lengths in mm, angles in degrees, every number rounded
+    (:func:`boomsim._format.number`)."""
     from rich.table import Table
 
+    from boomsim._format import number
+
     table = Table(title=title, header_style="bold")
-    for column in ("arm", "length mm", "azimuth °", "chord mm root→tip", "pitch °"):
+    columns = (
+        "arm",
+        "length\n[mm]",
+        "azimuth\n[°]",
+        "sweep\n[°]",
+        "coning\n[°]",
+        "chord [mm]\nroot → tip",
+        "pitch [°]\nroot → tip",
+    )
+    for column in columns:
         table.add_column(column, justify="right")
     for i, arm in enumerate(report["arms"]):
         tip = arm.get("tip_chord_m", arm["root_chord_m"])
+        pitch = arm.get("root_pitch_deg", 0.0)
+        tip_pitch = arm.get("tip_pitch_deg", pitch)
         table.add_row(
             str(i + 1),
-            f"{arm['length_m'] * 1000:.1f}",
-            f"{arm['azimuth_deg']:.1f}",
-            f"{arm['root_chord_m'] * 1000:.1f} → {tip * 1000:.1f}",
-            f"{arm.get('root_pitch_deg', 0.0):g}",
+            number(arm["length_m"] * 1000),
+            number(arm["azimuth_deg"]),
+            number(arm.get("sweep_deg", 0.0)),
+            number(arm.get("coning_deg", 0.0)),
+            f"{number(arm['root_chord_m'] * 1000)} → {number(tip * 1000)}",
+            f"{number(pitch, 3)} → {number(tip_pitch, 3)}",
         )
     out.print(table)
+    for line in _report_lines(report):
+        out.print(line, soft_wrap=True)
+
+
+def _report_lines(report: dict) -> list[str]:
+    """The whole boomerang in three lines: size and mass, centre of mass, inertia."""
+    from boomsim._format import number
+
     i = report["inertia_kgm2"]
     com = report["com_m"]
+    span_mm = report["span_m"] * 1000
     n = len(report.get("masses") or ())
-    added = f" (with {n} added, {report['added_mass_kg'] * 1000:.1f} g)" if n else ""
-    out.print(
-        f"{report['handedness']}-handed · span {report['span_m'] * 1000:.0f} mm · "
-        f"area {report['area_m2'] * 1e4:.1f} cm² · mass {report['mass_kg'] * 1000:.1f} g{added} · "
-        f"centre of mass ({com[0] * 1000:.1f}, {com[1] * 1000:.1f}) mm · "
-        f"I_xx {i[0][0]:.3g}, I_yy {i[1][1]:.3g}, I_zz {i[2][2]:.3g}, I_xy {i[0][1]:.3g} kg m² "
-        f"({report['mass_source']})",
-        highlight=False,
+    added = f" (with {n} added, {number(report['added_mass_kg'] * 1000)} g)" if n else ""
+    scale = max(abs(i[k][k]) for k in range(3))  # an off-diagonal of 1e-19 is rounding: 0
+    inertia = ", ".join(
+        f"{name} {number(i[a][b], 3, scale=scale)}"
+        for name, a, b in (("I_xx", 0, 0), ("I_yy", 1, 1), ("I_zz", 2, 2), ("I_xy", 0, 1))
     )
+    centre = ", ".join(number(c * 1000, 3, scale=span_mm) for c in com[:2])
+    return [
+        f"{report['handedness']}-handed · span {number(span_mm)} mm · "
+        f"area {number(report['area_m2'] * 1e4)} cm² · mass {number(report['mass_kg'] * 1000)} g"
+        f"{added}",
+        f"centre of mass ({centre}) mm from the reference point",
+        f"inertia [kg·m²]: {inertia} ({report['mass_source']})",
+    ]
 
 
 def show_command(

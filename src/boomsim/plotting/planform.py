@@ -14,6 +14,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import FancyArrowPatch, Polygon
 
+from boomsim._format import number
+
 __all__ = ["plot_planform", "save_planform_plot"]
 
 _MM = 1000.0
@@ -73,9 +75,9 @@ def _draw_arm(ax, arm: dict[str, Any], index: int, com: np.ndarray) -> None:
     outward = tip - root
     outward /= max(float(np.hypot(*outward)), 1e-12)
     ax.annotate(
-        f"arm {index + 1}",
+        f"arm {index + 1}\n{_bends(arm)}",
         tip,
-        xytext=tuple(22 * outward),
+        xytext=tuple(34 * outward),
         textcoords="offset points",
         ha="center",
         va="center",
@@ -83,10 +85,23 @@ def _draw_arm(ax, arm: dict[str, Any], index: int, com: np.ndarray) -> None:
         color=_ARM,
     )
     tip_chord = arm.get("tip_chord_m", arm["root_chord_m"])
-    chords = f"chord {arm['root_chord_m'] * _MM:.0f}→{tip_chord * _MM:.0f} mm"
+    chords = f"chord {number(arm['root_chord_m'] * _MM, 3)}→{number(tip_chord * _MM, 3)} mm"
     _dimension(
-        ax, root, tip, f"{arm['length_m'] * _MM:.0f} mm, {chords}", -0.9 * arm["root_chord_m"] * _MM
+        ax,
+        root,
+        tip,
+        f"{number(arm['length_m'] * _MM, 3)} mm, {chords}",
+        -0.9 * arm["root_chord_m"] * _MM,
     )
+
+
+def _bends(arm: dict[str, Any]) -> str:
+    """What the top view cannot show: the arm's coning (dihedral) and its pitch, root → tip
+    (the twist), as ``coning 2°, pitch 5°→3°``."""
+    root = arm.get("root_pitch_deg", 0.0)
+    tip = arm.get("tip_pitch_deg", root)
+    pitch = f"{number(root, 3)}°" if tip == root else f"{number(root, 3)}°→{number(tip, 3)}°"
+    return f"coning {number(arm.get('coning_deg', 0.0), 3)}°, pitch {pitch}"
 
 
 def plot_planform(report: dict[str, Any], ax=None):
@@ -127,15 +142,17 @@ def plot_planform(report: dict[str, Any], ax=None):
     ax.set_xlim(lo[0] - margin, hi[0] + margin)
     ax.set_ylim(lo[1] - margin, hi[1] + margin)
     ax.set_aspect("equal")
-    ax.set_xlabel("x [mm]")
-    ax.set_ylabel("y [mm]")
+    ax.set_xlabel("body x [mm], seen from the top")
+    ax.set_ylabel("body y [mm]")
     i = np.array(report["inertia_kgm2"])
+    scale = float(np.max(np.abs(np.diag(i))))  # an I_xy of 1e-19 beside it is rounding: 0
     turn = "counter-clockwise" if report["handedness"] == "right" else "clockwise"
     ax.set_title(
         f"{report['description'] or 'planform'}\n{report['handedness']}-handed, seen from the "
-        f"top, spins {turn} (arrow)\nspan {report['span_m'] * _MM:.0f} mm · "
-        f"{report['mass_kg'] * 1000:.1f} g · I_z {i[2, 2]:.3g} kg m² · "
-        f"I_x {i[0, 0]:.3g}, I_y {i[1, 1]:.3g}, I_xy {i[0, 1]:.3g} kg m²",
+        f"top, spins {turn} (arrow)\nspan {number(report['span_m'] * _MM)} mm · "
+        f"{number(report['mass_kg'] * 1000)} g · I_z {number(i[2, 2], 3)} kg·m² · "
+        f"I_x {number(i[0, 0], 3)}, I_y {number(i[1, 1], 3)}, "
+        f"I_xy {number(i[0, 1], 3, scale=scale)} kg·m²",
         fontsize=9,
     )
     ax.legend(loc="best", fontsize=8, framealpha=0.85)
@@ -149,6 +166,6 @@ def save_planform_plot(report: dict[str, Any], path: str | Path, dpi: int = 130)
     fig, ax = plt.subplots(figsize=(7.0, 6.5))
     plot_planform(report, ax=ax)
     fig.tight_layout()
-    fig.savefig(path, dpi=dpi)
+    fig.savefig(path, dpi=dpi, bbox_inches="tight")  # the arms' labels may lie outside the axes
     plt.close(fig)
     return path
