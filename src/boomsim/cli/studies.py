@@ -378,6 +378,8 @@ def _percentile_table(result):
     from rich import box
     from rich.table import Table
 
+    from boomsim._format import number
+
     pct = result.percentiles
     table = Table(
         title=f"boomsim montecarlo: {result.n} throws, seed {result.seed}",
@@ -389,7 +391,7 @@ def _percentile_table(result):
         table.add_column(column, justify="right", no_wrap=True)
     for key, row in pct.iterrows():
         cells = [f"{int(row['n'])}"]
-        cells += [f"{v:.4g}" if math.isfinite(v) else "—" for v in row.drop("n")]
+        cells += [number(v) for v in row.drop("n")]  # NaN: —
         table.add_row(str(key), *cells)
     return table
 
@@ -442,21 +444,35 @@ def tune(
     if json_out:
         print_json({k: _json_safe(v) for k, v in result.summary().items()})
     else:
-        from rich.table import Table
-
-        table = Table(title="tuned values")
-        table.add_column("key")
-        table.add_column("start", justify="right")
-        table.add_column("tuned", justify="right")
-        table.add_column("bounds", justify="right")
-        for key, value in result.values.items():
-            lo, hi = result.bounds[key]
-            table.add_row(key, f"{result.start[key]:.4g}", f"{value:.4g}", f"{lo:g} – {hi:g}")
-        out.print(table)
+        out.print(_tuned_table(result))
         out.print(summary_table(result.flight.summary(), f"boomsim tune: {result.flight.status}"))
         note(result.message)
     if not result.success:
         raise typer.Exit(code=EXIT_FAILED)
+
+
+def _tuned_table(result):
+    """The tuned keys, labelled with their units, and the layover beside a launch angle."""
+    from rich.table import Table
+
+    from boomsim._format import key_label, layover_deg, number
+
+    table = Table(title="tuned values", header_style="bold")
+    for column, justify in (("", "left"), ("start", "right"), ("tuned", "right")):
+        table.add_column(column, justify=justify)
+    table.add_column("bounds", justify="right")
+    table.add_column("key (--free, --bounds)")
+    for key, value in result.values.items():
+        lo, hi = result.bounds[key]
+        start = result.start[key]
+        table.add_row(
+            key_label(key), number(start), number(value), f"{number(lo)} – {number(hi)}", key
+        )
+        if key == "throw.launch_angle_deg":
+            span = f"{number(layover_deg(hi))} – {number(layover_deg(lo))}"
+            row = ("layover, 90° − θ [°]", number(layover_deg(start)), number(layover_deg(value)))
+            table.add_row(*row, span, "")
+    return table
 
 
 def register(app: typer.Typer) -> None:
