@@ -1,0 +1,330 @@
+"""Tuning advice: what to bend, weight or throw differently, found by flying each change.
+
+:func:`advise` flies the base config, then each adjustment a maker or a thrower can make
+(:mod:`boomsim.studies._advise_adjust`: per-arm coning and twist, a tip weight on each arm, the
+layover, elevation, aim off the wind, spin and speed), and ranks them by what they do to the
+outcome the user cares about (:data:`SYMPTOMS`): how close it comes back, where it lands along
+and across the line of the throw, how high it climbs, whether it stays up until it comes back,
+the size of its loop, its time aloft. Nothing is looked up: every effect is the difference of two
+flights. The 6-DOF model answers for a boomerang with a planform (arms or a preset) unless
+``model="paper"`` asks otherwise; radial blades fly the config's model.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from boomsim.config import Config, ConfigError, override
+from boomsim.flight import Flight
+from boomsim.models.common import GAVE_UP
+from boomsim.studies._advise_adjust import KINDS, STEPS, Adjustment, adjustments, has_planform
+from boomsim.studies._advise_goals import (
+    SYMPTOMS,
+    Goal,
+    Outcome,
+    model_check,
+    outcome,
+    symptom_check,
+)
+
+__all__ = ["KINDS", "STEPS", "SYMPTOMS", "Advice", "AdviceResult", "Outcome", "advise", "outcome"]
+
+
+@dataclass(frozen=True)
+class Advice:
+    """One adjustment, flown.
+
+    Attributes
+    ----------
+    kind, action : str
+        The adjustment (:data:`KINDS`) and what to do ("bend arm 2's tip up 3°").
+    arm : int or None
+        The arm it changes (1-based), for the per-arm adjustments.
+    effect : str
+        What it does to the outcome ranked by ("it lands 2.1 m nearer along the throw (…)"), or
+        why it could not be flown.
+    gain : float
+        The change of the ranked outcome, positive when better [m, or s for time aloft]; NaN
+        when it could not be flown.
+    after : Outcome or None
+        The adjusted flight's outcome.
+    config : Config or None
+        The adjusted config (None when the change leaves a key's range).
+    flight : Flight or None
+    error : str or None
+        Why it could not be flown (a key's range, the solver gave up).
+    """
+
+    kind: str
+    action: str
+    arm: int | None
+    effect: str
+    gain: float
+    after: Outcome | None
+    config: Config | None = field(repr=False, default=None)
+    flight: Flight | None = field(repr=False, default=None)
+    error: str | None = None
+
+    @property
+    def sentence(self) -> str:
+        """``"<action>: <effect>"``, one plain sentence."""
+        return f"{self.action}: {self.effect}"
+
+
+@dataclass(frozen=True)
+class AdviceResult:
+    """The outcome of :func:`advise`; :meth:`to_dict` has the JSON keys of ``boomsim advise``.
+
+    Attributes
+    ----------
+    symptom : str or None
+        What the user wants fixed (:data:`SYMPTOMS`), None for "comes back closer".
+    ranked_by : str
+        The outcome ranked by, in words.
+    model : str
+        The model that flew every throw ("bet" or "paper").
+    model_note : str
+        Why that model (a planform answered by the 6-DOF model), or "".
+    base : Outcome
+    base_flight : Flight
+    advice : tuple of Advice
+        Best first; those that could not be flown last.
+    note : str
+        When the base throw does not show the symptom (the ranking stands), else "".
+    """
+
+    symptom: str | None
+    ranked_by: str
+    model: str
+    model_note: str
+    base: Outcome
+    base_flight: Flight
+    advice: tuple[Advice, ...]
+    note: str = ""
+
+    @property
+    def flights(self) -> int:
+        """Flights flown: the base and each adjustment that could be built."""
+        return 1 + sum(a.flight is not None for a in self.advice)
+
+    def rows(self) -> list[dict[str, Any]]:
+        """One row per adjustment, best first: rank, kind, arm, action, gain, effect, sentence,
+        and the adjusted flight's outcome (``miss_m``, …, None where it could not be flown)."""
+        out = []
+        for rank, a in enumerate(self.advice, start=1):
+            after = (
+                a.after.to_dict() if a.after is not None else dict.fromkeys(Outcome.__annotations__)
+            )
+            gain = a.gain if math.isfinite(a.gain) else None
+            out.append(
+                {
+                    "rank": rank,
+                    "kind": a.kind,
+                    "arm": a.arm,
+                    "action": a.action,
+                    "gain": gain,
+                    "effect": a.effect,
+                    "sentence": a.sentence,
+                    **after,
+                    "error": a.error,
+                }
+            )
+        return out
+
+    def to_pandas(self):
+        """The table of :meth:`rows` as a DataFrame."""
+        import pandas as pd
+
+        return pd.DataFrame(self.rows())
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready: symptom, ranked_by, model, model_note, note, base, advice (the rows)."""
+        return {
+            "symptom": self.symptom,
+            "ranked_by": self.ranked_by,
+            "model": self.model,
+            "model_note": self.model_note,
+            "note": self.note,
+            "flights": self.flights,
+            "base": self.base.to_dict(),
+            "advice": self.rows(),
+        }
+
+
+def choose_model(config: Config, model: str | None) -> tuple[str, str]:
+    """The model that answers, and why (the 6-DOF model for a planform unless asked)."""
+    if model is not None:
+        if model not in ("paper", "bet"):
+            raise ConfigError(f"model = {model!r}: allowed paper, bet")
+        return model, ""
+    if has_planform(config) and config.model.name != "bet":
+        return "bet", (
+            "the boomerang has a planform (arms or a preset), so the 6-DOF model answered, "
+            "which flies its coning, twist and tip weights (ask for model paper to use the "
+            "paper's averaged model, which ignores them)"
+        )
+    return config.model.name, ""
+
+
+def _check(symptom: Any, kinds: Any, steps: Any) -> tuple[str, ...]:
+    if symptom not in SYMPTOMS:
+        names = ", ".join(k for k in SYMPTOMS if k is not None)
+        raise ValueError(f"symptom = {symptom!r}: unknown (allowed: {names})")
+    if isinstance(kinds, str):
+        kinds = tuple(k.strip() for k in kinds.split(",") if k.strip())
+    kinds = tuple(kinds)
+    bad = [k for k in kinds if k not in KINDS]
+    if bad or not kinds:
+        raise ValueError(
+            f"adjustments = {', '.join(map(str, bad)) or 'none'}: allowed {', '.join(KINDS)}"
+        )
+    for key, value in dict(steps or {}).items():
+        if key not in STEPS:
+            raise ValueError(f"steps: {key!r} is not an adjustment (allowed: {', '.join(KINDS)})")
+        ok = isinstance(value, int | float) and not isinstance(value, bool)
+        if not ok or not math.isfinite(value) or value <= 0:
+            raise ValueError(f"steps[{key!r}] = {value!r}: allowed range (0, inf)")
+    return kinds
+
+
+def _fly_all(configs: Sequence[Config | None], progress) -> list[Flight | Exception | None]:
+    """Fly each config on a thread per core (the compiled flights release the GIL)."""
+    import numba
+
+    from boomsim.simulate import simulate
+
+    total = len(configs)
+    done = [0]
+    if progress is not None:
+        progress(0, total)
+
+    def fly(config: Config | None) -> Flight | Exception | None:
+        try:
+            return None if config is None else simulate(config)
+        except (ValueError, ArithmeticError) as exc:  # a case never stops the advice
+            return exc
+        finally:
+            done[0] += 1
+            if progress is not None:
+                progress(done[0], total)
+
+    with warnings.catch_warnings():  # the flights' warnings stay on each Flight
+        warnings.simplefilter("ignore")
+        threads = min(numba.get_num_threads(), total)
+        if threads < 2:
+            return [fly(c) for c in configs]
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(max_workers=threads, thread_name_prefix="boomsim-advise") as pool:
+            return list(pool.map(fly, configs))
+
+
+def _built(adjustment: Adjustment, base: Config) -> Config | str:
+    try:
+        return adjustment.build(base)
+    except ValueError as exc:  # ConfigError: the change leaves a key's range
+        return str(exc).splitlines()[0]
+
+
+def _advice(adj: Adjustment, built: Config | str, flown: Any, base: Outcome, goal: Goal) -> Advice:
+    if isinstance(built, str) or not isinstance(flown, Flight):
+        why = built if isinstance(built, str) else str(flown).splitlines()[0]
+        return Advice(
+            adj.kind, adj.action, adj.arm, f"not possible ({why})", math.nan, None, error=why
+        )
+    after = outcome(flown)
+    if after.end_reason in GAVE_UP:
+        why = f"the solver gave up ({after.end_reason})"
+        return Advice(
+            adj.kind, adj.action, adj.arm, f"no answer: {why}", math.nan, after, built, flown, why
+        )
+    gain = _gain(goal, base, after)
+    return Advice(adj.kind, adj.action, adj.arm, goal.words(base, after), gain, after, built, flown)
+
+
+def _gain(goal: Goal, base: Outcome, after: Outcome) -> float:
+    """The change of the ranked outcome [m or s], positive when better: for ``hits-ground``
+    the change of the height where it comes back (0 on the ground), else the first score."""
+    a, b = goal.score(base), goal.score(after)
+    if len(a) == 1:
+        return float(b[0] - a[0])
+    return float(b[1] - a[1]) if b[1] != a[1] else float(b[2] - a[2])
+
+
+def advise(
+    config: Config,
+    symptom: str | None = None,
+    *,
+    model: str | None = None,
+    kinds: Sequence[str] | str = KINDS,
+    steps: Mapping[str, float] | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> AdviceResult:
+    """Fly each adjustment of ``config`` and rank them by ``symptom`` (module docstring).
+
+    Parameters
+    ----------
+    config : Config
+        The boomerang and the throw as the user throws it.
+    symptom : str, optional
+        What is wrong (:data:`SYMPTOMS`): ``lands-short``, ``lands-long``, ``lands-left``,
+        ``lands-right``, ``too-high``, ``too-low``, ``hits-ground``, ``too-big-loop``,
+        ``short-flight``, ``no-return``; default: rank by how close it comes back.
+    model : {"paper", "bet"}, optional
+        The model; default the 6-DOF model for a planform, else the config's.
+    kinds : sequence of str
+        The kinds of adjustment to try (default all of :data:`KINDS`).
+    steps : mapping of str to float, optional
+        Sizes of the adjustments, per kind (default :data:`STEPS`: degrees, kg, fractions).
+    progress : callable, optional
+        ``progress(done, total)`` after every flight.
+
+    Returns
+    -------
+    AdviceResult
+    """
+    if not isinstance(config, Config):
+        raise TypeError(f"advise expects a boomsim Config, got {type(config).__name__}")
+    kinds = _check(symptom, kinds, steps)
+    name, model_note = choose_model(config, model)
+    base_config = override(config, {"model.name": name}) if name != config.model.name else config
+    goal = SYMPTOMS[symptom]
+    todo = adjustments(base_config, name, kinds, steps)
+    built = [_built(a, base_config) for a in todo]
+    flown = _fly_all(
+        [base_config, *(b if isinstance(b, Config) else None for b in built)], progress
+    )
+    base_flight = flown[0]
+    if not isinstance(base_flight, Flight):
+        raise ValueError(f"the base throw could not be flown: {base_flight}")
+    base = outcome(base_flight)
+    if base.end_reason in GAVE_UP:
+        raise ValueError(
+            f"the base throw did not fly: the solver gave up ({base.end_reason}: "
+            f"{base_flight.message}); check the design and the solver settings"
+        )
+    items = [_advice(a, b, f, base, goal) for a, b, f in zip(todo, built, flown[1:], strict=True)]
+    order = sorted(
+        range(len(items)),
+        key=lambda i: (items[i].after is None or items[i].error is not None, *_neg(goal, items[i])),
+    )
+    return AdviceResult(
+        symptom=symptom,
+        ranked_by=goal.what,
+        model=name,
+        model_note=model_note,
+        base=base,
+        base_flight=base_flight,
+        advice=tuple(items[i] for i in order),
+        note=" ".join(n for n in (symptom_check(symptom, base), model_check(symptom, name)) if n),
+    )
+
+
+def _neg(goal: Goal, item: Advice) -> tuple[float, ...]:
+    if item.after is None or item.error is not None:
+        return (0.0,)
+    return tuple(-v for v in goal.score(item.after))
