@@ -1,9 +1,10 @@
 """Small HTML pieces shared by the notebook views (``_repr_html_``) and the ``--report`` pages.
 
-Pure text: no plotting library, no boomsim import, so that the result classes at every layer
-(:class:`~boomsim.flight.Flight`, the studies' results) can show themselves in Jupyter without
-pulling in matplotlib or plotly. Every piece of user text (a config's description, a key, a
-message) goes through :func:`html.escape` here, never by hand at the call site.
+Pure text: no plotting library, no boomsim import but the pure :mod:`boomsim._format`, so that
+the result classes at every layer (:class:`~boomsim.flight.Flight`, the studies' results) can
+show themselves in Jupyter without pulling in matplotlib or plotly. Every piece of user text (a
+config's description, a key, a message) goes through :func:`html.escape` here, never by hand at
+the call site.
 """
 
 from __future__ import annotations
@@ -15,6 +16,8 @@ from typing import Any
 
 import numpy as np
 
+from boomsim._format import number
+
 __all__ = ["cell", "html_table", "top_view_svg", "view"]
 
 #: Inline style of the notebook tables: compact, readable on a light or a dark theme.
@@ -24,13 +27,14 @@ _KEY_STYLE = "padding:1px 8px;text-align:left;font-family:monospace"
 
 
 def cell(value: Any) -> str:
-    """A value as a table cell's text (escaped): floats to 4 significant digits, None as —."""
+    """A value as a table cell's text (escaped): floats to 4 significant digits
+    (:func:`boomsim._format.number`, never ``-0``), None as —."""
     if value is None or (isinstance(value, float) and not math.isfinite(value)):
         return "—"
     if isinstance(value, bool | np.bool_):
         return "true" if value else "false"
     if isinstance(value, float | np.floating):
-        return f"{float(value):.4g}"
+        return number(float(value))  # the CLI's tables round the same way
     return html.escape(str(value))
 
 

@@ -210,7 +210,8 @@ class Flight:
         from boomsim._html import html_table, top_view_svg, view
 
         s = self.series
-        table = html_table(self.summary().items(), ("key", "value"))
+        rows = [(k, SUMMARY_LABELS.get(k, k), v) for k, v in self.summary().items()]
+        table = html_table(rows, ("key", "quantity", "value"))
         title = f"Flight ({self.config.model.name} model): {self.status}"
         return view(title, table, top_view_svg(s["x_m"], s["y_m"]), note=self.message)
 

@@ -29,7 +29,7 @@ from boomsim._html import html_table
 from boomsim._io import atomic_file
 from boomsim._version import __version__
 from boomsim.config import Config, dump_toml
-from boomsim.flight import Flight
+from boomsim.flight import SUMMARY_LABELS, Flight
 
 __all__ = ["DATA_ID", "Report", "flight_figures", "flight_report"]
 
@@ -125,8 +125,12 @@ class Report:
             self.figure(fig)
         labels = list(summaries)
         keys = next(iter(summaries.values())).keys() if summaries else ()
-        rows = [(key, *(summaries[label][key] for label in labels)) for key in keys]
-        self.heading("Summary").table(rows, ("key", *labels), table_id="boomsim-summary")
+        rows = [
+            (key, SUMMARY_LABELS.get(key, key), *(summaries[label][key] for label in labels))
+            for key in keys
+        ]
+        header = ("key", "quantity", *labels)
+        self.heading("Summary").table(rows, header, table_id="boomsim-summary")
         for label, flight in flights.items():
             self.text(f"{label}: {flight.message}")
         if configs:
