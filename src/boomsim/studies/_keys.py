@@ -1,0 +1,241 @@
+"""Keys a search may vary, checked against the config's schema, and a safe way to set them.
+
+A key is a dotted config key ``table.key`` (``throw.spin_hz``, ``boomerang.mass_kg``) or a key
+of one entry of a list table of the boomerang: ``boomerang.arms[1].coning_deg`` (the second arm),
+``boomerang.arms[*].tip_pitch_deg`` (every arm alike), ``boomerang.masses[0].mass_kg``.
+
+:func:`boomsim.override` only knows ``table.key``: an arm is one entry of the ``boomerang.arms``
+list, so ``boomerang.arms[0].coning_deg`` is three parts, not two, and ``sweep`` refuses it.
+:func:`changes_for` turns such keys into the whole ``boomerang`` table of a copy — every arm
+(a preset's arms written out), the mass, thickness and added masses kept — so that the case is
+still ``override(base, changes)`` and runs on every backend; :func:`set_keys` applies them.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import typing
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import annotated_types
+
+from boomsim._config_boomerang import AddedMass, Arm
+from boomsim.config import Config, ConfigError, override
+
+__all__ = ["KeySpec", "changes_for", "key_spec", "set_keys"]
+
+#: The list tables of ``boomerang`` whose entries' keys may be set, and their entry's schema.
+_LISTS: dict[str, Any] = {"arms": Arm, "masses": AddedMass}
+
+
+_LIST_KEY = re.compile(r"^boomerang\.(\w+)\[\s*(\*|\d+)\s*\]\.(\w+)$")
+#: Names a maker may reach for, and the key boomsim calls them.
+_ALIASES = {
+    "dihedral_deg": "dihedral is coning_deg here (tip toward the upper side)",
+    "twist_deg": "twist is set by tip_pitch_deg (against root_pitch_deg)",
+}
+
+
+@dataclass(frozen=True)
+class KeySpec:
+    """One varied key: where it lives and the range its schema allows.
+
+    Attributes
+    ----------
+    key : str
+        As given (``boomerang.arms[*].coning_deg``).
+    table, name : str
+        The config table (``boomerang``) and the key's own name (``coning_deg``).
+    entries : str or None
+        ``"arms"`` or ``"masses"`` for a key of a list table's entries, else None.
+    index : int or None
+        The entry (0-based), or None for every entry (``[*]``) or a plain key.
+    integer : bool
+        A whole-number key (``boomerang.blades``).
+    low, high : float
+        The schema's bounds (``-inf``/``inf`` when open).
+    low_open, high_open : bool
+        Whether the bound itself is excluded (``gt`` rather than ``ge``).
+    """
+
+    key: str
+    table: str
+    name: str
+    entries: str | None = None
+    index: int | None = None
+    integer: bool = False
+    low: float = -math.inf
+    high: float = math.inf
+    low_open: bool = False
+    high_open: bool = False
+
+    def allowed(self) -> str:
+        """The allowed range as text: ``[-45, 45]``, ``(0, 1]``."""
+        lo = "(" if self.low_open or math.isinf(self.low) else "["
+        hi = ")" if self.high_open or math.isinf(self.high) else "]"
+        return f"{lo}{self.low:g}, {self.high:g}{hi}"
+
+    def check_range(self, low: float, high: float, shown: str) -> None:
+        """A ConfigError naming the key unless ``low < high`` lies within the schema's range."""
+        if not (math.isfinite(low) and math.isfinite(high) and low < high):
+            raise ConfigError(f"{shown}: need finite LO < HI (got {low:g}:{high:g})")
+        below = low < self.low or (self.low_open and low == self.low)
+        above = high > self.high or (self.high_open and high == self.high)
+        if below or above:
+            raise ConfigError(f"{shown}: {self.key} allows {self.allowed()}")
+
+
+def _numeric(annotation: Any) -> str | None:
+    """``"float"``, ``"int"`` or None (not a number) for a field's annotation."""
+    kinds = {annotation, *typing.get_args(annotation)}
+    if bool in kinds:
+        return None
+    if float in kinds:
+        return "float"
+    if int in kinds:
+        return "int"
+    return None
+
+
+def _spec(key: str, table: str, name: str, field: Any, entries=None, index=None) -> KeySpec:
+    kind = _numeric(field.annotation)
+    if kind is None:
+        raise ConfigError(f"{key}: not a number to vary ({field.description or 'text or list'})")
+    low, high, low_open, high_open = -math.inf, math.inf, False, False
+    for item in field.metadata:
+        if isinstance(item, annotated_types.Gt):
+            low, low_open = float(item.gt), True
+        elif isinstance(item, annotated_types.Ge):
+            low = float(item.ge)
+        elif isinstance(item, annotated_types.Lt):
+            high, high_open = float(item.lt), True
+        elif isinstance(item, annotated_types.Le):
+            high = float(item.le)
+    return KeySpec(key, table, name, entries, index, kind == "int", low, high, low_open, high_open)
+
+
+def _entries(config: Config, entries: str) -> list[dict[str, Any]]:
+    return list(expanded_boomerang(config).get(entries) or [])
+
+
+def key_spec(key: str, config: Config) -> KeySpec:
+    """The :class:`KeySpec` of ``key`` in ``config``, or a ConfigError naming what is allowed.
+
+    Raises
+    ------
+    ConfigError
+        An unknown table, key, list or arm field; an entry index the config does not have; a
+        key that is not a number (a section name).
+    """
+    if not isinstance(key, str) or not key.strip():
+        raise ConfigError(f"{key!r}: a key is table.key or boomerang.arms[I].key")
+    key = key.strip()
+    match = _LIST_KEY.match(key)
+    if match:
+        return _list_spec(key, config, *match.groups())
+    if "[" in key:
+        raise ConfigError(
+            f"{key}: an entry key is boomerang.arms[I].key or boomerang.arms[*].key "
+            "(I from 0; * is every arm)"
+        )
+    parts = key.split(".")
+    tables = ", ".join(Config.model_fields)
+    if len(parts) != 2 or parts[0] not in Config.model_fields:
+        raise ConfigError(f"{key}: keys are <table>.<key> with table one of {tables}")
+    table, name = parts
+    fields = Config.model_fields[table].annotation.model_fields  # type: ignore[union-attr]
+    if name not in fields:
+        raise ConfigError(f"{key}: unknown key (allowed in table {table}: {', '.join(fields)})")
+    if table == "boomerang" and name in _LISTS:
+        raise ConfigError(
+            f"{key}: vary one key of its entries, e.g. boomerang.{name}[0].KEY or "
+            f"boomerang.{name}[*].KEY"
+        )
+    return _spec(key, table, name, fields[name])
+
+
+def _list_spec(key: str, config: Config, entries: str, index: str, name: str) -> KeySpec:
+    schemas = _LISTS
+    if entries not in schemas:
+        raise ConfigError(
+            f"{key}: boomerang.{entries} is not a list of entries (allowed: arms, masses)"
+        )
+    fields = schemas[entries].model_fields
+    if name not in fields:
+        hint = f"; {_ALIASES[name]}" if name in _ALIASES else ""
+        raise ConfigError(
+            f"{key}: unknown key of boomerang.{entries} (allowed: {', '.join(fields)}{hint})"
+        )
+    have = len(_entries(config, entries))
+    if have == 0:
+        where = (
+            "boomerang.arms or boomerang.preset" if entries == "arms" else "[[boomerang.masses]]"
+        )
+        raise ConfigError(f"{key}: the config has no boomerang.{entries} (give them: {where})")
+    at = None if index == "*" else int(index)
+    if at is not None and at >= have:
+        raise ConfigError(
+            f"{key}: the config has {have} {entries} (index 0 to {have - 1}, or * for all)"
+        )
+    return _spec(key, "boomerang", name, fields[name], entries, at)
+
+
+def expanded_boomerang(config: Config) -> dict[str, Any]:
+    """The ``boomerang`` table of ``config`` with a preset written out as its arms (a copy)."""
+    data = config.to_dict()["boomerang"]
+    if config.boomerang.preset is None:
+        return data
+    from boomsim.geometry.planform import preset_table
+
+    table = dict(preset_table(config.boomerang.preset))
+    table.update({k: v for k, v in data.items() if k != "preset"})
+    return table
+
+
+def changes_for(config: Config, values: Mapping[str, Any], specs: Mapping[str, KeySpec]) -> dict:
+    """The ``override`` changes that set ``values`` (keyed like ``specs``) on ``config``.
+
+    Plain keys pass through. Entry keys become the whole ``boomerang`` table (every arm, the
+    mass, the thickness, the added masses) with only the named entries' keys changed: setting
+    the arms replaces the planform in :func:`boomsim.override`, so nothing of it may be left out.
+    """
+    plain: dict[str, Any] = {}
+    listed = []
+    for key, value in values.items():
+        spec = specs[key]
+        value = round(value) if spec.integer else float(value)
+        if spec.entries is None:
+            plain[key] = value
+        else:
+            listed.append((spec, value))
+    if not listed:
+        return plain
+    table = expanded_boomerang(config)
+    for entries in {spec.entries for spec, _ in listed}:
+        table[entries] = [dict(entry) for entry in table[entries]]
+    for spec, value in listed:
+        rows = table[spec.entries]
+        for i in range(len(rows)) if spec.index is None else (spec.index,):
+            rows[i][spec.name] = value
+    changes = {f"boomerang.{k}": v for k, v in table.items()}
+    changes.update(plain)
+    return changes
+
+
+def set_keys(config: Config, values: Mapping[str, Any]) -> Config:
+    """A copy of ``config`` with ``values`` set; keys as in the module docstring.
+
+    >>> set_keys(config, {"boomerang.arms[1].coning_deg": 3.0})  # bend arm 2's tip up 3°
+
+    Raises
+    ------
+    ConfigError
+        A bad key (naming it and what is allowed) or a value its schema refuses.
+    """
+    if not isinstance(config, Config):
+        raise TypeError(f"set_keys: config must be a boomsim Config, got {type(config).__name__}")
+    specs = {key: key_spec(key, config) for key in values}
+    return override(config, changes_for(config, values, specs))

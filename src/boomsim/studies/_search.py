@@ -1,0 +1,233 @@
+"""The evaluation side of :func:`boomsim.studies.optimize.optimize`: a generation of designs
+flown as one batch of the study engine, scored, and stored for resume.
+
+:class:`Evaluator` is the ``workers=`` map handed to ``scipy.optimize.differential_evolution``:
+it gets a whole generation at once, answers the designs already evaluated from its cache (the
+store of an earlier run, with ``resume``), builds each new design's cases (its nominal throw, and
+a thrower's dispersed throws of it for a catch rate), flies them all through
+:func:`boomsim.studies._engine.execute` on the chosen backend, and scores each design
+(:func:`boomsim.studies._objectives.score`).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import warnings
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from boomsim.config import Config, ConfigError, override
+from boomsim.studies._engine import SUMMARY_KEYS, execute
+from boomsim.studies._keys import KeySpec, changes_for
+from boomsim.studies._objectives import PENALTY, Constraint, score
+from boomsim.studies.assess import CATCH_RADIUS_M, DISPERSION
+
+#: The columns of a flight's study row that a design's record keeps.
+ROW_KEYS = (*SUMMARY_KEYS, "x_return_m", "y_return_m", "error", "warnings")
+
+
+def py(value: Any) -> Any:
+    """A table cell as a plain Python value (NA and NaN → None)."""
+    if value is None or value is pd.NA:
+        return None
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+class Store:
+    """The evaluated designs of one optimisation in ``out`` (module docstring)."""
+
+    def __init__(self, out: Path, print_: str, definition: dict[str, Any]) -> None:
+        self.out, self.fingerprint, self.definition = Path(out), print_, definition
+        self.points = self.out / "points"
+
+    def open(self, resume: bool) -> pd.DataFrame | None:
+        meta = self.out / "study.json"
+        if meta.exists():
+            from boomsim._io import read_bounded_text
+
+            old = json.loads(read_bounded_text(meta, limit=1_000_000, what="study metadata"))
+            if not resume:
+                raise ConfigError(
+                    f"--out {self.out}: holds an earlier optimisation; pass --resume to re-use "
+                    "its evaluated designs, or choose another --out"
+                )
+            if old.get("fingerprint") != self.fingerprint:
+                raise ConfigError(
+                    f"--out {self.out}: holds a different optimisation (other config, keys, "
+                    "objective, constraints or throws); remove it or choose another --out"
+                )
+            parts = sorted(self.points.glob("part-*.parquet"))
+            return pd.concat([pd.read_parquet(p) for p in parts]) if parts else None
+        self.points.mkdir(parents=True, exist_ok=True)
+        text = json.dumps({"fingerprint": self.fingerprint, **self.definition}, indent=2)
+        atomic(meta, lambda tmp: tmp.write_text(text))
+        return None
+
+    def write(self, frame: pd.DataFrame, batch: int) -> None:
+        path = self.points / f"part-{batch:06d}-{os.getpid()}.parquet"
+        atomic(path, lambda tmp: frame.to_parquet(tmp, index=False))
+
+
+def atomic(path: Path, write: Callable[[Path], Any]) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    write(tmp)
+    os.replace(tmp, path)
+
+
+@dataclass
+class Runner:
+    """Flies lists of cases through the study engine on one backend (a Dask client kept)."""
+
+    base: Config
+    backend: str
+    chunk_size: int
+    client: Any = None
+    flights: int = 0
+
+    def fly(self, cases: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+        rows: list[dict[str, Any] | None] = [None] * len(cases)
+
+        def on_chunk(frame: pd.DataFrame) -> None:
+            for record in frame.to_dict("records"):
+                rows[int(record["case"])] = {k: py(record[k]) for k in ROW_KEYS}
+
+        execute(
+            self.base,
+            [(i, dict(c)) for i, c in enumerate(cases)],
+            [],
+            backend=self.backend,
+            chunk_size=self.chunk_size,
+            scheduler=self.client,
+            on_chunk=on_chunk,
+        )
+        self.flights += len(cases)
+        return rows  # type: ignore[return-value]
+
+
+@dataclass
+class Evaluator:
+    """The ``workers=`` map of ``differential_evolution``: scores a generation as one batch."""
+
+    base: Config
+    specs: dict[str, KeySpec]
+    objective: Any
+    constraints: list[Constraint]
+    throws: np.ndarray  # standard-normal draws (n, keys) of the dispersion, or (0, 0)
+    throw_keys: tuple[str, ...]
+    runner: Runner
+    store: Store | None
+    cache: dict[tuple[float, ...], dict[str, Any]]
+    progress: Callable[[int, int], None] | None
+    budget: int
+    records: list[dict[str, Any]] = field(default_factory=list)
+    computed: int = 0
+    resumed: int = 0
+    generation: int = 0
+    seen: list[str] = field(default_factory=list)
+
+    def __call__(self, func: Any, xs: Any) -> list[float]:
+        return self.evaluate([np.asarray(x, dtype=float) for x in xs])
+
+    def one(self, x: np.ndarray) -> float:
+        """The score of one design (``differential_evolution``'s ``func``)."""
+        return self.evaluate([np.asarray(x, dtype=float)])[0]
+
+    def values(self, x: np.ndarray) -> dict[str, float]:
+        return {k: float(v) for k, v in zip(self.specs, x, strict=True)}
+
+    def evaluate(self, xs: list[np.ndarray]) -> list[float]:
+        keys = [tuple(float(v) for v in x) for x in xs]
+        new = [k for k in dict.fromkeys(keys) if k not in self.cache]
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            fresh = self._fly(new) if new else []
+        for w in caught:
+            if str(w.message) not in self.seen:
+                self.seen.append(str(w.message))
+        for k, record in zip(new, fresh, strict=True):
+            self.cache[k] = record
+        if self.store is not None and fresh:
+            self.store.write(pd.DataFrame(fresh), self.generation)
+        scores = []
+        for k in keys:
+            record = dict(self.cache[k])
+            record["eval"], record["generation"] = len(self.records), self.generation
+            self.records.append(record)
+            scores.append(float(record["score"]))
+        self.computed += len(new)
+        self.resumed += len(set(keys)) - len(new)
+        self.generation += 1
+        if self.progress is not None:
+            self.progress(len(self.records), self.budget)
+        return scores
+
+    def _fly(self, points: list[tuple[float, ...]]) -> list[dict[str, Any]]:
+        """Build each design's cases, fly them all as one batch, reduce them to records."""
+        cases: list[dict[str, Any]] = []
+        spans: list[tuple[int, int] | str] = []
+        masses: list[float | None] = []
+        for point in points:
+            values = self.values(np.array(point))
+            try:
+                change = changes_for(self.base, values, self.specs)
+                config = override(self.base, change)
+            except Exception as exc:  # a design the schema refuses is a failed design
+                spans.append(str(exc).splitlines()[0] or "the design failed")
+                masses.append(None)
+                continue
+            masses.append(float(config.boomerang.total_mass_kg))
+            first = len(cases)
+            cases.append(change)
+            for z in self.throws:
+                cases.append({**change, **self._dispersed(config, z)})
+            spans.append((first, len(cases)))
+        rows = self.runner.fly(cases) if cases else []
+        return [
+            self._record(point, span, mass, rows)
+            for point, span, mass in zip(points, spans, masses, strict=True)
+        ]
+
+    def _dispersed(self, config: Config, z: np.ndarray) -> dict[str, float]:
+        data = config.to_dict()["throw"]
+        out = {}
+        for key, dz in zip(self.throw_keys, z, strict=True):
+            mean = float(data[key.split(".")[1]])
+            kind, sd = DISPERSION[key]
+            out[key] = mean + dz * (sd * abs(mean) if kind == "relative" else sd)
+        return out
+
+    def _record(self, point, span, mass, rows) -> dict[str, Any]:
+        record: dict[str, Any] = dict(self.values(np.array(point)))
+        if isinstance(span, str):
+            metrics: dict[str, Any] = dict.fromkeys(ROW_KEYS)
+            metrics["error"], metrics["warnings"] = span, ""
+        else:
+            first, end = span
+            metrics = dict(rows[first])
+        metrics["mass_kg"] = mass
+        metrics["caught"] = bool(
+            metrics.get("returned")
+            and (metrics.get("miss_distance_m") or math.inf) <= CATCH_RADIUS_M
+        )
+        metrics["catch_rate"] = None
+        if len(self.throws) and not isinstance(span, str):
+            hits = [
+                bool(r["returned"]) and (r["miss_distance_m"] or math.inf) <= CATCH_RADIUS_M
+                for r in rows[first + 1 : end]
+            ]
+            metrics["catch_rate"] = float(np.mean(hits))
+        s, violation, value = score(self.objective, self.constraints, metrics)
+        record.update(objective=value, score=s, violation=violation, feasible=bool(s < PENALTY))
+        record.update(metrics)
+        return record
