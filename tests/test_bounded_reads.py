@@ -135,7 +135,7 @@ def test_an_arm_section_that_is_a_device_or_fifo_exits_2(tmp_path, section):
     (tmp_path / "arm.toml").write_text(ARM_CONFIG.format(section=section))
     result = run_cli("fly", "arm.toml", "--no-plots", cwd=tmp_path)
     assert result.returncode == 2, result.stderr[-2000:]
-    assert f"boomerang.arms[0].section = '{section}'" in result.stderr
+    assert f"boomerang.arms[0].section (arm 1) = '{section}'" in result.stderr
     assert "not a regular file" in result.stderr
 
 

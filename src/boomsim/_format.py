@@ -145,17 +145,27 @@ def key_label(key: str) -> str:
     return name.replace("_", " ")
 
 
-_ARM_KEY = re.compile(r"\bboomerang\.arms\[(\d+)\]((?:\.[A-Za-z_]\w*)*)(?![.\w\[]| \(arm )")
+#: The arrays of tables of a config, and what a table or drawing calls one of their items.
+_ITEMS = {"arms": "arm", "masses": "added mass"}
+_ITEM_KEY = re.compile(
+    r"\bboomerang\.(arms|masses)\[(\d+)\]((?:\.[A-Za-z_]\w*)*)(?![.\w\[]| \((?:arm|added mass) )"
+)
 
 
 def name_arms(message: str) -> str:
-    """Every ``boomerang.arms[i]…`` key of ``message`` followed by ``(arm i+1)``.
+    """Every ``boomerang.arms[i]…`` key of ``message`` followed by ``(arm i+1)``, and every
+    ``boomerang.masses[i]…`` by ``(added mass i+1)``.
 
-    The tables and drawings number arms from 1 and the TOML lists them as the 1st, 2nd, …
-    ``[[boomerang.arms]]`` table; the key path stays whole, so it can still be searched for.
-    ``boomerang.arms[1].root_chord_m = -1: …`` → ``boomerang.arms[1].root_chord_m (arm 2) = -1: …``.
+    The tables and drawings number arms and masses from 1 and the TOML lists them as the 1st,
+    2nd, … ``[[boomerang.arms]]`` table; the key path stays whole, so it can still be searched
+    for: ``boomerang.arms[1].root_chord_m = -1: …`` →
+    ``boomerang.arms[1].root_chord_m (arm 2) = -1: …``. Applying it twice changes nothing more.
     """
-    return _ARM_KEY.sub(lambda m: f"{m.group(0)} (arm {int(m.group(1)) + 1})", str(message))
+
+    def named(match: re.Match) -> str:
+        return f"{match.group(0)} ({_ITEMS[match.group(1)]} {int(match.group(2)) + 1})"
+
+    return _ITEM_KEY.sub(named, str(message))
 
 
 def throw_words(throw: dict[str, float]) -> str:

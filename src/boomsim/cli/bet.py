@@ -97,8 +97,12 @@ def check_averaging_command(
     config_path: ConfigArg = None,
     sets: SetOpt = None,
     preset: PresetOpt = None,
-    speed_mps: Annotated[float, typer.Option("--speed", help="Speed [m/s].")] = 20.0,
-    disk_aoa_deg: Annotated[float, typer.Option("--aoa-deg", help="Disc incidence [deg].")] = 3.0,
+    speed_mps: Annotated[
+        float, typer.Option("--speed", help="Flight speed [m/s], in (0, 60].")
+    ] = 20.0,
+    disk_aoa_deg: Annotated[
+        float, typer.Option("--aoa-deg", help="Disc incidence (angle of attack) [deg].")
+    ] = 3.0,
     json_out: Annotated[bool, typer.Option("--json", help="Print the table as JSON.")] = False,
 ) -> None:
     """Revolution average of the blade-element loads vs the paper's closed forms, χ = 0.3…3."""

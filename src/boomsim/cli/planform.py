@@ -48,24 +48,33 @@ def from_outline_command(
     file: Annotated[Path, typer.Argument(help="Outline: .svg path, .dxf polyline or .csv of x,y.")],
     out_path: Annotated[Path, typer.Option("--out", help="The config file to write (.toml).")],
     scale: Annotated[
-        float, typer.Option("--scale", help="Factor on the drawing (2 for a 50 % print).")
+        float,
+        typer.Option(
+            "--scale", help="Factor on the drawing, no unit (2 for a 50 % print), in (0, 1e6]."
+        ),
     ] = 1.0,
     units: Annotated[
         str | None,
         typer.Option("--units", help="One drawing unit: mm, cm, m, in, px (default: the file's)."),
     ] = None,
     thickness_m: Annotated[
-        float, typer.Option("--thickness-m", help="Plate thickness [m].")
+        float, typer.Option("--thickness-m", help="Plate thickness [m], in (0, 0.03].")
     ] = 0.005,
     mass_kg: Annotated[
         float | None,
-        typer.Option("--mass-kg", help="Measured mass [kg] (default: plywood, 700 kg/m³)."),
+        typer.Option(
+            "--mass-kg", help="Measured mass [kg], in (0, 1] (default: plywood, 700 kg/m³)."
+        ),
     ] = None,
     density: Annotated[
-        float | None, typer.Option("--density", help="Material density [kg/m³] (no --mass-kg).")
+        float | None,
+        typer.Option("--density", help="Material density [kg/m³], in [50, 3000] (no --mass-kg)."),
     ] = None,
     pitch_deg: Annotated[
-        float, typer.Option("--pitch-deg", help="Blade pitch of every arm [deg].")
+        float,
+        typer.Option(
+            "--pitch-deg", help="Blade pitch of every arm [deg], leading edge up, in [-20, 20]."
+        ),
     ] = 5.0,
     handedness: Annotated[
         str, typer.Option("--handedness", help="right or left (the outline as drawn).")

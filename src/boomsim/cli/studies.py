@@ -421,7 +421,7 @@ def tune(
         typer.Option("--bounds", help="key=low:high (default: the paper's Table 1 ranges)."),
     ] = None,
     target: Annotated[
-        float, typer.Option("--target", help="Success: miss distance below this [m].")
+        float, typer.Option("--target", help="Success: miss distance below this [m], > 0.")
     ] = 0.5,
     model: ModelOpt = None,
     sets: SetOpt = None,

@@ -1,0 +1,338 @@
+"""Readable everywhere on the command line (issue 21, item 6).
+
+Oracles: docs/conventions.md (θ is the angle of the spin axis from the vertical, so a thrower's
+layover is 90° − θ; arms are counted from 1 in tables and drawings), STYLE.md ("every parameter
+gives its unit", "a message names the field"), and what a reader can check by eye: no number of
+more digits than a maker could measure, no ``-0``, no terminal escape code in piped output.
+"""
+
+from __future__ import annotations
+
+import io
+import re
+import typing
+from inspect import signature, unwrap
+from pathlib import Path
+from types import SimpleNamespace
+
+import pytest
+import typer
+from typer.models import OptionInfo
+from typer.testing import CliRunner
+
+from boomsim._format import key_label, layover_deg, name_arms, number
+from boomsim.cli import app
+
+runner = CliRunner()
+
+#: A number written with more than 6 significant digits (0.0798281476393296, 109.996012).
+LONG_NUMBER = re.compile(r"(?<![\w.])-?(?:\d*\.\d{7,}|\d{8,}|0\.0*[1-9]\d{6,})")
+#: A minus zero: -0, -0.0, -0.00 standing alone.
+MINUS_ZERO = re.compile(r"(?<![\w.])-0(?:\.0*)?(?![\d.])")
+#: A tiny number in exponent form (I_xy 1.156e-19 beside an I_zz of 3.7e-4).
+NOISE = re.compile(r"e-1\d|e-[2-9]\d")
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLE = str(ROOT / "examples" / "classic-two-blader.toml")  # mass_kg = 0.0798281476393296
+
+
+def assert_readable(text: str) -> None:
+    assert not LONG_NUMBER.search(text), LONG_NUMBER.search(text)
+    assert not MINUS_ZERO.search(text), MINUS_ZERO.search(text)
+    assert not NOISE.search(text), NOISE.search(text)
+    assert "\x1b" not in text and "…" not in text
+
+
+# -- the one formatter ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("value", "scale", "shown"),
+    [
+        (0.0798281476393296, None, "0.07983"),
+        (109.996, None, "110"),
+        (-0.0, None, "0"),
+        (1.156e-19, 3.7e-4, "0"),  # rounding noise beside the table's scale
+        (1.156e-19, None, "1.156e-19"),  # alone it is a number like any other
+        (-1e-17, 0.2, "0"),
+        (12345.6, None, "12346"),
+        (None, None, "—"),
+        (float("nan"), None, "—"),
+        (True, None, "yes"),
+    ],
+)
+def test_number_rounds_and_never_shows_minus_zero(value, scale, shown):
+    assert number(value, scale=scale) == shown
+
+
+def test_layover_is_ninety_less_the_launch_angle():
+    # conventions.md: θ = 90° is a vertical disc (no layover); a thrower's "18° layover" is 72°
+    assert layover_deg(72.0) == pytest.approx(18.0)
+    assert layover_deg(90.0) == 0.0
+
+
+def test_key_labels_carry_units():
+    assert key_label("throw.speed_mps") == "speed [m/s]"
+    assert key_label("throw.spin_hz") == "spin [rev/s]"
+    assert key_label("flight_time_s") == "flight time [s]"
+
+
+def test_arm_keys_get_the_tables_number_and_keep_their_path():
+    text = name_arms("boomerang.arms[1].root_chord_m = -1: bad; boomerang.masses[0] = 5: bad")
+    assert "boomerang.arms[1].root_chord_m (arm 2) = -1" in text
+    assert "boomerang.masses[0] (added mass 1) = 5" in text
+    assert name_arms(text) == text
+
+
+# -- planform show -------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("args", [["--preset", "triblader-52g"], [EXAMPLE]])
+def test_planform_show_rounds_its_numbers(args):
+    result = runner.invoke(app, ["planform", "show", *args])
+    assert result.exit_code == 0, result.output
+    assert_readable(result.stdout)
+    assert "I_xy" in result.stdout and "[mm]" in result.stdout and "coning" in result.stdout
+
+
+def test_planform_show_example_has_no_raw_config_numbers():
+    result = runner.invoke(app, ["planform", "show", EXAMPLE])
+    assert "0.0798281476393296" not in result.stdout and "109.996" not in result.stdout
+    assert "79.83 g" in result.stdout  # the mass, 4 significant digits
+
+
+def test_the_drawing_writes_coning_and_pitch_of_each_arm(tmp_path):
+    from boomsim.config import load_config
+    from boomsim.models.bet.report import planform_report
+    from boomsim.plotting.planform import plot_planform
+
+    path = tmp_path / "c.toml"
+    source = Path(EXAMPLE).read_text(encoding="utf-8")
+    path.write_text(
+        source.replace("root_pitch_deg = 5.0", "root_pitch_deg = 5.0\nconing_deg = 3.0", 1)
+    )
+    ax = plot_planform(planform_report(load_config(path)))
+    labels = [t.get_text() for t in ax.texts]
+    assert any("arm 1" in t and "coning 3°" in t for t in labels), labels
+    assert any("arm 2" in t and "coning 0°" in t for t in labels), labels
+    assert "mm" in ax.get_xlabel() and "mm" in ax.get_ylabel()
+    assert_readable(ax.get_title())
+
+
+# -- errors --------------------------------------------------------------------------------------
+
+BAD_ARM = """
+[boomerang]
+mass_kg = 0.05
+thickness_m = 0.004
+[[boomerang.arms]]
+length_m = 0.2
+root_chord_m = 0.04
+[[boomerang.arms]]
+length_m = 0.2
+root_chord_m = -0.04
+azimuth_deg = 120
+"""
+
+
+def test_a_bad_arm_is_named_as_the_table_numbers_it(tmp_path):
+    path = tmp_path / "bad.toml"
+    path.write_text(BAD_ARM)
+    result = runner.invoke(app, ["planform", "show", str(path)])
+    assert result.exit_code == 2, result.output
+    assert "boomerang.arms[1].root_chord_m (arm 2) = -0.04" in result.stderr, result.stderr
+    fixed = BAD_ARM.replace("-0.04", "0.04")
+    path.write_text(fixed)
+    table = runner.invoke(app, ["planform", "show", str(path)])
+    assert re.search(r"│\s+2 │\s+200 │\s+120 │", table.stdout), table.stdout  # "arm 2" there
+
+
+# -- presets -------------------------------------------------------------------------------------
+
+
+def test_presets_piped_is_plain_and_whole():
+    result = runner.invoke(app, ["presets"])  # CliRunner is not a terminal
+    assert result.exit_code == 0, result.output
+    text = result.stdout
+    assert_readable(text)
+    from boomsim.presets import RETURNING_THROWS, presets
+
+    for name, description in presets().items():
+        assert f"{name}: {description}" in text  # whole, on one line
+        assert re.search(rf"^ ?{re.escape(name)}\s+\d", text, re.M), name  # its table row
+    first = next(iter(presets()))
+    table = text[: text.index(f"{first}: ")].splitlines()  # the lines above the descriptions
+    assert len(table) > len(presets()) and max(len(line.rstrip()) for line in table) <= 80
+    assert text.count("layover") == len(RETURNING_THROWS)
+    assert "--preset paper-v120 --known-throw" in text
+
+
+# -- fly / tune / assess tables (no flight: the tables' own formatting) ------------------------
+
+RAW_SUMMARY = {
+    "returned": True,
+    "flight_time_s": 4.50512345678,
+    "end_reason": "returned",
+    "miss_distance_m": 0.264512345,
+    "theta_return_deg": 52.8612345,
+    "speed_return_mps": 10.6912345,
+    "spin_return_hz": 6.79712345,
+    "theta_launch_deg": 72.0,
+    "max_range_m": 22.6512345,
+    "x_max_m": 11.8512345,
+    "x_min_m": -8.38412345,
+    "y_max_m": 22.4812345,
+    "y_min_m": -0.0,
+    "cl0_plus_used": 0.0798281476393296,
+    "max_misalignment_deg": 12.5612345,
+    "model": "paper",
+}
+
+
+def _rendered(renderable) -> str:
+    from rich.console import Console
+
+    console = Console(width=100, record=True, file=io.StringIO(), markup=False)  # as out
+    console.print(renderable)
+    return console.export_text()
+
+
+def test_the_flight_summary_is_labelled_rounded_and_gives_the_layover():
+    from boomsim.cli._common import summary_table
+
+    text = _rendered(summary_table(RAW_SUMMARY, "boomsim fly"))
+    assert_readable(text)
+    assert "cl0_plus_used" not in text and "max_misalignment_deg" not in text
+    assert "Cl0+ used" in text and "largest misalignment" in text and "[m/s]" in text
+    assert re.search(r"layover at launch.*│\s+18 │", text), text
+
+
+def test_the_tuned_table_gives_the_layover_beside_the_launch_angle():
+    from boomsim.cli.studies import _tuned_table
+
+    result = SimpleNamespace(
+        values={"throw.launch_angle_deg": 72.00012345678, "throw.speed_mps": 20.8123456789},
+        start={"throw.launch_angle_deg": 75.0, "throw.speed_mps": 20.0},
+        bounds={"throw.launch_angle_deg": (45.0, 89.5), "throw.speed_mps": (10.0, 35.0)},
+    )
+    text = _rendered(_tuned_table(result))
+    assert_readable(text)
+    assert re.search(r"layover.*│\s+15 │\s+18 │\s+0.5 – 45 │", text), text
+    assert "speed [m/s]" in text and "throw.speed_mps" in text  # the label and the key to type
+
+
+def test_assess_table_is_labelled_rounded_and_gives_the_layover(monkeypatch):
+    import boomsim.studies.assess as assess_module
+
+    data = {
+        "throw": {
+            "throw.speed_mps": 25.0123456789,
+            "throw.spin_hz": 10.0987654321,
+            "throw.launch_angle_deg": 72.00001234,
+            "throw.elevation_deg": 4.99999999,
+            "throw.disc_aoa_deg": -0.0,
+        },
+        "returned": True,
+        "catch_rate": 0.2987654,
+        "miss_p50_m": 0.0798281476393296,
+        "miss_p95_m": 109.996,
+        "max_range_m": 25.9123456,
+        "max_height_m": None,
+        "flight_time_s": 4.81234567,
+        "model": "bet",
+        "n": 4,
+        "n_failed": 0,
+    }
+    fake = SimpleNamespace(to_dict=lambda: data, message="It comes back.", returned=True)
+    monkeypatch.setattr(assess_module, "assess", lambda config, n, seed: fake)
+    result = runner.invoke(app, ["assess", "--n", "4"])
+    assert result.exit_code == 0, result.output
+    assert_readable(result.stdout)
+    assert re.search(r"layover, 90° − θ \[°\]\s+│\s+18 │", result.stdout), result.stdout
+    assert "throw.speed_mps" not in result.stdout and "speed [m/s]" in result.stdout
+    assert "29.9 % of 4" in result.stdout
+
+
+# -- help with units -----------------------------------------------------------------------------
+
+#: A unit as the help texts write it: ``[m/s]``, ``[deg]``, ``[kg/m³]``, …
+UNIT = re.compile(r"\[(?:m/s|m|mm|kg|kg/m³|s|deg|°|rev/s|Hz|N|N·m|kg·m²)\]")
+
+#: Numeric options that have no unit, and why.
+DIMENSIONLESS = {
+    "--n": "a count of throws",
+    "--seed": "the seed of a random generator",
+    "--max-frames": "a count of animation frames",
+    "--workers": "a count of processes",
+    "--chunk-size": "a count of cases per task",
+    "--max-cases": "a count of cases",
+    "--max-concurrent": "a count of simulations",
+    "--port": "a TCP port number",
+    "--scale": "a factor on the drawing",
+    "--re": "the Reynolds number, dimensionless",
+    "--budget": "a count of designs (optimize)",
+    "--popsize": "a count of designs per generation (optimize)",
+    "--throws": "a count of scattered throws (optimize)",
+}
+
+
+def _commands(typer_app: typer.Typer, prefix: tuple[str, ...] = ()):
+    for info in typer_app.registered_commands:
+        yield (*prefix, info.name or info.callback.__name__), info.callback
+    for group in typer_app.registered_groups:
+        yield from _commands(group.typer_instance, (*prefix, group.name))
+
+
+def _numeric_options():
+    for path, callback in _commands(app):
+        func = unwrap(callback)
+        hints = typing.get_type_hints(func, include_extras=True)
+        for name in signature(func).parameters:
+            hint = hints.get(name)
+            if typing.get_origin(hint) is not typing.Annotated:
+                continue
+            base, *extras = typing.get_args(hint)
+            kinds = {a for a in typing.get_args(base) if a is not type(None)} or {base}
+            option = next((e for e in extras if isinstance(e, OptionInfo)), None)
+            if option is not None and kinds <= {int, float} and bool not in kinds:
+                decls = [option.default, *option.param_decls]  # Annotated: the flag is first
+                flags = [d for d in decls if isinstance(d, str) and d.startswith("-")]
+                flag = flags[0] if flags else f"--{name.replace('_', '-')}"
+                yield " ".join(path), flag, option.help or ""
+
+
+def test_the_walk_finds_the_numeric_options():
+    found = {(cmd, flag) for cmd, flag, _ in _numeric_options()}
+    assert ("check-averaging", "--speed") in found and ("assess", "--n") in found
+    assert ("planform from-outline", "--thickness-m") in found
+
+
+@pytest.mark.parametrize(("command", "flag", "text"), list(_numeric_options()))
+def test_every_numeric_option_names_its_unit(command, flag, text):
+    assert UNIT.search(text) or flag in DIMENSIONLESS, (
+        f"boomsim {command} {flag}: its help {text!r} names no unit (write it as [m/s], [deg]"
+        ", … or justify it in DIMENSIONLESS)"
+    )
+
+
+def _squeezed(text: str) -> str:
+    return re.sub(r"\s+", "", text)
+
+
+@pytest.mark.parametrize(("command", "flag", "text"), list(_numeric_options()))
+def test_the_rendered_help_shows_the_unit(command, flag, text):
+    # rich markup would read "[m/s]" as a style tag and print "Speed ." (cli/__init__.py)
+    unit = UNIT.search(text)
+    if unit is None:
+        return
+    result = runner.invoke(app, [*command.split(), "--help"], env={"COLUMNS": "100"})
+    assert result.exit_code == 0, result.output
+    assert _squeezed(text[: unit.end()]) in _squeezed(result.stdout), result.stdout
+
+
+def test_the_rendered_help_shows_the_units_and_ranges():
+    result = runner.invoke(app, ["planform", "from-outline", "--help"], env={"COLUMNS": "200"})
+    assert result.exit_code == 0
+    text = re.sub(r"\s+", " ", result.stdout)
+    assert "Plate thickness [m], in (0, 0.03]" in text
+    assert "[kg/m³], in [50, 3000]" in text
