@@ -13,7 +13,15 @@ from typing import Any
 from boomsim.flight import Flight
 from boomsim.studies.assess import CATCH_RADIUS_M
 
-__all__ = ["RESOLUTION", "SYMPTOMS", "Outcome", "model_check", "outcome", "symptom_check"]
+__all__ = [
+    "RESOLUTION",
+    "SYMPTOMS",
+    "Outcome",
+    "as_thrown",
+    "model_check",
+    "outcome",
+    "symptom_check",
+]
 
 #: Changes smaller than this count as no real change [m, or s for times].
 RESOLUTION = 0.05
@@ -98,6 +106,15 @@ def _verb(o: Outcome) -> str:
     if o.returned:
         return "comes back"
     return "lands" if o.end_reason == "ground" else f"ends ({o.end_reason})"
+
+
+def as_thrown(o: Outcome) -> str:
+    """The base flight in one sentence (where it comes back or lands, when, how high, how far)."""
+    where = f"{_along(o.end_x_m)}, {_across(o.end_y_m)}"
+    return (
+        f"As thrown: it {_verb(o)} {o.miss_m:.1f} m from you ({where}) after {o.time_s:.1f} s; "
+        f"top {o.max_height_m:.1f} m, farthest point {o.loop_m:.1f} m out."
+    )
 
 
 def _miss_words(a: Outcome, b: Outcome) -> str:

@@ -26,6 +26,7 @@ from boomsim.studies._advise_goals import (
     SYMPTOMS,
     Goal,
     Outcome,
+    as_thrown,
     model_check,
     outcome,
     symptom_check,
@@ -107,13 +108,23 @@ class AdviceResult:
     note: str = ""
 
     @property
+    def as_thrown(self) -> str:
+        """The base flight in one sentence ("As thrown: it lands 21.3 m from you (…)")."""
+        return as_thrown(self.base)
+
+    @property
+    def unit(self) -> str:
+        """The unit of every ``gain``: "m", or "s" for time aloft (``short-flight``)."""
+        return SYMPTOMS[self.symptom].unit
+
+    @property
     def flights(self) -> int:
         """Flights flown: the base and each adjustment that could be built."""
         return 1 + sum(a.flight is not None for a in self.advice)
 
     def rows(self) -> list[dict[str, Any]]:
-        """One row per adjustment, best first: rank, kind, arm, action, gain, effect, sentence,
-        and the adjusted flight's outcome (``miss_m``, …, None where it could not be flown)."""
+        """One row per adjustment, best first: rank, kind, arm, action, gain, unit, effect,
+        sentence, the adjusted flight's outcome (``miss_m``, …; None where not flown) and error."""
         out = []
         for rank, a in enumerate(self.advice, start=1):
             after = (
@@ -127,6 +138,7 @@ class AdviceResult:
                     "arm": a.arm,
                     "action": a.action,
                     "gain": gain,
+                    "unit": self.unit,
                     "effect": a.effect,
                     "sentence": a.sentence,
                     **after,
@@ -149,6 +161,7 @@ class AdviceResult:
             "model": self.model,
             "model_note": self.model_note,
             "note": self.note,
+            "as_thrown": self.as_thrown,
             "flights": self.flights,
             "base": self.base.to_dict(),
             "advice": self.rows(),
@@ -173,15 +186,15 @@ def choose_model(config: Config, model: str | None) -> tuple[str, str]:
 def _check(symptom: Any, kinds: Any, steps: Any) -> tuple[str, ...]:
     if symptom not in SYMPTOMS:
         names = ", ".join(k for k in SYMPTOMS if k is not None)
-        raise ValueError(f"symptom = {symptom!r}: unknown (allowed: {names})")
+        raise ValueError(f"symptom {symptom!r}: unknown (allowed: {names})")
     if isinstance(kinds, str):
         kinds = tuple(k.strip() for k in kinds.split(",") if k.strip())
     kinds = tuple(kinds)
     bad = [k for k in kinds if k not in KINDS]
-    if bad or not kinds:
-        raise ValueError(
-            f"adjustments = {', '.join(map(str, bad)) or 'none'}: allowed {', '.join(KINDS)}"
-        )
+    if bad:
+        raise ValueError(f"adjustment {bad[0]!r}: unknown (allowed: {', '.join(KINDS)})")
+    if not kinds:
+        raise ValueError(f"adjustments: none given (allowed: {', '.join(KINDS)})")
     for key, value in dict(steps or {}).items():
         if key not in STEPS:
             raise ValueError(f"steps: {key!r} is not an adjustment (allowed: {', '.join(KINDS)})")
@@ -248,11 +261,10 @@ def _advice(adj: Adjustment, built: Config | str, flown: Any, base: Outcome, goa
 
 def _gain(goal: Goal, base: Outcome, after: Outcome) -> float:
     """The change of the ranked outcome [m or s], positive when better: for ``hits-ground``
-    the change of the height where it comes back (0 on the ground), else the first score."""
+    the change of the height where it comes back (0 on the ground: two flights that both come
+    down have a gain of 0 and rank by their time aloft), else of the one score."""
     a, b = goal.score(base), goal.score(after)
-    if len(a) == 1:
-        return float(b[0] - a[0])
-    return float(b[1] - a[1]) if b[1] != a[1] else float(b[2] - a[2])
+    return float(b[1] - a[1]) if len(a) > 1 else float(b[0] - a[0])
 
 
 def advise(
@@ -294,6 +306,12 @@ def advise(
     base_config = override(config, {"model.name": name}) if name != config.model.name else config
     goal = SYMPTOMS[symptom]
     todo = adjustments(base_config, name, kinds, steps)
+    if not todo:
+        raise ValueError(
+            f"adjustments {', '.join(kinds)}: none applies to this boomerang with the {name} "
+            "model (coning and twist need [[boomerang.arms]] or a preset and the 6-DOF model, "
+            "pitch radial blades, elevation the 6-DOF model, aim the 6-DOF model and a wind)"
+        )
     built = [_built(a, base_config) for a in todo]
     flown = _fly_all(
         [base_config, *(b if isinstance(b, Config) else None for b in built)], progress
