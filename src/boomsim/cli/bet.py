@@ -213,4 +213,4 @@ def register(app: typer.Typer) -> None:
     """Add the commands to the ``boomsim`` app."""
     app.command("presets")(user_errors(presets_command))
     app.command("check-averaging")(user_errors(check_averaging_command))
-    app.command("compare")(user_errors(compare_command))
+    # ``compare`` is registered by boomsim.cli.compare: designs, or this model comparison

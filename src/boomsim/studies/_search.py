@@ -132,9 +132,15 @@ class Evaluator:
     budget: int
     records: list[dict[str, Any]] = field(default_factory=list)
     computed: int = 0
-    resumed: int = 0
+    stored: frozenset = frozenset()  # the designs read back from the store
+    reused: set = field(default_factory=set)
     generation: int = 0
     seen: list[str] = field(default_factory=list)
+
+    @property
+    def resumed(self) -> int:
+        """Distinct designs answered from the store of an earlier run."""
+        return len(self.reused)
 
     def __call__(self, func: Any, xs: Any) -> list[float]:
         return self.evaluate([np.asarray(x, dtype=float) for x in xs])
@@ -166,7 +172,7 @@ class Evaluator:
             self.records.append(record)
             scores.append(float(record["score"]))
         self.computed += len(new)
-        self.resumed += len(set(keys)) - len(new)
+        self.reused.update(k for k in keys if k in self.stored)
         self.generation += 1
         if self.progress is not None:
             self.progress(len(self.records), self.budget)

@@ -266,6 +266,7 @@ def optimize(
     evaluator = Evaluator(
         config, specs, goal, rules, throws, throw_keys, runner, store, cache, progress, budget
     )
+    evaluator.stored = frozenset(cache)
     if progress is not None:
         progress(0, budget)
     try:

@@ -1,0 +1,203 @@
+"""Designs side by side: fly each config with one model and tabulate what a maker compares.
+
+:func:`compare_designs` flies every config with the same model — the 6-DOF ``bet`` model when
+any config has a planform (``boomerang.arms`` or a preset) or names ``bet``, else the paper model
+— each with its own throw, and gives one row per design: its mass, span, inertia, throw, whether
+it came back, its miss distance, flight time, greatest height and loop size.
+"""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from boomsim.config import Config, ConfigError, override
+from boomsim.flight import Flight
+
+__all__ = ["DESIGN_COLUMNS", "DesignComparison", "compare_designs"]
+
+#: Columns of :attr:`DesignComparison.table` after ``design``, with their units in their names.
+DESIGN_COLUMNS = (
+    "model",
+    "blades",
+    "mass_g",
+    "span_mm",
+    "inertia_z_kgm2",
+    "inertia_x_kgm2",
+    "speed_mps",
+    "spin_hz",
+    "launch_angle_deg",
+    "elevation_deg",
+    "disc_aoa_deg",
+    "returned",
+    "miss_distance_m",
+    "flight_time_s",
+    "max_height_m",
+    "loop_size_m",
+    "end_reason",
+)
+
+
+@dataclass(frozen=True)
+class DesignComparison:
+    """The outcome of :func:`compare_designs`.
+
+    Attributes
+    ----------
+    table : DataFrame
+        One row per design, in the given order: ``design`` (its name) and
+        :data:`DESIGN_COLUMNS` — ``mass_g`` the mass that flies [g], ``span_mm`` the largest
+        tip-to-tip extent of the planform [mm], ``inertia_z_kgm2``/``inertia_x_kgm2`` the
+        spin-averaged moments about the centre of mass (3 significant figures) [kg m²], the
+        throw, ``loop_size_m`` the farthest distance out [m], ``max_height_m`` [m].
+    flights : list of Flight
+    model : str
+        The model every design was flown with.
+    warnings : list of str
+        Distinct warnings the flights gave.
+    """
+
+    table: pd.DataFrame
+    flights: list[Flight]
+    model: str
+    warnings: list[str] = field(default_factory=list)
+
+    @property
+    def names(self) -> list[str]:
+        return [str(n) for n in self.table["design"]]
+
+    def plot(self, axes=None):
+        """The tracks overlaid: top view and side view; returns the two axes."""
+        import matplotlib.pyplot as plt
+
+        from boomsim.plotting.flight import plot_ground_track
+
+        if axes is None:
+            _, axes = plt.subplots(1, 2, figsize=(11, 5))
+        top, side = axes
+        plot_ground_track(self.flights, labels=self.names, ax=top)
+        for flight, name in zip(self.flights, self.names, strict=True):
+            s = flight.series
+            side.plot(s["x_m"], s["z_m"], lw=1.8, label=name)
+        side.plot(0.0, 0.0, marker="*", color="k", ms=14, ls="none", label="thrower")
+        side.set_xlabel("x: along the throw [m]")
+        side.set_ylabel("z: height [m]")
+        side.grid(alpha=0.3)
+        side.legend(fontsize=8)
+        side.set_title(f"Side view ({self.model} model)", fontsize=9)
+        return top, side
+
+
+def _has_planform(config: Config) -> bool:
+    return config.boomerang.arms is not None or config.boomerang.preset is not None
+
+
+def pick_model(configs: Sequence[Config]) -> str:
+    """``"bet"`` when any config has a planform or names the 6-DOF model, else ``"paper"``."""
+    if any(_has_planform(c) or c.model.name == "bet" for c in configs):
+        return "bet"
+    return "paper"
+
+
+def _span_m(config: Config) -> float:
+    """The largest tip-to-tip extent of the planform [m] (``planform show``'s span)."""
+    from boomsim.models.bet.report import planform_report
+
+    return float(planform_report(config)["span_m"])
+
+
+def _row(name: str, config: Config, flight: Flight) -> dict[str, Any]:
+    s = flight.summary()
+    b, t = config.boomerang, config.throw
+    return {
+        "design": name,
+        "model": config.model.name,
+        "blades": int(b.blades),
+        "mass_g": round(b.total_mass_kg * 1000.0, 1),
+        "span_mm": round(_span_m(config) * 1000.0),
+        "inertia_z_kgm2": float(f"{b.iz_kgm2:.3g}"),
+        "inertia_x_kgm2": float(f"{b.ix_kgm2:.3g}"),
+        "speed_mps": t.speed_mps,
+        "spin_hz": t.spin_hz,
+        "launch_angle_deg": t.launch_angle_deg,
+        "elevation_deg": t.elevation_deg,
+        "disc_aoa_deg": t.disc_aoa_deg,
+        "returned": bool(s["returned"]),
+        "miss_distance_m": s["miss_distance_m"],
+        "flight_time_s": s["flight_time_s"],
+        "max_height_m": float(np.max(flight.series["z_m"])),
+        "loop_size_m": s["max_range_m"],
+        "end_reason": s["end_reason"],
+    }
+
+
+def compare_designs(
+    configs: Sequence[Config], names: Sequence[str] | None = None, *, model: str | None = None
+) -> DesignComparison:
+    """Fly each design with one model (module docstring); one row per design.
+
+    Parameters
+    ----------
+    configs : sequence of Config
+        The designs, each with its own throw (at least one).
+    names : sequence of str, optional
+        A name per design (default ``design 1``, ``design 2``, …).
+    model : {"paper", "bet"}, optional
+        The model for all (default :func:`pick_model`).
+
+    Returns
+    -------
+    DesignComparison
+    """
+    from boomsim.simulate import simulate
+
+    configs = list(configs)
+    if not configs or not all(isinstance(c, Config) for c in configs):
+        raise TypeError("compare_designs expects one or more boomsim Configs")
+    names = [f"design {i + 1}" for i in range(len(configs))] if names is None else list(names)
+    if len(names) != len(configs):
+        raise ValueError(f"names: {len(names)} names for {len(configs)} designs")
+    model = pick_model(configs) if model is None else model
+    if model not in ("paper", "bet"):
+        raise ConfigError(f"--model {model!r}: allowed paper, bet")
+    rows, flights, seen = [], [], []
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        for name, config in zip(names, configs, strict=True):
+            flown = override(config, {"model.name": model})
+            flight = simulate(flown)
+            flights.append(flight)
+            rows.append(_row(name, flown, flight))
+    for w in caught:
+        if str(w.message) not in seen:
+            seen.append(str(w.message))
+    table = pd.DataFrame(rows, columns=["design", *DESIGN_COLUMNS])
+    return DesignComparison(table=table, flights=flights, model=model, warnings=seen)
+
+
+def write_designs(result: DesignComparison, out_dir: str | Path) -> list[Path]:
+    """Write ``compare.csv`` and ``compare.png`` (the overlaid tracks) into ``out_dir``."""
+    import matplotlib.pyplot as plt
+
+    from boomsim._io import atomic_file
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    csv, png = out_dir / "compare.csv", out_dir / "compare.png"
+    with atomic_file(csv) as tmp:
+        result.table.to_csv(tmp, index=False)
+    top, _ = result.plot()
+    fig = top.figure
+    try:
+        fig.tight_layout()
+        with atomic_file(png) as tmp:
+            fig.savefig(tmp, dpi=110)
+    finally:
+        plt.close(fig)
+    return [png, csv]
