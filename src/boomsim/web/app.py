@@ -512,4 +512,8 @@ def create_app(limits: Limits | None = None, warm_up: bool = False) -> FastAPI:
     from boomsim.web.fit import add_fit_routes  # POST /api/fit (its own module)
 
     add_fit_routes(app, runner, lambda data: validated_config(data, limits))
+    from boomsim.web.advise import add_advise_routes  # POST /api/advise (its own module)
+
+    validate = lambda data: validated_config(data, limits)  # noqa: E731
+    add_advise_routes(app, runner, validate, limits.tune_timeout_s)
     return app
