@@ -105,6 +105,8 @@ def _across(y: float) -> str:
 def _verb(o: Outcome) -> str:
     if o.returned:
         return "comes back"
+    if o.end_reason == "time_limit":
+        return "is still flying at the time limit"
     return "lands" if o.end_reason == "ground" else f"ends ({o.end_reason})"
 
 
