@@ -1,0 +1,194 @@
+"""`optimize`: finds optima a brute-force grid finds, resumes without flying, writes a best.toml
+that flies to its reported objective, sets arm keys on exactly the arm named, refuses bad input.
+
+Oracle: a grid of the same paper-model throws flown by the study engine (`case_rows`, which
+equals `simulate(config).summary()`), a count of the flights the engine was asked for, and the
+config schema. The paper model is used where the point is the machinery (~1 ms a flight).
+"""
+
+import numpy as np
+import pytest
+
+import boomsim
+from boomsim.config import Arm, ConfigError
+from boomsim.studies import _engine
+from boomsim.studies._engine import case_rows
+from boomsim.studies._keys import expanded_boomerang, key_spec, set_keys
+from boomsim.studies.optimize import optimize, parse_bounds
+
+BASE = boomsim.default_config()
+ANGLE = "throw.launch_angle_deg"
+
+
+def _grid(lo, hi, n):
+    angles = np.linspace(lo, hi, n)
+    return angles, case_rows(BASE, [{ANGLE: float(a)} for a in angles])
+
+
+def test_accuracy_finds_the_grid_optimum_of_the_launch_angle():
+    angles, rows = _grid(65.0, 80.0, 151)  # 0.1° apart
+    miss = np.array([r["miss_distance_m"] if r["returned"] else np.inf for r in rows])
+    result = optimize(BASE, {ANGLE: (65.0, 80.0)}, "accuracy", budget=150, seed=0)
+    assert result.feasible, result.message
+    assert result.value <= miss.min() + 0.02
+    assert abs(result.values[ANGLE] - angles[np.argmin(miss)]) <= 0.15
+    flown = boomsim.simulate(result.config).summary()
+    assert flown["miss_distance_m"] == pytest.approx(result.value, abs=1e-9)
+
+
+def test_time_aloft_under_a_miss_constraint_reaches_the_constraint_edge():
+    # flight time falls with the launch angle; miss < 1 m holds on about 71.8–76.5° and on a
+    # short band near 84°: the best feasible design is at the lower edge of the first band
+    _, rows = _grid(60.0, 85.0, 251)
+    ok = [r["returned"] and r["miss_distance_m"] < 1.0 for r in rows]
+    best_grid = max(r["flight_time_s"] for r, good in zip(rows, ok, strict=True) if good)
+    result = optimize(BASE, {ANGLE: (60.0, 85.0)}, "time-aloft", ["miss_m<1"], budget=300)
+    assert result.feasible and result.metrics["miss_distance_m"] < 1.0
+    assert result.value >= best_grid - 0.03  # grid spacing 0.1° ≈ 0.02 s of flight here
+    table = result.table
+    assert (table.loc[~table["feasible"], "miss_distance_m"] >= 1.0).all()
+
+
+def test_resume_reuses_every_stored_design_and_flies_none(tmp_path, monkeypatch):
+    asked = []
+    real = _engine.case_rows
+
+    def counting(base, changes, parallel=False):
+        asked.append(len(changes))
+        return real(base, changes, parallel)
+
+    monkeypatch.setattr(_engine, "case_rows", counting)
+    kwargs = dict(budget=40, seed=3, backend="serial", out=tmp_path / "run")
+    first = optimize(BASE, {ANGLE: (65.0, 80.0)}, "accuracy", **kwargs)
+    flown_first = sum(asked)
+    assert flown_first == first.computed == first.flights > 0
+    with pytest.raises(ConfigError, match="--resume"):
+        optimize(BASE, {ANGLE: (65.0, 80.0)}, "accuracy", **kwargs)
+    asked.clear()
+    again = optimize(BASE, {ANGLE: (65.0, 80.0)}, "accuracy", resume=True, **kwargs)
+    assert sum(asked) == 0 and again.flights == 0 and again.computed == 0
+    assert again.resumed == first.computed
+    assert again.values == first.values
+    assert again.table["objective"].tolist() == first.table["objective"].tolist()
+    with pytest.raises(ConfigError, match="different optimisation"):
+        optimize(BASE, {ANGLE: (65.0, 80.0)}, "loop-size", resume=True, **kwargs)
+
+
+def test_the_search_does_not_depend_on_the_backend():
+    kwargs = dict(budget=30, seed=5)
+    serial = optimize(BASE, {ANGLE: (65.0, 80.0)}, "accuracy", backend="serial", **kwargs)
+    parallel = optimize(BASE, {ANGLE: (65.0, 80.0)}, "accuracy", backend="parallel", **kwargs)
+    assert serial.table["objective"].tolist() == parallel.table["objective"].tolist()
+    other = optimize(BASE, {ANGLE: (65.0, 80.0)}, "accuracy", budget=30, seed=6)
+    assert other.table[ANGLE].tolist() != serial.table[ANGLE].tolist()
+
+
+def test_best_toml_round_trips_and_flies_to_the_reported_objective(tmp_path):
+    result = optimize(
+        BASE, {ANGLE: (60.0, 85.0), "throw.spin_hz": (8.0, 12.0)}, "loop-size",
+        ["returned"], budget=40, out=tmp_path,
+    )  # fmt: skip
+    loaded = boomsim.load_config(result.files["best_toml"])
+    assert loaded == result.config
+    flown = boomsim.simulate(loaded).summary()
+    assert flown["max_range_m"] == pytest.approx(result.value, abs=1e-9)
+    assert flown["returned"] is True
+    for name in ("results_csv", "results_parquet"):
+        assert result.files[name].stat().st_size > 0
+    import pandas as pd
+
+    stored = pd.read_parquet(result.files["results_parquet"])
+    assert len(stored) == result.nfev and stored["max_range_m"].max() >= result.value - 1e-9
+
+
+def test_catch_rate_is_a_share_of_the_dispersed_throws():
+    result = optimize(BASE, {ANGLE: (70.0, 78.0)}, "catch-rate", budget=5, popsize=5, n_throws=8)
+    assert result.flights == result.computed * 9  # the nominal throw and 8 scattered ones
+    rates = result.table["catch_rate"].to_numpy()
+    assert np.all((rates * 8) == np.round(rates * 8)) and np.all((0 <= rates) & (rates <= 1))
+    assert result.value == rates.max()
+
+
+def test_mass_objective_prefers_the_lighter_design_that_returns():
+    result = optimize(
+        BASE, {"boomerang.mass_kg": (0.03, 0.08)}, "mass", ["returned"], budget=40, seed=1
+    )
+    table = result.table
+    assert result.feasible
+    assert result.value == pytest.approx(table.loc[table["feasible"], "mass_kg"].min())
+    assert result.config.boomerang.mass_kg == pytest.approx(result.value)
+
+
+def _triblader():
+    return boomsim.override(BASE, {"boomerang.preset": "triblader-52g"})
+
+
+def test_an_arm_key_changes_exactly_that_arm():
+    base = _triblader()
+    before = expanded_boomerang(base)  # the preset's arms written out
+    changed = set_keys(base, {"boomerang.arms[1].coning_deg": 4.0})
+    after = changed.to_dict()["boomerang"]
+    old_arms = [Arm(**arm).model_dump() for arm in before["arms"]]
+    new_arms = [arm.model_dump() for arm in changed.boomerang.arms]
+    for i, (old, new) in enumerate(zip(old_arms, new_arms, strict=True)):
+        diff = {k for k in old if old[k] != new[k]}
+        assert diff == ({"coning_deg"} if i == 1 else set()), i
+    assert changed.boomerang.arms[1].coning_deg == 4.0
+    for key in ("mass_kg", "thickness_m"):
+        assert after[key] == before[key]
+    every = set_keys(base, {"boomerang.arms[*].tip_pitch_deg": 3.0})
+    assert [arm.tip_pitch_deg for arm in every.boomerang.arms] == [3.0, 3.0, 3.0]
+    # writing the preset out as its arms changes nothing of the boomerang
+    same = set_keys(base, {"boomerang.arms[*].coning_deg": 0.0})
+    assert same.boomerang.iz_kgm2 == pytest.approx(base.boomerang.iz_kgm2, rel=1e-12)
+    assert same.boomerang.radius_m == pytest.approx(base.boomerang.radius_m, rel=1e-12)
+
+
+def test_added_masses_are_kept_when_an_arm_is_set():
+    base = boomsim.override(
+        _triblader(), {"boomerang.masses": [{"mass_kg": 0.005, "position_m": [0.1, 0.0]}]}
+    )
+    changed = set_keys(base, {"boomerang.arms[0].sweep_deg": 5.0})
+    assert changed.boomerang.total_mass_kg == pytest.approx(base.boomerang.total_mass_kg)
+    assert len(changed.boomerang.masses) == 1
+
+
+@pytest.mark.parametrize(
+    ("key", "config", "words"),
+    [
+        ("boomerang.arms[0].dihedral_deg", "tri", ["allowed:", "coning_deg"]),
+        ("boomerang.arms[3].coning_deg", "tri", ["3 arms", "index 0 to 2"]),
+        ("boomerang.arms[0].coning_deg", "radial", ["no boomerang.arms"]),
+        ("boomerang.arms[0].section", "tri", ["not a number"]),
+        ("throw.spin", "radial", ["unknown key", "spin_hz"]),
+        ("boomerang.arms", "tri", ["boomerang.arms[0].KEY"]),
+    ],
+)
+def test_bad_keys_name_the_key_and_what_is_allowed(key, config, words):
+    base = _triblader() if config == "tri" else BASE
+    with pytest.raises(ConfigError) as info:
+        key_spec(key, base)
+    assert str(info.value).startswith(key)
+    for word in words:
+        assert word in str(info.value)
+
+
+def test_bad_vary_ranges_budgets_objectives_and_constraints():
+    with pytest.raises(ConfigError, match=r"allows \[-45, 45\]"):
+        optimize(_triblader(), {"boomerang.arms[0].coning_deg": (-60, 10)}, "mass")
+    with pytest.raises(ConfigError, match=r"throw.spin_hz allows \(0, 60\]"):
+        optimize(BASE, {"throw.spin_hz": (0, 10)}, "mass")
+    arms = set_keys(_triblader(), {"boomerang.arms[*].coning_deg": 0.0})  # arms, no preset
+    with pytest.raises(ConfigError, match="radius_m"):  # with arms the radius follows from them
+        optimize(arms, {"boomerang.radius_m": (0.1, 0.2)}, "mass")
+    with pytest.raises(ConfigError, match="LO < HI"):
+        optimize(BASE, {ANGLE: (80, 70)}, "mass")
+    with pytest.raises(ConfigError, match="allowed catch-rate"):
+        optimize(BASE, {ANGLE: (70, 80)}, "distance")
+    with pytest.raises(ConfigError, match="unknown key height_m"):
+        optimize(BASE, {ANGLE: (70, 80)}, "mass", ["height_m<3"])
+    with pytest.raises(ConfigError, match="at least one population"):
+        optimize(BASE, {ANGLE: (70, 80)}, "mass", budget=3)
+    for text in ("throw.spin_hz=8", "throw.spin_hz", "throw.spin_hz=a:b"):
+        with pytest.raises(ConfigError, match="--vary"):
+            parse_bounds(text)
