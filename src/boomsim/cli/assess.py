@@ -61,7 +61,7 @@ def assess_command(
 #: The answer's keys as the table labels them (the JSON keeps the keys).
 _LABELS = {
     "miss_p50_m": "miss distance, median of the throws [m]",
-    "miss_p95_m": "miss distance, 95 % of the throws within [m]",
+    "miss_p95_m": "miss distance, 95th percentile [m]",
     "max_range_m": "farthest from the thrower [m]",
     "max_height_m": "highest above the ground [m]",
     "flight_time_s": "flight time [s]",
@@ -76,12 +76,13 @@ def _print(result) -> None:
 
     data = result.to_dict()
     table = Table(title=f"boomsim assess ({data['model']} model)", header_style="bold")
-    table.add_column("the throw found")
+    table.add_column("the throw found (above), how it flies (below)")
     table.add_column("value", justify="right")
     for key, value in data["throw"].items():
         table.add_row(key_label(key), number(value, 3))
         if key == "throw.launch_angle_deg":
             table.add_row("layover, 90° − θ [°]", number(layover_deg(value), 3))
+    table.add_section()
     table.add_row("comes back", number(data["returned"]))
     rate = data["catch_rate"]
     caught = "—" if rate is None else f"{number(100 * rate, 3)} % of {data['n']}"
