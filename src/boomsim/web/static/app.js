@@ -353,7 +353,8 @@ async function tune() {
       }
     }
     const found = Object.entries(tuned.values || {})
-      .map(([k, v]) => `${k} = ${typeof v === "number" ? v.toPrecision(4) : v}`).join(", ");
+      .map(([k, v]) => `${k} = ${typeof v === "number" ? window.boomsimNice(v, 4) : v}`
+        + (k === "throw.launch_angle_deg" ? ` (layover ${window.boomsimLayover(v)})` : "")).join(", ");
     busy(false);
     await throwIt();
     setStatus(`${tuned.success ? "tuned" : "tuner did not converge"}: ${found}. ${tuned.message}`,
@@ -425,7 +426,8 @@ async function loadToml() {
 function flights() {
   const list = [];
   if (state.current) list.push({ name: "this throw", data: state.current, color: COLORS[0] });
-  if (state.previous) list.push({ name: "previous", data: state.previous, color: COLORS[1] });
+  if (state.previous) list.push({ name: "previous", data: state.previous, color: COLORS[1], dash: "dash" });
+  for (const editor of editors()) if (editor.flights) list.push(...editor.flights()); // kept designs
   return list;
 }
 
@@ -442,11 +444,12 @@ function aspect(all) {
 
 function draw() {
   const all = flights();
+  if (!all.length) return;
   const thrower = { name: "thrower", showlegend: false, hoverinfo: "name",
     marker: { symbol: "diamond", size: 6, color: "#c62828" } };
   const path3d = all.map((f) => ({ type: "scatter3d", mode: "lines", name: f.name,
     x: f.data.trajectory.x_m, y: f.data.trajectory.y_m, z: f.data.trajectory.z_m,
-    line: { color: f.color, width: 5, dash: f.name === "previous" ? "dash" : "solid" } }));
+    line: { color: f.color, width: 5, dash: f.dash || "solid" } }));
   path3d.push({ ...thrower, type: "scatter3d", mode: "markers", x: [0], y: [0], z: [0] });
   Plotly.react("plot-3d", path3d, { title: { text: "Flight path (drag to turn)" },
     margin: { l: 0, r: 0, t: 40, b: 0 }, legend: { x: 0, y: 0.95 },
@@ -457,7 +460,7 @@ function draw() {
 
   const top = all.map((f) => ({ type: "scatter", mode: "lines", name: f.name,
     x: f.data.trajectory.x_m, y: f.data.trajectory.y_m,
-    line: { color: f.color, dash: f.name === "previous" ? "dash" : "solid" } }));
+    line: { color: f.color, dash: f.dash || "solid" } }));
   top.push({ ...thrower, type: "scatter", mode: "markers+text", x: [0], y: [0],
     text: ["thrower"], textposition: "bottom right",
     marker: { symbol: "star", size: 14, color: "#c62828" } });
@@ -469,8 +472,8 @@ function draw() {
 
   const theta = all.map((f) => ({ type: "scatter", mode: "lines", name: f.name,
     x: f.data.trajectory.t_s, y: f.data.trajectory.theta_deg,
-    line: { color: f.color, dash: f.name === "previous" ? "dash" : "solid" } }));
-  Plotly.react("plot-theta", theta, { title: { text: "Layover angle θ" }, showlegend: false,
+    line: { color: f.color, dash: f.dash || "solid" } }));
+  Plotly.react("plot-theta", theta, { title: { text: "Disc angle θ (the thrower's layover is 90° − θ)" }, showlegend: false,
     margin: { l: 50, r: 10, t: 40, b: 40 }, xaxis: { title: { text: "t [s]" } },
     yaxis: { title: { text: "θ [deg] (90 = vertical disc)" } } },
   { responsive: true, displaylogo: false });
@@ -479,9 +482,12 @@ function draw() {
   tellEditors("drew", state.current);
 }
 
-function cell(value) {
+function cell(value, key = "") {
   if (value === null || value === undefined) return "—";
-  if (typeof value === "number") return Number.isInteger(value) ? String(value) : value.toPrecision(4);
+  if (typeof value === "number") {
+    const text = window.boomsimNice(value, 4); // no 1e-19, no -0 (designs.js)
+    return key.startsWith("theta_") ? `${text} (layover ${window.boomsimLayover(value)})` : text;
+  }
   return String(value);
 }
 
@@ -499,7 +505,7 @@ function drawSummary(all) {
     const row = body.insertRow();
     row.dataset.key = key;
     row.insertCell().textContent = key;
-    for (const f of all) row.insertCell().textContent = cell(f.data.summary[key]);
+    for (const f of all) row.insertCell().textContent = cell(f.data.summary[key], key);
   }
   const current = all[0].data;
   $("#flight-message").textContent = [current.message, ...current.warnings].join(" ");
@@ -521,7 +527,7 @@ async function start() {
   state.limits = limits.data;
   buildForm();
   for (const editor of editors()) {
-    if (editor.init) await editor.init({ api, errorText, setStatus, showErrors, clearErrors, readForm, fillForm, throwIt, state });
+    if (editor.init) await editor.init({ api, errorText, setStatus, showErrors, clearErrors, readForm, fillForm, throwIt, draw, state });
   }
   fillForm(state.defaults);
   $("#tune").disabled = !state.limits.tune_available;

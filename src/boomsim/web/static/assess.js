@@ -5,7 +5,7 @@
 
 (() => {
   const $ = (sel, root = document) => root.querySelector(sel);
-  const fmt = (v, digits = 4) => (typeof v === "number" ? v.toPrecision(digits) : "—");
+  const fmt = (v, digits = 4) => window.boomsimNice(v, digits); // designs.js: no 1e-19, no -0
   let page = null; // app.js's helpers (init)
   const formField = (key) => $(`#form-fields [data-key="${key}"]`);
   let assessed = null;
@@ -35,7 +35,7 @@
     assessed = data;
     const body = $("#assess-result tbody");
     body.replaceChildren();
-    const rows = [...Object.entries(data.throw).map(([k, v]) => [k, fmt(v, 3)]),
+    const rows = [...Object.entries(data.throw).map(([k, v]) => [k, fmt(v, 3) + (k.endsWith("launch_angle_deg") ? ` (layover ${window.boomsimLayover(v)})` : "")]),
       ["returned", String(data.returned)], ["catch_rate", `${(100 * data.catch_rate).toFixed(0)} % of ${data.n}`],
       ["miss_p50_m", fmt(data.miss_p50_m, 3)], ["miss_p95_m", fmt(data.miss_p95_m, 3)],
       ["max_range_m", fmt(data.max_range_m, 3)], ["max_height_m", fmt(data.max_height_m, 3)],
@@ -48,6 +48,7 @@
     }
     $("#assess-message").textContent = data.message;
     $("#assess-fly").disabled = false;
+    document.dispatchEvent(new CustomEvent("boomsim:assessed", { detail: data })); // designs.js
   }
 
   async function flyAssessed() {

@@ -45,7 +45,9 @@
     return node;
   }
 
-  const fmt = (v, digits = 4) => (typeof v === "number" ? v.toPrecision(digits) : "—");
+  // numbers as a person reads them (designs.js): no 1e-19, no -0
+  const fmt = (v, digits = 4) => window.boomsimNice(v, digits);
+  const mm = (v) => window.boomsimFixed(v * 1000, 1);
   const active = () => $("#pf-active").checked;
   const formField = (key) => $(`#form-fields [data-key="${key}"]`);
 
@@ -96,7 +98,8 @@
     const body = table.createTBody();
     for (const [name, hint] of ARM_KEYS) {
       const row = body.insertRow();
-      row.append(el("th", { textContent: name, title: hint, scope: "row" }));
+      const unit = (hint.match(/\[[^\]]+\]/) || [""])[0];
+      row.append(el("th", { textContent: unit ? `${name} ${unit}` : name, title: hint, scope: "row" }));
       pf.arms.forEach((arm, i) => row.append(armCell(i, name, arm[name])));
     }
     const errors = $("#pf-arm-errors");
@@ -163,7 +166,7 @@
     return out;
   }
 
-  function load(boomerang) {
+  function load(boomerang) { // designs.js hears of it: a load, not an edit
     pf.arms = (boomerang.arms || []).map((arm) => ({ ...arm }));
     for (const [name, id] of Object.entries(OWN_KEYS)) $(id).value = boomerang[name] ?? "";
     pf.kept = {};
@@ -171,6 +174,7 @@
     $("#pf-density-on").checked = false;
     renderArms();
     showKept();
+    document.dispatchEvent(new CustomEvent("boomsim:planform-loaded"));
   }
 
   function showKept() {
@@ -181,7 +185,7 @@
     if (given.length) {
       parts.push(`${given.join(" and ")} given (the outline's plate or measured): arm edits change the drawing and the aerodynamics, not these.`);
     }
-    if (masses) parts.push(`${masses} added mass${masses > 1 ? "es" : ""} (boomerang.masses) carried as given: edit them in the config file.`);
+    if (masses) parts.push(`${masses} added mass${masses > 1 ? "es" : ""} (boomerang.masses): edit them under added masses.`);
     $("#pf-kept-text").textContent = parts.join(" ");
   }
 
@@ -192,25 +196,35 @@
     pf.timer = setTimeout(refresh, 250);
   }
 
-  async function refresh() {
-    if (!pf.arms.length) return;
-    const seq = ++pf.seq;
+  // The request that draws this table (designs.js asks it too, to compare designs).
+  function request() {
     const params = new URLSearchParams();
     const hand = formField("throw.handedness");
     if (hand && hand.value) params.set("handedness", hand.value);
     if ($("#pf-density-on").checked) params.set("density_kgpm3", $("#pf-density").value.trim());
-    const result = await page.api("POST", `/api/planform?${params}`, table());
+    return { path: `/api/planform?${params}`, body: table() };
+  }
+
+  async function refresh() {
+    if (!pf.arms.length) return;
+    const seq = ++pf.seq;
+    const { path, body } = request();
+    const result = await page.api("POST", path, body);
     if (seq !== pf.seq) return; // a newer edit is on its way
     const box = $("#pf-error");
-    for (const node of document.querySelectorAll("#planform-editor .invalid")) node.classList.remove("invalid");
-    for (const node of document.querySelectorAll("#pf-arm-errors .field-error")) node.textContent = "";
+    // the editor's boxes, and the added masses' (designs.js)
+    const mine = "#planform-editor, #masses-editor";
+    for (const node of document.querySelectorAll("#planform-editor .invalid, #masses-editor .invalid")) node.classList.remove("invalid");
+    for (const node of document.querySelectorAll("[data-pf-error-for]")) node.textContent = "";
     if (!result.ok) {
       const loose = [];
       for (const { loc, msg } of (result.data && result.data.detail) || []) {
-        const target = $(`#pf-arm-errors [data-pf-error-for="${CSS.escape(loc)}"]`);
-        if (target) target.textContent = msg;
+        const target = $(`[data-pf-error-for="${CSS.escape(loc)}"]`);
+        if (target && target !== box) target.textContent = msg;
         else loose.push(msg);
-        for (const input of document.querySelectorAll(`#planform-editor [data-key="${CSS.escape(loc)}"]`)) input.classList.add("invalid");
+        for (const root of document.querySelectorAll(mine)) {
+          for (const input of root.querySelectorAll(`[data-key="${CSS.escape(loc)}"]`)) input.classList.add("invalid");
+        }
       }
       box.textContent = loose.join("; ") || (result.status === 422 ? "" : page.errorText(result));
       return;
@@ -306,7 +320,7 @@
         (report.added_mass_kg ? ` + ${(report.added_mass_kg * 1000).toFixed(1)} g added` : "")],
       ["area_m2", "area", `${(report.area_m2 * 1e4).toFixed(1)} cm²`, report.outline_m ? "outline" : "strips"],
       ["span_m", "span", `${(report.span_m * 1000).toFixed(1)} mm`, "tip to tip"],
-      ["com_m", "centre of mass", `(${(report.com_m[0] * 1000).toFixed(1)}, ${(report.com_m[1] * 1000).toFixed(1)}) mm`,
+      ["com_m", "centre of mass", `(${mm(report.com_m[0])}, ${mm(report.com_m[1])}) mm`,
         "from the reference point"],
       ["I_xx", "I_xx", `${fmt(i[0][0])} kg m²`, ""],
       ["I_yy", "I_yy", `${fmt(i[1][1])} kg m²`, ""],
@@ -315,7 +329,7 @@
     ];
     (report.masses || []).forEach((m, k) => {
       rows.push([`masses[${k}]`, `added mass ${k + 1}`, `${(m.mass_kg * 1000).toFixed(1)} g`,
-        `at (${(m.position_m[0] * 1000).toFixed(1)}, ${(m.position_m[1] * 1000).toFixed(1)}) mm ${m.label}`.trim()]);
+        `at (${mm(m.position_m[0])}, ${mm(m.position_m[1])}) mm ${m.label}`.trim()]);
     });
     const body = $("#pf-props tbody");
     body.replaceChildren();
@@ -396,7 +410,11 @@
       setActive(active());
       if (active()) schedule();
     });
-    $("#pf-clear-kept").addEventListener("click", () => { pf.kept = {}; showKept(); schedule(); });
+    $("#pf-clear-kept").addEventListener("click", () => { // the added masses stay
+      pf.kept = pf.kept.masses ? { masses: pf.kept.masses } : {};
+      showKept();
+      schedule();
+    });
     for (const id of [...Object.values(OWN_KEYS), "#pf-density"]) {
       $(id).addEventListener("input", () => { setActive(true); schedule(); });
     }
@@ -426,6 +444,28 @@
   function read(config) {
     if (active()) config.boomerang = table();
   }
+
+  // designs.js keeps, restores and compares designs, and edits the added masses, through these.
+  window.boomsimPlanform = {
+    active, request, schedule, setModel,
+    hasArms: () => pf.arms.length > 0,
+    snapshot: () => ({ active: active(), table: table(), densityOn: $("#pf-density-on").checked, density: $("#pf-density").value }),
+    restore(snap) {
+      load(snap.table || {});
+      $("#pf-density-on").checked = Boolean(snap.densityOn);
+      $("#pf-mass").readOnly = Boolean(snap.densityOn);
+      $("#pf-density").value = typeof snap.density === "string" ? snap.density : "700";
+      setActive(Boolean(snap.active) && pf.arms.length > 0);
+      if (pf.arms.length) schedule();
+    },
+    masses: () => (Array.isArray(pf.kept.masses) ? pf.kept.masses : []),
+    setMasses(list) {
+      if (list.length) pf.kept.masses = list;
+      else delete pf.kept.masses;
+      showKept();
+      if (pf.arms.length) schedule();
+    },
+  };
 
   (window.boomsimEditors ??= []).push({
     owned: KEPT.map((k) => `boomerang.${k}`).concat(["boomerang.arms"]),

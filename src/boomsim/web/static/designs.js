@@ -1,0 +1,664 @@
+// boomsim web app, the designer's bench: keep the current design under a name and compare several
+// (planforms drawn over each other, mass properties, last tracks on the flight plots, last
+// verdicts); undo the design's edits; a warning before a preset replaces edits; the design kept
+// across a reload (localStorage); the page's number format. masses.js edits the added masses.
+// It plugs into app.js through window.boomsimEditors and into planform.js through
+// window.boomsimPlanform. User text is only ever set as textContent, never as HTML.
+"use strict";
+
+(() => {
+  const $ = (sel, root = document) => root.querySelector(sel);
+
+  // --- numbers a person reads -----------------------------------------------------------------
+
+  // `digits` significant digits, trailing zeros dropped; rounding noise (|v| < 1e-12, an I_xy of
+  // 1e-19 kg m²) and -0 are 0; not a finite number: a dash.
+  function nice(v, digits = 3) {
+    if (typeof v !== "number" || !Number.isFinite(v)) return "—";
+    if (Math.abs(v) < 1e-12) return "0";
+    if (Number.isInteger(v)) return String(v);
+    const r = Number(v.toPrecision(digits));
+    return r === 0 ? "0" : String(r);
+  }
+
+  // toFixed without "-0.0".
+  function fixed(v, decimals) {
+    if (typeof v !== "number" || !Number.isFinite(v)) return "—";
+    const text = v.toFixed(decimals);
+    return Number(text) === 0 ? (0).toFixed(decimals) : text;
+  }
+
+  // The thrower's layover: the disc's tilt from vertical, 90° − θ (docs/conventions.md: θ is the
+  // paper's launch angle, the disc normal from the vertical; θ = 90° is a vertical disc).
+  const layover = (launchDeg) => (typeof launchDeg === "number" && Number.isFinite(launchDeg)
+    ? `${nice(90 - launchDeg, 3)}°` : "—");
+
+  window.boomsimNice = nice;
+  window.boomsimFixed = fixed;
+  window.boomsimLayover = layover;
+
+  // --- state ------------------------------------------------------------------------------------
+
+  const STORE = "boomsim.designs.v1"; // {v: 1, current, baseline, designs}
+  const MAX_DESIGNS = 12;
+  const MAX_UNDO = 50;
+  const COLORS = ["#d81b60", "#00897b", "#f4511e", "#5e35b1", "#7cb342", "#3949ab", "#8d6e63", "#fdd835",
+    "#00acc1", "#6d4c41", "#c0ca33", "#546e7a"];
+  let page = null; // app.js's helpers (init)
+  const planform = () => window.boomsimPlanform;
+  const ds = {
+    designs: [], undo: [], last: null, lastKey: "", baseline: null, pendingLoad: true,
+    timer: null, restoring: false, started: false, allowOnce: false, tuning: false,
+    flown: null, assessed: null, assessPending: null, storeNote: "",
+  };
+
+  const isObject = (v) => v !== null && typeof v === "object" && !Array.isArray(v);
+
+  // --- the design's snapshot: what the form and the planform editor hold ------------------------
+
+  const formKey = (node) => (node.dataset.kind === "vector" ? `${node.dataset.key}[${node.dataset.index}]` : node.dataset.key);
+
+  function snapshot() {
+    const form = {};
+    for (const node of document.querySelectorAll("#form-fields [data-key]")) {
+      form[formKey(node)] = node.type === "checkbox" ? node.checked : node.value;
+    }
+    return { form, planform: planform() ? planform().snapshot() : null };
+  }
+
+  function restore(snap) {
+    ds.restoring = true;
+    try {
+      for (const node of document.querySelectorAll("#form-fields [data-key]")) {
+        const key = formKey(node);
+        if (!(key in snap.form)) continue;
+        if (node.type === "checkbox") node.checked = Boolean(snap.form[key]);
+        else node.value = String(snap.form[key]);
+      }
+      page.clearErrors();
+      if (snap.planform && planform()) planform().restore(snap.planform);
+      const model = snap.form["model.name"];
+      if (typeof model === "string" && model && planform()) planform().setModel(model);
+      document.dispatchEvent(new CustomEvent("boomsim:design-restored"));
+    } finally {
+      ds.restoring = false;
+    }
+    showLayover();
+  }
+
+  // A stored snapshot is read only when it has this shape; anything else is ignored.
+  function validSnapshot(snap) {
+    if (!isObject(snap) || !isObject(snap.form)) return false;
+    if (!Object.values(snap.form).every((v) => typeof v === "string" || typeof v === "boolean")) return false;
+    if (snap.planform === null) return true;
+    const p = snap.planform;
+    if (!isObject(p) || !isObject(p.table)) return false;
+    const list = (v, most) => v === undefined || (Array.isArray(v) && v.length <= most && v.every(isObject));
+    return list(p.table.arms, 8) && list(p.table.masses, 32);
+  }
+
+  const part = (snap, keep) => JSON.stringify([Object.entries(snap.form).filter(([k]) => keep(k)), snap.planform]);
+  // what a preset replaces (the boomerang, its section, the model); what an assessment depends on
+  // (all but the throw, which is only where its search starts); the whole of it (a flight's)
+  const designKey = (snap) => part(snap, (k) => /^(boomerang|section|model)\./.test(k));
+  const assessKey = (snap) => part(snap, (k) => !k.startsWith("throw."));
+  const fullKey = (snap) => JSON.stringify(snap);
+
+  // --- edits: undo, the kept current design, the stale assessment --------------------------------
+
+  function touched() {
+    clearTimeout(ds.timer);
+    ds.timer = setTimeout(settle, 300);
+  }
+
+  // A load (a preset, a config, an outline) settles at once, once its own code has run: an edit
+  // typed just after it is an edit of the loaded design, never part of it.
+  function loaded() {
+    ds.pendingLoad = true;
+    clearTimeout(ds.timer);
+    ds.timer = setTimeout(settle, 0);
+  }
+
+  // An edit has settled: one undo step (the state before it), the design kept for a reload.
+  function settle() {
+    clearTimeout(ds.timer);
+    ds.timer = null;
+    const snap = snapshot();
+    const key = fullKey(snap);
+    if (key !== ds.lastKey) {
+      if (ds.last) ds.undo.push(ds.last);
+      if (ds.undo.length > MAX_UNDO) ds.undo.shift();
+      ds.last = snap;
+      ds.lastKey = key;
+    }
+    if (ds.pendingLoad || ds.baseline === null) ds.baseline = designKey(snap);
+    ds.pendingLoad = false;
+    writeStore();
+    showUndo();
+    markStale();
+    showLayover();
+  }
+
+  function undo() {
+    if (ds.timer) settle(); // the edit being typed is the step undone
+    const previous = ds.undo.pop();
+    if (!previous) {
+      page.setStatus("nothing to undo");
+      return;
+    }
+    restore(previous);
+    ds.last = snapshot();
+    ds.lastKey = fullKey(ds.last);
+    ds.pendingLoad = false;
+    writeStore();
+    showUndo();
+    markStale();
+    page.setStatus(`undone (${ds.undo.length} more step${ds.undo.length === 1 ? "" : "s"} to undo)`);
+  }
+
+  function showUndo() {
+    const button = $("#design-undo");
+    button.disabled = ds.undo.length === 0;
+    button.title = `Undo the last edit of the design (Ctrl+Z outside a text field); ${ds.undo.length} step${ds.undo.length === 1 ? "" : "s"}`;
+  }
+
+  // Edited since the last load (a load not settled yet is no edit).
+  const dirty = (snap = snapshot()) => !ds.pendingLoad && ds.baseline !== null && designKey(snap) !== ds.baseline;
+
+  function markStale() {
+    const box = $("#assess-result");
+    const stale = Boolean(ds.assessed && ds.last && assessKey(ds.last) !== ds.assessed.key);
+    box.classList.toggle("stale", stale);
+    $("#assess-stale").textContent = stale
+      ? "Stale: the design was edited after this assessment (greyed out below). Assess again." : "";
+  }
+
+  // The launch angle's layover, beside the field.
+  function showLayover() {
+    const input = $('#form-fields [data-key="throw.launch_angle_deg"]');
+    const note = $("#layover-note");
+    if (!input || !note) return;
+    const t = input.value.trim();
+    note.textContent = t !== "" && Number.isFinite(Number(t)) ? `layover ${layover(Number(t))}` : "";
+  }
+
+  // --- storage --------------------------------------------------------------------------------
+
+  function writeStore() {
+    try {
+      window.localStorage.setItem(STORE, JSON.stringify({ v: 1, current: ds.last, baseline: ds.baseline, designs: ds.designs }));
+      ds.storeNote = "";
+    } catch (error) { // full, or storage off: the page works on, without keeping
+      ds.storeNote = `not kept across a reload (${error.name})`;
+    }
+  }
+
+  function validRings(rings) {
+    return Array.isArray(rings) && rings.length <= 64 && rings.every((ring) => Array.isArray(ring)
+      && ring.length <= 2000 && ring.every((p) => Array.isArray(p) && p.length === 2 && p.every(Number.isFinite)));
+  }
+
+  function validFlight(f) {
+    if (f === null) return true;
+    if (!isObject(f) || !isObject(f.summary) || !isObject(f.trajectory)) return false;
+    const t = f.trajectory;
+    return ["t_s", "x_m", "y_m", "z_m", "theta_deg"].every((k) => Array.isArray(t[k]) && t[k].length <= 2000
+      && t[k].every((v) => v === null || Number.isFinite(v)));
+  }
+
+  function validDesign(d) {
+    return isObject(d) && typeof d.name === "string" && d.name.length > 0 && d.name.length <= 60
+      && validSnapshot(d.snapshot) && (d.props === null || (isObject(d.props) && (d.props.outline === undefined || validRings(d.props.outline))))
+      && validFlight(d.flight) && (d.verdict === null || isObject(d.verdict));
+  }
+
+  // What a reload finds: only values of this page's shape; anything else is ignored (and said).
+  function readStore() {
+    let raw = null;
+    try {
+      raw = window.localStorage.getItem(STORE);
+    } catch {
+      return null;
+    }
+    if (raw === null) return null;
+    try {
+      const data = JSON.parse(raw);
+      if (!isObject(data) || data.v !== 1) throw new Error("not this page's");
+      const current = validSnapshot(data.current) ? data.current : null;
+      const all = Array.isArray(data.designs) ? data.designs : [];
+      const designs = all.filter(validDesign).slice(0, MAX_DESIGNS);
+      const names = new Set();
+      const unique = designs.filter((d) => !names.has(d.name) && names.add(d.name));
+      const ignored = (data.current != null && !current) || unique.length < all.length || !Array.isArray(data.designs);
+      return { current, designs: unique, ignored, baseline: typeof data.baseline === "string" ? data.baseline : null };
+    } catch {
+      return { current: null, designs: [], ignored: true, baseline: null };
+    }
+  }
+
+  // At start-up, after the form holds the defaults.
+  function restoreStored() {
+    const stored = readStore();
+    if (!stored) return;
+    ds.designs = stored.designs;
+    let note = stored.ignored ? "a stored design could not be read and was ignored" : "";
+    if (stored.current) {
+      try {
+        restore(stored.current);
+        ds.baseline = stored.baseline;
+        ds.pendingLoad = stored.baseline === null;
+        note = note || "your last design is back (from this browser)";
+      } catch (error) {
+        note = `the stored design could not be restored (${error.message}): the defaults`;
+        ds.restoring = true;
+        try { page.fillForm(page.state.defaults); } finally { ds.restoring = false; }
+      }
+    }
+    renderDesigns();
+    if (note) setTimeout(() => page.setStatus(note, stored.ignored), 0); // after app.js's "ready"
+  }
+
+  // --- keeping designs ---------------------------------------------------------------------------
+
+  const round = (v, step) => (Number.isFinite(v) ? Math.round(v / step) * step : null);
+
+  // Every k-th point, so that at most `most` are kept (the last always).
+  function thin(list, most) {
+    const k = Math.max(1, Math.ceil(list.length / most));
+    return list.filter((_, i) => i % k === 0 || i === list.length - 1);
+  }
+
+  function fromReport(r) {
+    const i = r.inertia_kgm2;
+    const rings = r.outline_m || r.arms.map((a) => [...a.leading_edge_m, ...[...a.trailing_edge_m].reverse()]);
+    return {
+      mass_kg: r.mass_kg, span_m: r.span_m, area_m2: r.area_m2, com_m: r.com_m, arms: r.arms.length,
+      i_xx: i[0][0], i_yy: i[1][1], i_zz: i[2][2], i_xy: i[0][1], added_mass_kg: r.added_mass_kg || 0,
+      outline: rings.slice(0, 64).map((ring) => thin(ring, 400).map((p) => [round(p[0], 1e-4), round(p[1], 1e-4)])),
+    };
+  }
+
+  // The mass properties of the design flown: the planform's report, else the radial blades'.
+  async function measure(config) {
+    const b = config.boomerang || {};
+    const P = planform();
+    let request = null;
+    if (P && P.active()) request = P.request();
+    else if (b.preset) request = { path: "/api/planform", body: { preset: b.preset, masses: b.masses } };
+    if (request) {
+      const result = await page.api("POST", request.path, request.body);
+      if (result.ok) return fromReport(result.data);
+    }
+    const added = (b.masses || []).reduce((sum, m) => sum + (Number(m.mass_kg) || 0), 0);
+    const mass = typeof b.mass_kg === "number" ? b.mass_kg + added : null;
+    return { mass_kg: mass, blades: b.blades, radius_m: b.radius_m, added_mass_kg: added };
+  }
+
+  function compactFlight(f) {
+    const t = f.trajectory;
+    const keep = thin(t.t_s.map((_, i) => i), 300);
+    const pick = (key, step) => keep.map((i) => (t[key][i] === null ? null : round(t[key][i], step)));
+    return { summary: f.summary, message: f.message || "", warnings: [],
+      trajectory: { t_s: pick("t_s", 1e-3), x_m: pick("x_m", 1e-3), y_m: pick("y_m", 1e-3), z_m: pick("z_m", 1e-3), theta_deg: pick("theta_deg", 1e-2) } };
+  }
+
+  // The track of the design as it stands: the flight on screen if it is this design's, else one
+  // flown now.
+  async function track(snap) {
+    if (ds.flown && ds.flown.key === fullKey(snap)) return { flight: compactFlight(ds.flown.flight) };
+    const result = await page.api("POST", "/api/fly", page.readForm());
+    if (!result.ok) return { flight: null, note: `not flown: ${page.errorText(result)}` };
+    return { flight: compactFlight(result.data) };
+  }
+
+  const cleanName = (text) => String(text).replace(/\s+/g, " ").trim().slice(0, 60);
+
+  function nextName() {
+    for (let n = ds.designs.length + 1; ; n++) if (!ds.designs.some((d) => d.name === `design ${n}`)) return `design ${n}`;
+  }
+
+  async function keep() {
+    settle();
+    const snap = ds.last;
+    const name = cleanName($("#design-name").value) || nextName();
+    const at = ds.designs.findIndex((d) => d.name === name);
+    if (at < 0 && ds.designs.length >= MAX_DESIGNS) {
+      page.setStatus(`at most ${MAX_DESIGNS} kept designs: remove one first`, true);
+      return;
+    }
+    const button = $("#design-keep");
+    button.disabled = true;
+    page.setStatus(`keeping "${name}"…`);
+    try {
+      const config = page.readForm();
+      const [props, flown] = [await measure(config), await track(snap)];
+      const verdict = ds.assessed && ds.assessed.key === assessKey(snap) ? verdictOf(ds.assessed.data) : null;
+      const record = { name, snapshot: snap, props, flight: flown.flight, verdict };
+      if (at >= 0) ds.designs[at] = record;
+      else ds.designs.push(record);
+      $("#design-name").value = "";
+      writeStore();
+      renderDesigns();
+      redrawFlights();
+      page.setStatus(`kept "${name}"${at >= 0 ? " (replaced the one of that name)" : ""}${flown.note ? `; ${flown.note}` : ""}${ds.storeNote ? `; ${ds.storeNote}` : ""}`, Boolean(flown.note));
+    } finally {
+      button.disabled = false;
+    }
+  }
+
+  const verdictOf = (a) => ({ returned: Boolean(a.returned), catch_rate: a.catch_rate, n: a.n, message: a.message });
+
+  function loadDesign(i) {
+    const d = ds.designs[i];
+    if (!d) return;
+    const go = () => {
+      settle();
+      restore(d.snapshot);
+      ds.pendingLoad = true;
+      settle();
+      page.setStatus(`loaded "${d.name}" into the editor (Undo goes back)`);
+    };
+    if (dirty()) ask(`Replace your edited design with "${d.name}"?`, $("#designs-table"), go, () => {});
+    else go();
+  }
+
+  function removeDesign(i) {
+    const [gone] = ds.designs.splice(i, 1);
+    writeStore();
+    renderDesigns();
+    redrawFlights();
+    if (gone) page.setStatus(`removed "${gone.name}"`);
+  }
+
+  function renameDesign(i, input) {
+    const name = cleanName(input.value);
+    const d = ds.designs[i];
+    if (!name || ds.designs.some((other, k) => k !== i && other.name === name)) {
+      input.value = d.name;
+      page.setStatus(name ? `a design is already called "${name}"` : "a kept design needs a name", true);
+      return;
+    }
+    d.name = name;
+    writeStore();
+    renderDesigns();
+    redrawFlights();
+  }
+
+  // --- the comparison: table, planforms over each other, tracks on the flight plots ----------------
+
+  const color = (i) => COLORS[i % COLORS.length];
+  // plotly reads tags in its text (legend, names): those characters are shown as look-alikes
+  const plotText = (text) => text.replace(/</g, "‹").replace(/>/g, "›").replace(/&/g, "＆");
+
+  function verdictText(v) {
+    if (!v) return "not assessed";
+    const rate = typeof v.catch_rate === "number" ? `, ${nice(100 * v.catch_rate, 3)} % of ${nice(v.n)} caught` : "";
+    return `${v.returned ? "comes back" : "does not come back"}${rate}`;
+  }
+
+  function flightText(f) {
+    if (!f) return "not flown";
+    const s = f.summary;
+    return `${s.returned ? "came back" : "did not come back"} after ${nice(s.flight_time_s, 3)} s`;
+  }
+
+  const mm = (v) => (typeof v === "number" ? nice(v * 1000, 3) : "—");
+
+  // [label with its unit, value of one design]
+  const ROWS = [
+    ["model", (d) => String(d.snapshot.form["model.name"] || "—")],
+    ["arms / blades", (d) => String(d.props && (d.props.arms ?? d.props.blades) ? (d.props.arms ?? d.props.blades) : "—")],
+    ["mass [g]", (d) => mm(d.props && d.props.mass_kg)],
+    ["added masses [g]", (d) => mm(d.props && d.props.added_mass_kg)],
+    ["span [mm]", (d) => (d.props && d.props.span_m !== undefined ? mm(d.props.span_m)
+      : d.props && typeof d.props.radius_m === "number" ? `R ${mm(d.props.radius_m)}` : "—")],
+    ["centre of mass [mm]", (d) => (d.props && Array.isArray(d.props.com_m) ? `(${mm(d.props.com_m[0])}, ${mm(d.props.com_m[1])})` : "—")],
+    ["I_zz [kg m²]", (d) => nice(d.props && d.props.i_zz, 3)],
+    ["I_xx [kg m²]", (d) => nice(d.props && d.props.i_xx, 3)],
+    ["I_yy [kg m²]", (d) => nice(d.props && d.props.i_yy, 3)],
+    ["last throw", (d) => flightText(d.flight)],
+    ["max range [m]", (d) => nice(d.flight && d.flight.summary.max_range_m, 3)],
+    ["launch angle θ [deg]", (d) => {
+      const t = Number(d.snapshot.form["throw.launch_angle_deg"]);
+      return Number.isFinite(t) ? `${nice(t, 3)} (layover ${layover(t)})` : "—";
+    }],
+    ["last verdict", (d) => verdictText(d.verdict)],
+  ];
+
+  function renderDesigns() {
+    const box = $("#designs-box");
+    box.hidden = ds.designs.length === 0;
+    const table = $("#designs-table");
+    table.replaceChildren();
+    const head = table.createTHead().insertRow();
+    head.append(Object.assign(document.createElement("th"), { textContent: "design" }));
+    ds.designs.forEach((d, i) => {
+      const th = document.createElement("th");
+      th.dataset.design = String(i);
+      const name = Object.assign(document.createElement("input"), { type: "text", value: d.name, title: "rename", className: "design-name" });
+      name.setAttribute("aria-label", `name of kept design ${i + 1}`);
+      name.style.borderColor = color(i);
+      name.addEventListener("change", () => renameDesign(i, name));
+      th.append(name);
+      head.append(th);
+    });
+    const body = table.createTBody();
+    for (const [label, value] of ROWS) {
+      const row = body.insertRow();
+      row.dataset.key = label;
+      row.insertCell().textContent = label;
+      for (const d of ds.designs) row.insertCell().textContent = value(d);
+    }
+    const actions = body.insertRow();
+    actions.insertCell().textContent = "";
+    ds.designs.forEach((d, i) => {
+      const cell = actions.insertCell();
+      const load = Object.assign(document.createElement("button"), { type: "button", textContent: "load", title: `load "${d.name}" into the editor` });
+      load.className = "design-load";
+      load.addEventListener("click", () => loadDesign(i));
+      const remove = Object.assign(document.createElement("button"), { type: "button", textContent: "remove", title: `forget "${d.name}"` });
+      remove.className = "design-remove";
+      remove.addEventListener("click", () => removeDesign(i));
+      cell.append(load, remove);
+    });
+    drawDesigns();
+  }
+
+  function drawDesigns() {
+    if (!ds.designs.length || typeof Plotly === "undefined") return;
+    const traces = [];
+    ds.designs.forEach((d, i) => {
+      const rings = (d.props && d.props.outline) || [];
+      const x = [], y = [];
+      for (const ring of rings) {
+        if (!ring.length) continue;
+        x.push(...ring.map((p) => p[0]), ring[0][0], null);
+        y.push(...ring.map((p) => p[1]), ring[0][1], null);
+      }
+      const c = color(i);
+      traces.push({ type: "scatter", mode: "lines", name: plotText(d.name) + (rings.length ? "" : " (radial blades: no drawing)"),
+        x, y, fill: "toself", fillcolor: `${c}1f`, line: { color: c, width: 2 }, hoverinfo: "name" });
+      if (d.props && Array.isArray(d.props.com_m)) {
+        traces.push({ type: "scatter", mode: "markers", name: `${plotText(d.name)}: centre of mass`, showlegend: false,
+          x: [d.props.com_m[0]], y: [d.props.com_m[1]], hoverinfo: "name",
+          marker: { symbol: "circle-cross-open", size: 12, color: c, line: { width: 2 } } });
+      }
+    });
+    Plotly.react("plot-designs", traces, {
+      title: { text: "Kept planforms, seen from the top (right-handed)", font: { size: 13 } },
+      legend: { orientation: "h", x: 0, y: -0.14, yanchor: "top", font: { size: 10 } },
+      margin: { l: 50, r: 10, t: 36, b: 80 },
+      xaxis: { title: { text: "x [m]" }, zeroline: false },
+      yaxis: { title: { text: "y [m]" }, scaleanchor: "x", zeroline: false },
+    }, { responsive: true, displaylogo: false });
+  }
+
+  // app.js draws these after this throw and the kept previous one.
+  function flights() {
+    return ds.designs.map((d, i) => ({ d, i })).filter(({ d }) => d.flight)
+      .map(({ d, i }) => ({ name: `kept: ${plotText(d.name)}`, data: d.flight, color: color(i), dash: "dot" }));
+  }
+
+  function redrawFlights() {
+    if (!page.state.current && !flights().length) return;
+    ds.redrawing = true;
+    try { page.draw(); } finally { ds.redrawing = false; }
+  }
+
+  // --- a warning before a load replaces edits --------------------------------------------------------
+
+  function ask(question, near, onReplace, onCancel) {
+    const box = $("#design-confirm");
+    $("#design-confirm-text").textContent = question;
+    near.after(box);
+    box.hidden = false;
+    const done = (go) => {
+      box.hidden = true;
+      $("#design-replace").onclick = null;
+      $("#design-cancel").onclick = null;
+      go();
+    };
+    $("#design-replace").onclick = () => done(onReplace);
+    $("#design-cancel").onclick = () => done(onCancel);
+    $("#design-cancel").focus();
+  }
+
+  const isPreset = (node) => node.id === "pf-preset" || node.dataset.key === "boomerang.preset";
+
+  // A preset picked over an edited design: the change waits for "Replace" (capture phase: before
+  // app.js's and planform.js's own listeners hear of it).
+  function onPreset(event, node) {
+    if (ds.allowOnce) {
+      ds.allowOnce = false;
+      loaded();
+      return;
+    }
+    const previous = node.id === "pf-preset" ? "" : String((ds.last && ds.last.form["boomerang.preset"]) ?? "");
+    const chosen = node.value;
+    const now = snapshot();
+    if ("boomerang.preset" in now.form) now.form["boomerang.preset"] = previous; // the pick itself is no edit
+    if (!chosen || !dirty(now)) {
+      loaded();
+      return;
+    }
+    event.stopImmediatePropagation();
+    node.value = previous;
+    ask(`Replace your edited design with the preset ${chosen}?`, node.closest(".buttons, .field") || node, () => {
+      node.value = chosen;
+      ds.allowOnce = true;
+      node.dispatchEvent(new Event("change", { bubbles: true }));
+    }, () => page.setStatus("kept your edits (the preset was not loaded)"));
+  }
+
+  function onEdit(event) {
+    const node = event.target;
+    if (!(node instanceof Element) || !node.closest("#controls") || node.closest("#paste, #pf-outline, #design-bar, #design-confirm")) return;
+    if (event.type === "change" && node.tagName === "SELECT" && isPreset(node)) onPreset(event, node);
+    else touched();
+  }
+
+  function onKey(event) {
+    if (!(event.ctrlKey || event.metaKey) || event.shiftKey || event.altKey || event.key.toLowerCase() !== "z") return;
+    const focus = document.activeElement;
+    const typing = focus && (focus.tagName === "TEXTAREA" || focus.isContentEditable
+      || (focus.tagName === "INPUT" && !["checkbox", "radio", "button", "range", "file"].includes(focus.type)));
+    if (typing) return; // the field's own undo
+    event.preventDefault();
+    undo();
+  }
+
+  // --- wiring -------------------------------------------------------------------------------------
+
+  function el(tag, props = {}, ...children) {
+    const node = Object.assign(document.createElement(tag), props);
+    node.append(...children);
+    return node;
+  }
+
+  function buildDom() {
+    const bar = el("div", { className: "buttons", id: "design-bar" },
+      el("button", { type: "button", id: "design-undo", textContent: "↶ Undo", disabled: true }),
+      el("input", { type: "text", id: "design-name", size: 12, placeholder: "name", title: "the name to keep this design under" }),
+      el("button", { type: "button", id: "design-keep", textContent: "Keep design", title: "Keep this design (and its last throw and verdict) to compare it with others" }));
+    $("#model-switch").after(bar);
+    const confirm = el("div", { id: "design-confirm", hidden: true, role: "alertdialog" },
+      el("span", { id: "design-confirm-text" }), " ",
+      el("button", { type: "button", id: "design-replace", textContent: "Replace" }), " ",
+      el("button", { type: "button", id: "design-cancel", textContent: "Cancel", className: "primary" }));
+    bar.after(confirm);
+    const box = el("div", { id: "designs-box", hidden: true },
+      el("h2", { textContent: "Kept designs" }),
+      el("p", { className: "hint", textContent: "Each kept design with its mass properties, its last throw (dotted on the flight plots) and its last verdict (from Assess, when it was run on that design). Rename in the header; load puts it back in the editor." }),
+      el("div", { className: "plots" }, el("div", { className: "plot", id: "plot-designs" }),
+        el("div", { className: "plot", id: "designs-table-box" }, el("table", { id: "designs-table" }))));
+    $("#results").append(box);
+    $("#assess-result").before(el("p", { id: "assess-stale", className: "stale-note", role: "status" }));
+  }
+
+  // Each field's label gets its unit: the one its hint gives in brackets, else its name's suffix.
+  const SUFFIX_UNITS = { _mps2: "m/s²", _mps: "m/s", _kgpm3: "kg/m³", _kgm2: "kg m²", _pas: "Pa s", _deg: "deg",
+    _hz: "rev/s", _kg: "kg", _m: "m", _s: "s", _rad: "rad" };
+
+  function unitLabels() {
+    for (const row of document.querySelectorAll("#controls .field")) {
+      const label = row.querySelector("label");
+      if (!label || label.textContent.includes("[")) continue;
+      const hint = row.querySelector(".hint");
+      const given = hint && hint.textContent.match(/\[([^\]]+)\]/);
+      const suffix = Object.keys(SUFFIX_UNITS).find((s) => label.textContent.endsWith(s));
+      const unit = given ? given[1] : suffix && SUFFIX_UNITS[suffix];
+      if (unit) label.textContent = `${label.textContent} [${unit}]`;
+    }
+    const angle = $('#form-fields [data-key="throw.launch_angle_deg"]');
+    if (angle) angle.after(el("span", { id: "layover-note", className: "layover", title: "the thrower's layover: 90° − θ, the disc's tilt from vertical" }));
+  }
+
+  function init(helpers) {
+    page = helpers;
+    buildDom();
+    unitLabels();
+    document.addEventListener("input", onEdit, true);
+    document.addEventListener("change", onEdit, true);
+    document.addEventListener("click", (event) => {
+      const node = event.target instanceof Element ? event.target : null;
+      if (!node) return;
+      if (node.closest("#assess")) ds.assessPending = assessKey(snapshot());
+      if (node.closest("#tune")) ds.tuning = true;
+      if (node.closest("#controls button") && !node.closest("#design-bar, #design-confirm")) touched();
+    }, true);
+    document.addEventListener("keydown", onKey);
+    document.addEventListener("boomsim:planform-loaded", () => { if (!ds.restoring) loaded(); });
+    document.addEventListener("boomsim:assessed", (event) => {
+      ds.assessed = { key: ds.assessPending ?? assessKey(snapshot()), data: event.detail };
+      ds.assessPending = null;
+      markStale();
+    });
+    $("#design-undo").addEventListener("click", undo);
+    $("#design-keep").addEventListener("click", () => keep().catch((error) => page.setStatus(`not kept: ${error}`, true)));
+    $("#design-name").addEventListener("keydown", (event) => { if (event.key === "Enter") $("#design-keep").click(); });
+  }
+
+  // app.js's fillForm: a load (defaults, a TOML config), unless it is the tuner's throw.
+  function fill() {
+    if (ds.restoring) return;
+    if (!ds.started) {
+      ds.started = true;
+      restoreStored();
+    } else if (ds.tuning) {
+      ds.tuning = false;
+    } else {
+      loaded();
+      return;
+    }
+    touched();
+  }
+
+  function drew(flight) {
+    if (ds.redrawing) return;
+    if (!flight) ds.flown = null;
+    else if (!ds.flown || ds.flown.flight !== flight) ds.flown = { key: fullKey(snapshot()), flight };
+    ds.tuning = false;
+  }
+
+  (window.boomsimEditors ??= []).push({ init, fill, drew, flights });
+})();
