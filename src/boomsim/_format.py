@@ -104,13 +104,13 @@ def number(value: Any, digits: int = 4, *, scale: float | None = None) -> str:
     return "0" if text.lstrip("-").strip("0.") == "" else text
 
 
-def layover_deg(launch_angle_deg: float) -> float:
+def layover_deg(launch_angle_deg):
     """The layover a thrower speaks of: the disc's tilt from vertical, ``90° − θ`` [deg].
 
-    ``launch_angle_deg`` is the config's θ (docs/conventions.md): 90° a vertical disc (no
-    layover), 72° is "18° of layover".
+    ``launch_angle_deg`` is the config's θ (docs/conventions.md), a number or an array: 90° a
+    vertical disc (no layover), 72° is "18° of layover". The relation is its own inverse.
     """
-    return 90.0 - float(launch_angle_deg)
+    return 90.0 - launch_angle_deg
 
 
 def launch_words(launch_angle_deg: float) -> str:

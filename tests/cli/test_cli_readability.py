@@ -336,3 +336,38 @@ def test_the_rendered_help_shows_the_units_and_ranges():
     text = re.sub(r"\s+", " ", result.stdout)
     assert "Plate thickness [m], in (0, 0.03]" in text
     assert "[kg/m³], in [50, 3000]" in text
+
+
+def test_the_theta_plot_gives_the_layover_on_its_right_axis():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import numpy as np
+
+    from boomsim.plotting.flight import plot_theta
+
+    flight = SimpleNamespace(
+        series={"t_s": np.array([0.0, 1.0]), "theta_deg": np.array([72.0, 60.0])}
+    )
+    ax = plot_theta([flight], labels=["a"])  # a list: the Flight check is for one flight
+    (right,) = ax.child_axes
+    assert "layover 90° − θ" in right.get_ylabel()
+    ax.figure.canvas.draw()
+    low, high = ax.get_ylim()
+    assert sorted(right.get_ylim()) == pytest.approx(sorted((90 - low, 90 - high)))
+    assert "layover" in ax.get_title()
+
+
+def test_the_fit_table_gives_the_layover_beside_a_fitted_launch_angle():
+    from boomsim.cli.fit import _table
+
+    result = SimpleNamespace(
+        config=SimpleNamespace(model=SimpleNamespace(name="paper")),
+        fitted={"throw.launch_angle_deg": 72.00000123456, "frame.x0_m": -0.0},
+        start={"throw.launch_angle_deg": 75.0, "frame.x0_m": 0.0},
+        stderr={"throw.launch_angle_deg": 0.4123, "frame.x0_m": float("inf")},
+    )
+    text = _rendered(_table(result))
+    assert_readable(text)
+    assert re.search(r"layover, 90° − θ \[°\]\s+│\s+15 │\s+18 │\s+0.41 │", text), text
+    assert "throw.launch_angle_deg" in text  # the key, as --free names it

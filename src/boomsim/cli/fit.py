@@ -58,6 +58,8 @@ def parse_frame(text: str | None) -> str | dict[str, float] | None:
 def _table(result):
     from rich.table import Table
 
+    from boomsim._format import layover_deg, number
+
     table = Table(title=f"boomsim fit ({result.config.model.name} model)", header_style="bold")
     table.add_column("key")
     table.add_column("start", justify="right")
@@ -66,12 +68,11 @@ def _table(result):
     for key, value in result.fitted.items():
         start = result.start.get(key)
         se = result.stderr[key]
-        table.add_row(
-            key,
-            "" if start is None else f"{start:.5g}",
-            f"{value:.5g}",
-            "not determined" if se == float("inf") else f"{se:.2g}",
-        )
+        sigma = "not determined" if se == float("inf") else number(se, 2)
+        table.add_row(key, "" if start is None else number(start, 5), number(value, 5), sigma)
+        if key == "throw.launch_angle_deg":  # the thrower's words; the same σ
+            before = "" if start is None else number(layover_deg(start), 5)
+            table.add_row("  layover, 90° − θ [°]", before, number(layover_deg(value), 5), sigma)
     return table
 
 

@@ -8,6 +8,7 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 
+from boomsim._format import layover_deg
 from boomsim.flight import Flight
 
 __all__ = [
@@ -53,7 +54,8 @@ def plot_ground_track(
 
 
 def plot_theta(flights: Flight | Sequence[Flight], labels: Sequence[str] | None = None, ax=None):
-    """Disc angle θ (layover: spin axis from vertical) vs time."""
+    """Disc angle θ (spin axis from vertical) vs time, with the thrower's layover ``90° − θ`` on
+    the right-hand axis (docs/conventions.md)."""
     ax = _axes(ax)
     flights = [flights] if isinstance(flights, Flight) else list(flights)
     for i, flight in enumerate(flights):
@@ -63,9 +65,11 @@ def plot_theta(flights: Flight | Sequence[Flight], labels: Sequence[str] | None 
         )
     ax.set_xlabel("time [s]")
     ax.set_ylabel("θ: spin axis from vertical [deg]")
+    right = ax.secondary_yaxis("right", functions=(layover_deg, layover_deg))  # its own inverse
+    right.set_ylabel("layover 90° − θ: disc from vertical [deg]")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    ax.set_title("Layover (nutation) angle", fontsize=9)
+    ax.set_title("Disc angle θ (nutation) and layover 90° − θ", fontsize=9)
     return ax
 
 
