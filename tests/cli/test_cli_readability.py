@@ -371,3 +371,10 @@ def test_the_fit_table_gives_the_layover_beside_a_fitted_launch_angle():
     assert_readable(text)
     assert re.search(r"layover, 90° − θ \[°\]\s+│\s+15 │\s+18 │\s+0.41 │", text), text
     assert "throw.launch_angle_deg" in text  # the key, as --free names it
+
+
+def test_the_airfoil_table_shows_rounding_noise_as_zero():
+    result = runner.invoke(app, ["airfoil", "--section", "naca0012", "--pitch-deg", "0"])
+    assert result.exit_code == 0, result.output
+    assert_readable(result.stdout)
+    assert re.search(r"Cl0−.*│\s+0 │", result.stdout), result.stdout

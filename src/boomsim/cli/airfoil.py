@@ -58,6 +58,8 @@ _LABELS = {
 
 
 def _table(c: SectionConstants, section: str, pitch_deg: float) -> Table:
+    from boomsim._format import number
+
     t = Table(
         title=f"Section constants: {section}, pitch {pitch_deg:g}°",
         caption="disk-normal, up-positive convention (docs/conventions.md)",
@@ -65,11 +67,14 @@ def _table(c: SectionConstants, section: str, pitch_deg: float) -> Table:
     t.add_column("quantity")
     t.add_column("value", justify="right")
     t.add_column("unit")
-    for key, value in c.to_dict().items():
+    values = c.to_dict()
+    coefficients = [abs(v) for k, v in values.items() if k.startswith("c") and isinstance(v, float)]
+    scale = max(coefficients, default=None)  # a Cl0− of 1e-19 beside Clα = 6.3 is rounding: 0
+    for key, value in values.items():
         if value is None:
             shown = "— (Cl0+ = 0)"
         elif isinstance(value, float):
-            shown = f"{value:.4g}"
+            shown = number(value, scale=scale if key.startswith("c") else None)
         else:
             shown = str(value)
         t.add_row(_LABELS[key], shown, _UNITS.get(key, "-"))
