@@ -80,6 +80,8 @@ def _table(outcomes):
     from rich.table import Table
     from rich.text import Text
 
+    from boomsim._format import number
+
     table = Table(title="boomsim validate", header_style="bold", show_lines=False)
     for column in ("case", "published", "boomsim", "verdict", "note"):
         table.add_column(column, justify="right" if column == "boomsim" else "left")
@@ -88,7 +90,7 @@ def _table(outcomes):
         table.add_row(
             Text(f"{o.case}\n{o.quantity}"),
             Text(o.published),
-            Text(f"{o.boomsim:.4g}"),
+            Text(number(o.boomsim)),
             Text(o.verdict, style=styles.get(o.verdict, "")),
             Text(o.note),
         )
