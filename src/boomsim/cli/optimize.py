@@ -101,7 +101,7 @@ def optimize_command(
     """Search the --vary box for the design that best meets --objective (differential evolution).
 
     Exit status 1 when no design meets the constraints (the nearest is still written)."""
-    from boomsim.studies.optimize import optimize, parse_bounds
+    from boomsim.studies.optimize import check_inputs, optimize, parse_bounds
 
     if not vary:
         raise ValueError("--vary: give at least one KEY=LO:HI, e.g. throw.spin_hz=8:14")
@@ -116,6 +116,8 @@ def optimize_command(
         if key in box:
             raise ValueError(f"--vary {key}: given twice")
         box[key] = bounds
+    options = dict(budget=budget, popsize=popsize, seed=seed, n_throws=throws)
+    check_inputs(config, box, objective, constraint or (), out=out_dir, resume=resume, **options)
     if not json_out:
         note(
             f"optimize: {objective} over {', '.join(box)} ({config.model.name} model), "
@@ -128,10 +130,7 @@ def optimize_command(
                 box,
                 objective,
                 constraint or (),
-                budget=budget,
-                popsize=popsize,
-                seed=seed,
-                n_throws=throws,
+                **options,
                 workers=workers,
                 scheduler=scheduler,
                 out=out_dir,

@@ -51,22 +51,30 @@ class Store:
         self.out, self.fingerprint, self.definition = Path(out), print_, definition
         self.points = self.out / "points"
 
+    def check(self, resume: bool) -> bool:
+        """Whether an earlier run of this optimisation is stored (refused without ``resume``,
+        or when it is another optimisation)."""
+        meta = self.out / "study.json"
+        if not meta.exists():
+            return False
+        from boomsim._io import read_bounded_text
+
+        old = json.loads(read_bounded_text(meta, limit=1_000_000, what="study metadata"))
+        if not resume:
+            raise ConfigError(
+                f"--out {self.out}: holds an earlier optimisation; pass --resume to re-use "
+                "its evaluated designs, or choose another --out"
+            )
+        if old.get("fingerprint") != self.fingerprint:
+            raise ConfigError(
+                f"--out {self.out}: holds a different optimisation (other config, keys, "
+                "objective, constraints or throws); remove it or choose another --out"
+            )
+        return True
+
     def open(self, resume: bool) -> pd.DataFrame | None:
         meta = self.out / "study.json"
-        if meta.exists():
-            from boomsim._io import read_bounded_text
-
-            old = json.loads(read_bounded_text(meta, limit=1_000_000, what="study metadata"))
-            if not resume:
-                raise ConfigError(
-                    f"--out {self.out}: holds an earlier optimisation; pass --resume to re-use "
-                    "its evaluated designs, or choose another --out"
-                )
-            if old.get("fingerprint") != self.fingerprint:
-                raise ConfigError(
-                    f"--out {self.out}: holds a different optimisation (other config, keys, "
-                    "objective, constraints or throws); remove it or choose another --out"
-                )
+        if self.check(resume):
             parts = sorted(self.points.glob("part-*.parquet"))
             return pd.concat([pd.read_parquet(p) for p in parts]) if parts else None
         self.points.mkdir(parents=True, exist_ok=True)

@@ -40,7 +40,14 @@ from boomsim.studies._search import ROW_KEYS, Evaluator, Runner, Store, atomic, 
 from boomsim.studies._study import resolve_backend
 from boomsim.studies.assess import DISPERSION
 
-__all__ = ["OBJECTIVES", "OptimizeResult", "optimize", "parse_bounds", "set_keys"]
+__all__ = [
+    "OBJECTIVES",
+    "OptimizeResult",
+    "check_inputs",
+    "optimize",
+    "parse_bounds",
+    "set_keys",
+]
 
 #: Dispersed throws per design for a catch rate (a small sample: the search compares designs on
 #: the same throws; ``boomsim assess`` gives the verdict of the best one with 200).
@@ -162,6 +169,70 @@ def _budgeted(n_keys: int, budget: int, popsize: int | None) -> tuple[int, int]:
     return popsize, budget // population - 1
 
 
+@dataclass(frozen=True)
+class _Plan:
+    """A checked optimisation: what :func:`check_inputs` validates before anything is flown."""
+
+    goal: Any
+    rules: list[Constraint]
+    specs: dict[str, KeySpec]
+    box: dict[str, tuple[float, float]]
+    popsize: int
+    maxiter: int
+    throws: np.ndarray
+    throw_keys: tuple[str, ...]
+    definition: dict[str, Any]
+
+    def store(self, out: str | Path) -> Store:
+        from boomsim.studies._store import fingerprint
+
+        return Store(Path(out), fingerprint("optimize", self.definition, []), self.definition)
+
+
+def check_inputs(
+    config: Config,
+    vary: Mapping[str, Sequence[float]],
+    objective: str,
+    constraints: Sequence[str | Constraint] = (),
+    *,
+    budget: int = DEFAULT_BUDGET,
+    popsize: int | None = None,
+    seed: int = 0,
+    n_throws: int = DEFAULT_THROWS,
+    out: str | Path | None = None,
+    resume: bool = False,
+) -> _Plan:
+    """Check the arguments of :func:`optimize` (same names) without flying; raise ConfigError
+    naming the first bad one (the command line calls it before its progress bar)."""
+    if not isinstance(config, Config):
+        raise TypeError(f"optimize expects a boomsim Config, got {type(config).__name__}")
+    goal = objective_of(objective)
+    given = [c if isinstance(c, Constraint) else parse_constraint(c) for c in constraints]
+    rules = all_constraints(goal, given)
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**32:
+        raise ConfigError(f"--seed {seed!r}: a whole number, allowed [0, 2**32)")
+    specs = _specs(config, vary)
+    popsize, maxiter = _budgeted(len(specs), budget, popsize)
+    dispersed = goal.needs_dispersion or any(c.metric == "catch_rate" for c in rules)
+    if dispersed and (isinstance(n_throws, bool) or not isinstance(n_throws, int) or n_throws < 1):
+        raise ConfigError(f"--throws {n_throws!r}: a whole number, allowed [1, inf)")
+    throws, throw_keys = _draws(config, n_throws if dispersed else 0, seed)
+    box = {k: (float(vary[k][0]), float(vary[k][1])) for k in specs}
+    definition = {
+        "kind": "optimize",
+        "config": config.to_dict(),
+        "keys": list(specs),
+        "objective": goal.name,
+        "constraints": [c.text for c in rules],
+        "throws": len(throws),
+        "throw_seed": seed if dispersed else None,
+    }
+    plan = _Plan(goal, rules, specs, box, popsize, maxiter, throws, throw_keys, definition)
+    if out is not None:
+        plan.store(out).check(resume)
+    return plan
+
+
 def optimize(
     config: Config,
     vary: Mapping[str, Sequence[float]],
@@ -220,36 +291,16 @@ def optimize(
     ConfigError
         A bad key, range, objective, constraint or budget, naming it and what is allowed.
     """
-    if not isinstance(config, Config):
-        raise TypeError(f"optimize expects a boomsim Config, got {type(config).__name__}")
     from scipy.optimize import differential_evolution
 
-    goal = objective_of(objective)
-    given = [c if isinstance(c, Constraint) else parse_constraint(c) for c in constraints]
-    rules = all_constraints(goal, given)
-    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**32:
-        raise ConfigError(f"--seed {seed!r}: a whole number, allowed [0, 2**32)")
-    specs = _specs(config, vary)
-    popsize, maxiter = _budgeted(len(specs), budget, popsize)
-    dispersed = goal.needs_dispersion or any(c.metric == "catch_rate" for c in rules)
-    if dispersed and (isinstance(n_throws, bool) or not isinstance(n_throws, int) or n_throws < 1):
-        raise ConfigError(f"--throws {n_throws!r}: a whole number, allowed [1, inf)")
-    throws, throw_keys = _draws(config, n_throws if dispersed else 0, seed)
-    box = {k: (float(vary[k][0]), float(vary[k][1])) for k in specs}
-    definition = {
-        "kind": "optimize",
-        "config": config.to_dict(),
-        "keys": list(specs),
-        "objective": goal.name,
-        "constraints": [c.text for c in rules],
-        "throws": len(throws),
-        "throw_seed": seed if dispersed else None,
-    }
+    plan = check_inputs(
+        config, vary, objective, constraints, budget=budget, popsize=popsize, seed=seed,
+        n_throws=n_throws,
+    )  # fmt: skip
+    specs, box, goal = plan.specs, plan.box, plan.goal
     store, cache = None, {}
     if out is not None:
-        from boomsim.studies._store import fingerprint
-
-        store = Store(Path(out), fingerprint("optimize", definition, []), definition)
+        store = plan.store(out)
         previous = store.open(resume)
         if previous is not None:
             for record in previous.to_dict("records"):
@@ -264,8 +315,9 @@ def optimize(
         client, owned = _dask_client(workers, scheduler)
     runner = Runner(config, kind, size, client)
     evaluator = Evaluator(
-        config, specs, goal, rules, throws, throw_keys, runner, store, cache, progress, budget
-    )
+        config, specs, goal, plan.rules, plan.throws, plan.throw_keys, runner, store, cache,
+        progress, budget,
+    )  # fmt: skip
     evaluator.stored = frozenset(cache)
     if progress is not None:
         progress(0, budget)
@@ -273,8 +325,8 @@ def optimize(
         solution = differential_evolution(
             evaluator.one,
             list(box.values()),
-            maxiter=maxiter,
-            popsize=popsize,
+            maxiter=plan.maxiter,
+            popsize=plan.popsize,
             rng=np.random.default_rng(seed),
             polish=False,
             updating="deferred",
