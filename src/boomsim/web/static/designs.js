@@ -1,55 +1,26 @@
 // boomsim web app, the designer's bench: keep the current design under a name and compare several
-// (planforms drawn over each other, mass properties, last tracks on the flight plots, last
-// verdicts); undo the design's edits; a warning before a preset replaces edits; the design kept
-// across a reload (localStorage); the page's number format. masses.js edits the added masses.
-// It plugs into app.js through window.boomsimEditors and into planform.js through
-// window.boomsimPlanform. User text is only ever set as textContent, never as HTML.
+// (compare.js draws them side by side: planforms over each other, mass properties, last tracks on
+// the flight plots, last verdicts); undo the design's edits; a warning before a preset replaces
+// edits; a stale assessment marked; the design and the kept ones kept across a reload
+// (localStorage, read only when of this page's shape). masses.js edits the added masses,
+// readable.js formats the numbers. It plugs into app.js through window.boomsimEditors and into
+// planform.js through window.boomsimPlanform. User text is only ever set as textContent.
 "use strict";
 
 (() => {
   const $ = (sel, root = document) => root.querySelector(sel);
-
-  // --- numbers a person reads -----------------------------------------------------------------
-
-  // `digits` significant digits, trailing zeros dropped; rounding noise (|v| < 1e-12, an I_xy of
-  // 1e-19 kg m²) and -0 are 0; not a finite number: a dash.
-  function nice(v, digits = 3) {
-    if (typeof v !== "number" || !Number.isFinite(v)) return "—";
-    if (Math.abs(v) < 1e-12) return "0";
-    if (Number.isInteger(v)) return String(v);
-    const r = Number(v.toPrecision(digits));
-    return r === 0 ? "0" : String(r);
-  }
-
-  // toFixed without "-0.0".
-  function fixed(v, decimals) {
-    if (typeof v !== "number" || !Number.isFinite(v)) return "—";
-    const text = v.toFixed(decimals);
-    return Number(text) === 0 ? (0).toFixed(decimals) : text;
-  }
-
-  // The thrower's layover: the disc's tilt from vertical, 90° − θ (docs/conventions.md: θ is the
-  // paper's launch angle, the disc normal from the vertical; θ = 90° is a vertical disc).
-  const layover = (launchDeg) => (typeof launchDeg === "number" && Number.isFinite(launchDeg)
-    ? `${nice(90 - launchDeg, 3)}°` : "—");
-
-  window.boomsimNice = nice;
-  window.boomsimFixed = fixed;
-  window.boomsimLayover = layover;
 
   // --- state ------------------------------------------------------------------------------------
 
   const STORE = "boomsim.designs.v1"; // {v: 1, current, baseline, designs}
   const MAX_DESIGNS = 12;
   const MAX_UNDO = 50;
-  const COLORS = ["#d81b60", "#00897b", "#f4511e", "#5e35b1", "#7cb342", "#3949ab", "#8d6e63", "#fdd835",
-    "#00acc1", "#6d4c41", "#c0ca33", "#546e7a"];
   let page = null; // app.js's helpers (init)
   const planform = () => window.boomsimPlanform;
   const ds = {
     designs: [], undo: [], last: null, lastKey: "", baseline: null, pendingLoad: true,
     timer: null, restoring: false, started: false, allowOnce: false, tuning: false,
-    flown: null, assessed: null, assessPending: null, storeNote: "",
+    flown: null, assessed: null, assessPending: null, storeNote: "", redrawing: false,
   };
 
   const isObject = (v) => v !== null && typeof v === "object" && !Array.isArray(v);
@@ -83,7 +54,6 @@
     } finally {
       ds.restoring = false;
     }
-    showLayover();
   }
 
   // A stored snapshot is read only when it has this shape; anything else is ignored.
@@ -136,7 +106,6 @@
     writeStore();
     showUndo();
     markStale();
-    showLayover();
   }
 
   function undo() {
@@ -171,15 +140,6 @@
     box.classList.toggle("stale", stale);
     $("#assess-stale").textContent = stale
       ? "Stale: the design was edited after this assessment (greyed out below). Assess again." : "";
-  }
-
-  // The launch angle's layover, beside the field.
-  function showLayover() {
-    const input = $('#form-fields [data-key="throw.launch_angle_deg"]');
-    const note = $("#layover-note");
-    if (!input || !note) return;
-    const t = input.value.trim();
-    note.textContent = t !== "" && Number.isFinite(Number(t)) ? `layover ${layover(Number(t))}` : "";
   }
 
   // --- storage --------------------------------------------------------------------------------
@@ -384,120 +344,11 @@
     redrawFlights();
   }
 
-  // --- the comparison: table, planforms over each other, tracks on the flight plots ----------------
+  // --- the comparison (compare.js draws it) ------------------------------------------------------
 
-  const color = (i) => COLORS[i % COLORS.length];
-  // plotly reads tags in its text (legend, names): those characters are shown as look-alikes
-  const plotText = (text) => text.replace(/</g, "‹").replace(/>/g, "›").replace(/&/g, "＆");
-
-  function verdictText(v) {
-    if (!v) return "not assessed";
-    const rate = typeof v.catch_rate === "number" ? `, ${nice(100 * v.catch_rate, 3)} % of ${nice(v.n)} caught` : "";
-    return `${v.returned ? "comes back" : "does not come back"}${rate}`;
-  }
-
-  function flightText(f) {
-    if (!f) return "not flown";
-    const s = f.summary;
-    return `${s.returned ? "came back" : "did not come back"} after ${nice(s.flight_time_s, 3)} s`;
-  }
-
-  const mm = (v) => (typeof v === "number" ? nice(v * 1000, 3) : "—");
-
-  // [label with its unit, value of one design]
-  const ROWS = [
-    ["model", (d) => String(d.snapshot.form["model.name"] || "—")],
-    ["arms / blades", (d) => String(d.props && (d.props.arms ?? d.props.blades) ? (d.props.arms ?? d.props.blades) : "—")],
-    ["mass [g]", (d) => mm(d.props && d.props.mass_kg)],
-    ["added masses [g]", (d) => mm(d.props && d.props.added_mass_kg)],
-    ["span [mm]", (d) => (d.props && d.props.span_m !== undefined ? mm(d.props.span_m)
-      : d.props && typeof d.props.radius_m === "number" ? `R ${mm(d.props.radius_m)}` : "—")],
-    ["centre of mass [mm]", (d) => (d.props && Array.isArray(d.props.com_m) ? `(${mm(d.props.com_m[0])}, ${mm(d.props.com_m[1])})` : "—")],
-    ["I_zz [kg m²]", (d) => nice(d.props && d.props.i_zz, 3)],
-    ["I_xx [kg m²]", (d) => nice(d.props && d.props.i_xx, 3)],
-    ["I_yy [kg m²]", (d) => nice(d.props && d.props.i_yy, 3)],
-    ["last throw", (d) => flightText(d.flight)],
-    ["max range [m]", (d) => nice(d.flight && d.flight.summary.max_range_m, 3)],
-    ["launch angle θ [deg]", (d) => {
-      const t = Number(d.snapshot.form["throw.launch_angle_deg"]);
-      return Number.isFinite(t) ? `${nice(t, 3)} (layover ${layover(t)})` : "—";
-    }],
-    ["last verdict", (d) => verdictText(d.verdict)],
-  ];
-
-  function renderDesigns() {
-    const box = $("#designs-box");
-    box.hidden = ds.designs.length === 0;
-    const table = $("#designs-table");
-    table.replaceChildren();
-    const head = table.createTHead().insertRow();
-    head.append(Object.assign(document.createElement("th"), { textContent: "design" }));
-    ds.designs.forEach((d, i) => {
-      const th = document.createElement("th");
-      th.dataset.design = String(i);
-      const name = Object.assign(document.createElement("input"), { type: "text", value: d.name, title: "rename", className: "design-name" });
-      name.setAttribute("aria-label", `name of kept design ${i + 1}`);
-      name.style.borderColor = color(i);
-      name.addEventListener("change", () => renameDesign(i, name));
-      th.append(name);
-      head.append(th);
-    });
-    const body = table.createTBody();
-    for (const [label, value] of ROWS) {
-      const row = body.insertRow();
-      row.dataset.key = label;
-      row.insertCell().textContent = label;
-      for (const d of ds.designs) row.insertCell().textContent = value(d);
-    }
-    const actions = body.insertRow();
-    actions.insertCell().textContent = "";
-    ds.designs.forEach((d, i) => {
-      const cell = actions.insertCell();
-      const load = Object.assign(document.createElement("button"), { type: "button", textContent: "load", title: `load "${d.name}" into the editor` });
-      load.className = "design-load";
-      load.addEventListener("click", () => loadDesign(i));
-      const remove = Object.assign(document.createElement("button"), { type: "button", textContent: "remove", title: `forget "${d.name}"` });
-      remove.className = "design-remove";
-      remove.addEventListener("click", () => removeDesign(i));
-      cell.append(load, remove);
-    });
-    drawDesigns();
-  }
-
-  function drawDesigns() {
-    if (!ds.designs.length || typeof Plotly === "undefined") return;
-    const traces = [];
-    ds.designs.forEach((d, i) => {
-      const rings = (d.props && d.props.outline) || [];
-      const x = [], y = [];
-      for (const ring of rings) {
-        if (!ring.length) continue;
-        x.push(...ring.map((p) => p[0]), ring[0][0], null);
-        y.push(...ring.map((p) => p[1]), ring[0][1], null);
-      }
-      const c = color(i);
-      traces.push({ type: "scatter", mode: "lines", name: plotText(d.name) + (rings.length ? "" : " (radial blades: no drawing)"),
-        x, y, fill: "toself", fillcolor: `${c}1f`, line: { color: c, width: 2 }, hoverinfo: "name" });
-      if (d.props && Array.isArray(d.props.com_m)) {
-        traces.push({ type: "scatter", mode: "markers", name: `${plotText(d.name)}: centre of mass`, showlegend: false,
-          x: [d.props.com_m[0]], y: [d.props.com_m[1]], hoverinfo: "name",
-          marker: { symbol: "circle-cross-open", size: 12, color: c, line: { width: 2 } } });
-      }
-    });
-    Plotly.react("plot-designs", traces, {
-      title: { text: "Kept planforms, seen from the top (right-handed)", font: { size: 13 } },
-      legend: { orientation: "h", x: 0, y: -0.14, yanchor: "top", font: { size: 10 } },
-      margin: { l: 50, r: 10, t: 36, b: 80 },
-      xaxis: { title: { text: "x [m]" }, zeroline: false },
-      yaxis: { title: { text: "y [m]" }, scaleanchor: "x", zeroline: false },
-    }, { responsive: true, displaylogo: false });
-  }
-
-  // app.js draws these after this throw and the kept previous one.
-  function flights() {
-    return ds.designs.map((d, i) => ({ d, i })).filter(({ d }) => d.flight)
-      .map(({ d, i }) => ({ name: `kept: ${plotText(d.name)}`, data: d.flight, color: color(i), dash: "dot" }));
-  }
+  const renderDesigns = () => window.boomsimCompare.render(ds.designs,
+    { load: loadDesign, remove: removeDesign, rename: renameDesign });
+  const flights = () => window.boomsimCompare.flights(ds.designs);
 
   function redrawFlights() {
     if (!page.state.current && !flights().length) return;
@@ -595,28 +446,9 @@
     $("#assess-result").before(el("p", { id: "assess-stale", className: "stale-note", role: "status" }));
   }
 
-  // Each field's label gets its unit: the one its hint gives in brackets, else its name's suffix.
-  const SUFFIX_UNITS = { _mps2: "m/s²", _mps: "m/s", _kgpm3: "kg/m³", _kgm2: "kg m²", _pas: "Pa s", _deg: "deg",
-    _hz: "rev/s", _kg: "kg", _m: "m", _s: "s", _rad: "rad" };
-
-  function unitLabels() {
-    for (const row of document.querySelectorAll("#controls .field")) {
-      const label = row.querySelector("label");
-      if (!label || label.textContent.includes("[")) continue;
-      const hint = row.querySelector(".hint");
-      const given = hint && hint.textContent.match(/\[([^\]]+)\]/);
-      const suffix = Object.keys(SUFFIX_UNITS).find((s) => label.textContent.endsWith(s));
-      const unit = given ? given[1] : suffix && SUFFIX_UNITS[suffix];
-      if (unit) label.textContent = `${label.textContent} [${unit}]`;
-    }
-    const angle = $('#form-fields [data-key="throw.launch_angle_deg"]');
-    if (angle) angle.after(el("span", { id: "layover-note", className: "layover", title: "the thrower's layover: 90° − θ, the disc's tilt from vertical" }));
-  }
-
   function init(helpers) {
     page = helpers;
     buildDom();
-    unitLabels();
     document.addEventListener("input", onEdit, true);
     document.addEventListener("change", onEdit, true);
     document.addEventListener("click", (event) => {
