@@ -1,0 +1,104 @@
+"""`boomsim compare A.toml B.toml`: a row per design, identical files give identical rows, the
+model follows the designs, --out writes the plot and the table; one config still compares the
+two models. Oracle: the config files themselves (their masses and throws) and `boomsim fly` of
+each design alone. No 6-DOF outcome is pinned (that model is being revised): only relations."""
+
+import json
+
+import pandas as pd
+import pytest
+from typer.testing import CliRunner
+
+from boomsim.cli import app
+
+runner = CliRunner()
+
+LIGHT = """[boomerang]
+mass_kg = 0.045
+
+[throw]
+launch_angle_deg = 74.0
+"""
+HEAVY = """[boomerang]
+mass_kg = 0.06
+
+[throw]
+launch_angle_deg = 72.0
+"""
+
+
+@pytest.fixture
+def designs(tmp_path):
+    light, heavy = tmp_path / "light.toml", tmp_path / "heavy.toml"
+    light.write_text(LIGHT)
+    heavy.write_text(HEAVY)
+    return light, heavy
+
+
+def _json(*args):
+    result = runner.invoke(app, ["compare", *map(str, args), "--json"])
+    assert result.exit_code == 0, result.output
+    return json.loads(result.stdout)
+
+
+def test_two_designs_give_a_row_each_that_matches_flying_each_alone(designs, tmp_path):
+    light, heavy = designs
+    data = _json(light, heavy)
+    assert data["model"] == "paper"  # radial blades and no model named: the paper model
+    rows = {row["design"]: row for row in data["designs"]}
+    assert list(rows) == ["light", "heavy"]
+    assert rows["light"]["mass_g"] == 45.0 and rows["heavy"]["mass_g"] == 60.0
+    assert rows["light"]["launch_angle_deg"] == 74.0 and rows["heavy"]["launch_angle_deg"] == 72.0
+    assert rows["heavy"]["inertia_z_kgm2"] > rows["light"]["inertia_z_kgm2"]
+    for name, path in (("light", light), ("heavy", heavy)):
+        fly = runner.invoke(app, ["fly", str(path), "--json", "--no-plots", "--out", str(tmp_path)])
+        alone = json.loads(fly.stdout)
+        assert rows[name]["flight_time_s"] == alone["flight_time_s"]
+        assert rows[name]["loop_size_m"] == alone["max_range_m"]
+        assert rows[name]["returned"] == alone["returned"]
+
+
+def test_identical_files_give_identical_rows(designs, tmp_path):
+    light, _ = designs
+    twin = tmp_path / "twin" / "light.toml"
+    twin.parent.mkdir()
+    twin.write_text(LIGHT)
+    first, second = _json(light, twin)["designs"]
+    assert second["design"] == "light #2"
+    first.pop("design"), second.pop("design")
+    assert first == second
+
+
+def test_table_and_out_files(designs, tmp_path):
+    light, heavy = designs
+    result = runner.invoke(app, ["compare", str(light), str(heavy), "--out", str(tmp_path / "o")])
+    assert result.exit_code == 0, result.output
+    for label in ("mass [g]", "span [mm]", "returned", "miss distance [m]", "loop size [m]"):
+        assert label in result.stdout
+    assert "light" in result.stdout and "heavy" in result.stdout
+    table = pd.read_csv(tmp_path / "o" / "compare.csv")
+    assert table["design"].tolist() == ["light", "heavy"]
+    assert (tmp_path / "o" / "compare.png").stat().st_size > 10_000
+
+
+def test_a_design_with_arms_flies_all_with_the_6dof_model(designs):
+    light, _ = designs
+    short = ["--set", "solver.max_time_s=0.3"]  # a short flight: only the model is checked
+    data = _json(light, "--preset", "triblader-52g", *short)
+    assert data["model"] == "bet"
+    assert [row["model"] for row in data["designs"]] == ["bet", "bet"]
+    assert data["designs"][1]["blades"] == 3 and data["designs"][1]["mass_g"] == 52.0
+    paper = _json(light, "--preset", "triblader-52g", "--model", "paper", *short)
+    assert [row["model"] for row in paper["designs"]] == ["paper", "paper"]
+
+
+def test_one_config_still_compares_the_models(designs, tmp_path):
+    light, _ = designs
+    result = runner.invoke(app, ["compare", str(light), "--json", "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert set(data) == {"paper", "bet"}
+    assert data["paper"]["model"] == "paper" and data["bet"]["model"] == "bet"
+    assert (tmp_path / "compare.png").exists()
+    bad = runner.invoke(app, ["compare", str(light), "--model", "bet"])
+    assert bad.exit_code == 2 and "two or more designs" in bad.output
