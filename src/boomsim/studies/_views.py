@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from boomsim._format import number
 from boomsim._html import html_table, view
 
 __all__ = ["assess_view", "fit_view", "montecarlo_view", "sweep_view"]
@@ -18,7 +19,7 @@ _KEYS = ("miss_distance_m", "flight_time_s", "max_range_m")
 
 def _values(values: Any, limit: int = 8) -> str:
     items = list(values)
-    shown = ", ".join(f"{v:.4g}" if isinstance(v, float) else str(v) for v in items[:limit])
+    shown = ", ".join(number(v) for v in items[:limit])
     return shown + (f", … ({len(items)} values)" if len(items) > limit else "")
 
 
@@ -31,7 +32,7 @@ def sweep_view(result) -> str:
     rows.append(("failed", result.n_failed))
     for key in _KEYS:
         col = table[key].astype("float64")
-        rows.append((f"{key} (min … max)", f"{col.min():.4g} … {col.max():.4g}"))
+        rows.append((f"{key} (min … max)", f"{number(col.min())} … {number(col.max())}"))
     title = f"SweepResult ({result.base.model.name} model): {len(table):,} cases"
     return view(title, html_table(rows, ("key", "value")))
 
