@@ -120,13 +120,14 @@ def as_thrown(o: Outcome) -> str:
 
 
 def _miss_words(a: Outcome, b: Outcome) -> str:
-    verb = _verb(b)
     d = a.miss_m - b.miss_m
+    at = " at the time limit" if b.end_reason == "time_limit" else ""
+    verb = "is" if at else _verb(b)
     if abs(d) < RESOLUTION:
-        return f"no real change (it {verb} {b.miss_m:.1f} m from you)"
+        return f"no real change (it {verb} {b.miss_m:.1f} m from you{at})"
     caught = f", inside the {CATCH_RADIUS_M:g} m catch radius" if b.caught and not a.caught else ""
     way = "closer" if d > 0 else "farther"
-    return f"it {verb} {abs(d):.1f} m {way} ({b.miss_m:.1f} m from you{caught})"
+    return f"it {verb} {abs(d):.1f} m {way}{at} ({b.miss_m:.1f} m from you{caught})"
 
 
 def _along_words(a: Outcome, b: Outcome) -> str:
