@@ -305,3 +305,13 @@ def test_labels_carry_units_and_the_launch_angle_its_layover(page):
     assert label == "speed_mps [m/s]"
     page.locator('#form-fields [data-key="throw.launch_angle_deg"]').fill("70")
     page.locator("#layover-note").filter(has_text="layover 20°").wait_for(timeout=5_000)
+
+
+@pytest.mark.parametrize("name", ["readable.js", "compare.js", "masses.js", "designs.js"])
+def test_the_page_loads_the_design_scripts(client, name):
+    """Without a browser too: the page names each script, and the server sends it as JavaScript."""
+    assert f'<script src="/static/{name}" defer></script>' in client.get("/").text
+    script = client.get(f"/static/{name}")
+    assert script.status_code == 200
+    assert "javascript" in script.headers["content-type"]
+    assert '"use strict";' in script.text

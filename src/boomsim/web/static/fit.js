@@ -87,7 +87,7 @@ async function fitRun() {
 }
 
 function fitNumber(value, digits = 5) {
-  return value === null || value === undefined ? "not determined" : Number(value).toPrecision(digits);
+  return value === null || value === undefined ? "not determined" : window.boomsimNice(Number(value), digits);
 }
 
 function fitTable(data) {
@@ -101,6 +101,8 @@ function fitTable(data) {
   }
   body.append(head);
   const rows = Object.entries(data.fitted).map(([k, v]) => [k, fitNumber(v), fitNumber(data.stderr[k], 2)]);
+  const angle = rows.findIndex(([k]) => k === "throw.launch_angle_deg"); // the thrower's layover beside it
+  if (angle >= 0) rows.splice(angle + 1, 0, ["layover 90° − θ [deg]", window.boomsimLayover(data.fitted["throw.launch_angle_deg"]), ""]);
   rows.push(["RMS residual [m]", fitNumber(data.rms_m, 3), ""]);
   rows.push(["samples / dof", `${data.n_points} / ${data.dof}`, ""]);
   for (const row of rows) {
