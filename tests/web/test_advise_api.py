@@ -47,3 +47,22 @@ def test_bad_input_is_json_naming_the_problem(client, body, loc, words):
     (detail,) = response.json()["detail"]
     assert detail["loc"] == loc
     assert words in detail["msg"]
+
+
+def test_the_page_loads_the_advice_panel(client):
+    """Without a browser: the page names the script and holds its panel; the script plugs in as
+    the other editors do and never sets user text as HTML."""
+    page = client.get("/").text
+    assert '<script src="/static/advise.js" defer></script>' in page
+    assert page.index("/static/advise.js") < page.index("/static/app.js")  # before app starts
+    for element in ('id="advise"', 'id="advise-symptom"', 'id="advise-list"', 'id="plot-advise"'):
+        assert element in page
+    script = client.get("/static/advise.js")
+    assert script.status_code == 200 and "javascript" in script.headers["content-type"]
+    assert '"use strict";' in script.text and "boomsimEditors" in script.text
+    assert "innerHTML" not in script.text
+    assert '"/api/advise"' in script.text
+    from boomsim.studies.advise import SYMPTOMS
+
+    for symptom in (s for s in SYMPTOMS if s not in (None, "no-return")):
+        assert f'<option value="{symptom}">' in page  # every symptom can be chosen
