@@ -126,6 +126,15 @@ _LABELS = {
     "throw.disc_aoa_deg": "disc incidence [°]",
     "throw.heading_deg": "heading [°]",
     "throw.spin_hz": "spin [rev/s]",
+    # the answer of boomsim assess
+    "returned": "comes back",
+    "catch_rate": "catch rate (share of the throws caught)",
+    "miss_p50_m": "miss distance, median of the throws [m]",
+    "miss_p95_m": "miss distance, 95th percentile [m]",
+    "max_range_m": "farthest from the thrower [m]",
+    "max_height_m": "highest above the ground [m]",
+    "n": "throws",
+    "n_failed": "throws the solver failed on",
 }
 
 

@@ -58,14 +58,8 @@ def assess_command(
         raise typer.Exit(code=EXIT_FAILED)
 
 
-#: The answer's keys as the table labels them (the JSON keeps the keys).
-_LABELS = {
-    "miss_p50_m": "miss distance, median of the throws [m]",
-    "miss_p95_m": "miss distance, 95th percentile [m]",
-    "max_range_m": "farthest from the thrower [m]",
-    "max_height_m": "highest above the ground [m]",
-    "flight_time_s": "flight time [s]",
-}
+#: The answer's keys the table shows after the catch rate, each labelled by ``key_label``.
+_KEYS = ("miss_p50_m", "miss_p95_m", "max_range_m", "max_height_m", "flight_time_s")
 
 
 def _print(result) -> None:
@@ -83,13 +77,13 @@ def _print(result) -> None:
         if key == "throw.launch_angle_deg":
             table.add_row("layover, 90° − θ [°]", number(layover_deg(value), 3))
     table.add_section()
-    table.add_row("comes back", number(data["returned"]))
+    table.add_row(key_label("returned"), number(data["returned"]))
     rate = data["catch_rate"]
     caught = "—" if rate is None else f"{number(100 * rate, 3)} % of {data['n']}"
     table.add_row(f"caught within {number(CATCH_RADIUS_M)} m, with a thrower's scatter", caught)
-    for key, label in _LABELS.items():
-        table.add_row(label, number(data[key], 3))  # None: no value
+    for key in _KEYS:
+        table.add_row(key_label(key), number(data[key], 3))  # None: no value
     if data["n_failed"]:
-        table.add_row("throws the solver failed on", str(data["n_failed"]))
+        table.add_row(key_label("n_failed"), str(data["n_failed"]))
     out.print(table)
     out.print(result.message, soft_wrap=True)

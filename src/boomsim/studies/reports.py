@@ -15,6 +15,7 @@ import numpy as np
 import pandas as pd
 import plotly.graph_objects as go
 
+from boomsim._format import key_label, layover_deg
 from boomsim.plotting.report import Report
 
 __all__ = ["assess_report", "fit_report", "montecarlo_report", "records", "sweep_report"]
@@ -157,10 +158,14 @@ def assess_report(result) -> Report:
     data = result.to_dict()
     report = Report(f"boomsim assess ({data['model']} model)")
     report.heading("Verdict").text(result.message)
-    rows = [(k, v) for k, v in data["throw"].items()]
+    rows: list[tuple[Any, ...]] = []
+    for key, value in data["throw"].items():
+        rows.append((key, key_label(key), value))
+        if key == "throw.launch_angle_deg":
+            rows.append(("layover_deg", "layover, 90° − θ [°]", layover_deg(value)))
     keys = ("returned", "catch_rate", "miss_p50_m", "miss_p95_m", "max_range_m", "max_height_m")
-    rows += [(k, data[k]) for k in (*keys, "flight_time_s", "n", "n_failed")]
-    report.table(rows, ("key", "value"), table_id="boomsim-assess")
+    rows += [(k, key_label(k), data[k]) for k in (*keys, "flight_time_s", "n", "n_failed")]
+    report.table(rows, ("key", "quantity", "value"), table_id="boomsim-assess")
     report.figure(
         _catch_figure(
             result.dispersion.table, result.dispersion.ellipse, "Catch points of the scatter"
