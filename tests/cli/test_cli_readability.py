@@ -378,3 +378,11 @@ def test_the_airfoil_table_shows_rounding_noise_as_zero():
     assert result.exit_code == 0, result.output
     assert_readable(result.stdout)
     assert re.search(r"Cl0−.*│\s+0 │", result.stdout), result.stdout
+
+
+def test_fly_prints_a_readable_summary_with_the_layover(tmp_path):
+    result = runner.invoke(app, ["fly", "--no-plots", "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    assert_readable(result.stdout)
+    assert "layover at launch, 90° − θ [°]" in result.stdout
+    assert "cl0_plus_used" not in result.stdout and "flight time [s]" in result.stdout
