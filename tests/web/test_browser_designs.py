@@ -12,6 +12,7 @@ import json
 
 import pytest
 
+from boomsim.flight import SUMMARY_KEYS, SUMMARY_LABELS
 from boomsim.models.bet.report import planform_report
 from boomsim.web._design import preset_planform
 
@@ -114,6 +115,11 @@ def test_two_kept_designs_are_shown_side_by_side_and_survive_a_reload(page, live
     assert {"kept: two-blader", "kept: tri ‹b›blader‹/b›"} <= set(tracks)
     throws = page.locator("#designs-table tr[data-key='last throw'] td").all_inner_texts()[1:]
     assert all(t.startswith(("came back", "did not come back")) for t in throws), throws
+    # the summary compares their last throws, its rows labelled with units
+    columns = page.locator("#summary thead th").all_inner_texts()
+    assert columns == ["key", "kept: two-blader", "kept: tri ‹b›blader‹/b›"]
+    label = page.locator("#summary tr[data-key='flight_time_s'] td").nth(0).inner_text()
+    assert label == SUMMARY_LABELS["flight_time_s"]
 
     # renamed, reloaded: still there; loaded back: the editor has its arms again
     heads.nth(0).fill("classic")
@@ -315,3 +321,9 @@ def test_the_page_loads_the_design_scripts(client, name):
     assert script.status_code == 200
     assert "javascript" in script.headers["content-type"]
     assert '"use strict";' in script.text
+
+
+def test_the_summary_labels_are_the_cli_tables(client):
+    labels = client.get("/api/labels").json()["summary"]
+    assert labels == SUMMARY_LABELS
+    assert set(SUMMARY_KEYS) <= set(labels)

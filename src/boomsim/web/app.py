@@ -415,6 +415,13 @@ def create_app(limits: Limits | None = None, warm_up: bool = False) -> FastAPI:
         """This server's caps and the tuner's availability."""
         return {**asdict(limits), "tune_available": _tune_available()}
 
+    @app.get("/api/labels")
+    def labels() -> dict[str, Any]:
+        """How a designer's table labels the summary's keys, with their units (the CLI's own)."""
+        from boomsim.flight import SUMMARY_LABELS
+
+        return {"summary": SUMMARY_LABELS}
+
     @app.get("/api/presets")
     def presets() -> dict[str, Any]:
         """Preset boomerangs (name, description and, where known, their geometry)."""

@@ -504,7 +504,9 @@ function drawSummary(all) {
   for (const key of Object.keys(all[0].data.summary)) {
     const row = body.insertRow();
     row.dataset.key = key;
-    row.insertCell().textContent = key;
+    const name = row.insertCell();
+    name.textContent = window.boomsimLabel(key); // "flight time [s]" (readable.js)
+    name.title = key;
     for (const f of all) row.insertCell().textContent = cell(f.data.summary[key], key);
   }
   const current = all[0].data;

@@ -1,6 +1,7 @@
 // boomsim web app: numbers and labels as a person reads them. Numbers rounded to a few digits
-// (no 0.0798281476393296, no -0, no I_xy of 1e-19 kg m²: 0), a unit on every field label, and
-// the thrower's layover beside the launch angle. app.js, planform.js, assess.js and designs.js
+// (no 0.0798281476393296, no -0, no I_xy of 1e-19 kg m²: 0), a unit on every field label, the
+// summary's keys labelled as the CLI labels them, and the thrower's layover beside the launch
+// angle. app.js, planform.js, assess.js and designs.js
 // format through window.boomsimNice, boomsimFixed and boomsimLayover.
 "use strict";
 
@@ -62,7 +63,13 @@
     note.textContent = t !== "" && Number.isFinite(Number(t)) ? `layover ${layover(Number(t))}` : "";
   }
 
-  function init() {
+  // The summary's keys as the CLI's tables label them (GET /api/labels: boomsim's SUMMARY_LABELS).
+  const labels = {};
+  window.boomsimLabel = (key) => labels[key] || key;
+
+  async function init(page) {
+    const answer = await page.api("GET", "/api/labels");
+    if (answer.ok && answer.data && answer.data.summary) Object.assign(labels, answer.data.summary);
     unitLabels();
     const angle = angleField();
     if (!angle) return;
