@@ -31,6 +31,7 @@ from boomsim.studies._engine import default_chunk_size
 from boomsim.studies._keys import KeySpec, changes_for, key_spec, set_keys
 from boomsim.studies._objectives import (
     OBJECTIVES,
+    PENALTY,
     Constraint,
     all_constraints,
     objective_of,
@@ -189,6 +190,19 @@ class _Plan:
         return Store(Path(out), fingerprint("optimize", self.definition, []), self.definition)
 
 
+#: The search stops early once every design of a generation meets the constraints and their
+#: scores agree to this share of their size (else it runs its whole budget).
+CONVERGED = 1e-4
+
+
+def _converged(intermediate: Any) -> bool:
+    """``differential_evolution``'s callback: True (stop) once the population has converged."""
+    energies = np.asarray(intermediate.population_energies, dtype=float)
+    if not np.all(energies < PENALTY):
+        return False
+    return bool(np.ptp(energies) <= CONVERGED * max(float(np.mean(np.abs(energies))), 1e-9))
+
+
 def check_inputs(
     config: Config,
     vary: Mapping[str, Sequence[float]],
@@ -333,6 +347,8 @@ def optimize(
             workers=evaluator,
             init="latinhypercube",
             integrality=[s.integer for s in specs.values()],
+            tol=0.0,  # scipy's relative test would stop at once among penalised designs
+            callback=_converged,
         )
     finally:
         if owned is not None:
