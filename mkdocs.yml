@@ -39,6 +39,7 @@ nav:
       - Your planform: planform.md
   - Using boomsim:
       - Studies: studies.md
+      - Tuning advice: advise.md
       - Fitting a track: fitting.md
       - Browser app: web.md
       - Reports and notebooks: reports.md

@@ -18,7 +18,16 @@ from typing import Any
 
 from boomsim.config import Config, ConfigError, config_from_dict, override
 
-__all__ = ["KINDS", "STEPS", "Adjustment", "adjustments", "arm_tables", "with_arms"]
+__all__ = [
+    "KINDS",
+    "STEPS",
+    "Adjustment",
+    "adjustments",
+    "arm_tables",
+    "has_planform",
+    "tip_position",
+    "with_arms",
+]
 
 #: The size of each kind of adjustment [its unit]: degrees for the angles, kg for the tip weight,
 #: a fraction of the throw's value for spin and speed.

@@ -21,7 +21,16 @@ from typing import Any
 from boomsim.config import Config, ConfigError, override
 from boomsim.flight import Flight
 from boomsim.models.common import GAVE_UP
-from boomsim.studies._advise_adjust import KINDS, STEPS, Adjustment, adjustments, has_planform
+from boomsim.studies._advise_adjust import (
+    KINDS,
+    STEPS,
+    Adjustment,
+    adjustments,
+    arm_tables,
+    has_planform,
+    tip_position,
+    with_arms,
+)
 from boomsim.studies._advise_goals import (
     SYMPTOMS,
     Goal,
@@ -32,7 +41,19 @@ from boomsim.studies._advise_goals import (
     symptom_check,
 )
 
-__all__ = ["KINDS", "STEPS", "SYMPTOMS", "Advice", "AdviceResult", "Outcome", "advise", "outcome"]
+__all__ = [
+    "KINDS",
+    "STEPS",
+    "SYMPTOMS",
+    "Advice",
+    "AdviceResult",
+    "Outcome",
+    "advise",
+    "arm_tables",
+    "outcome",
+    "tip_position",
+    "with_arms",
+]
 
 
 @dataclass(frozen=True)
