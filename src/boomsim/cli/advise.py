@@ -10,7 +10,6 @@ import typer
 
 from boomsim.cli._common import (
     ConfigArg,
-    ModelOpt,
     PresetOpt,
     SetOpt,
     build_config,
@@ -39,6 +38,14 @@ OnlyOpt = Annotated[
         "--only",
         help="Adjustments to try, comma-separated: coning, twist, pitch, tip-weight, layover, "
         "elevation, aim, spin, speed (default: all that apply).",
+    ),
+]
+ModelOpt = Annotated[
+    str | None,
+    typer.Option(
+        "--model",
+        help="paper | bet: the model that answers (default: the 6-DOF model bet for arms or a "
+        "preset, else the config's model.name).",
     ),
 ]
 OutOpt = Annotated[
