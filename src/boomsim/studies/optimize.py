@@ -195,9 +195,10 @@ class _Plan:
 CONVERGED = 1e-4
 
 
-def _converged(intermediate: Any) -> bool:
-    """``differential_evolution``'s callback: True (stop) once the population has converged."""
-    energies = np.asarray(intermediate.population_energies, dtype=float)
+def _converged(intermediate_result: Any) -> bool:
+    """``differential_evolution``'s callback (scipy passes the population to a parameter of this
+    name): True (stop) once the population has converged."""
+    energies = np.asarray(intermediate_result.population_energies, dtype=float)
     if not np.all(energies < PENALTY):
         return False
     return bool(np.ptp(energies) <= CONVERGED * max(float(np.mean(np.abs(energies))), 1e-9))
