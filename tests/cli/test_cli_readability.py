@@ -182,7 +182,7 @@ RAW_SUMMARY = {
     "x_max_m": 11.8512345,
     "x_min_m": -8.38412345,
     "y_max_m": 22.4812345,
-    "y_min_m": -0.0,
+    "y_min_m": -1.3e-17,  # rounding noise beside a 22 m loop
     "cl0_plus_used": 0.0798281476393296,
     "max_misalignment_deg": 12.5612345,
     "model": "paper",

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import functools
 import json
+import math
 import os
 import sys
 import warnings
@@ -264,8 +265,10 @@ def summary_table(summary: dict, title: str):
     table = Table(title=title, show_header=True, header_style="bold")
     table.add_column("quantity")
     table.add_column("value", justify="right")
+    sizes = [abs(v) for v in summary.values() if isinstance(v, float) and math.isfinite(v)]
+    scale = max(sizes, default=None)  # a y_min of -1e-17 m beside a 22 m loop is 0
     for key, value in summary.items():
-        table.add_row(SUMMARY_LABELS.get(key, key_label(key)), number(value))
+        table.add_row(SUMMARY_LABELS.get(key, key_label(key)), number(value, scale=scale))
         if key in _THETA_KEYS and isinstance(value, float):
             table.add_row(f"{_THETA_KEYS[key]}, 90° − θ [°]", number(layover_deg(value)))
     return table
