@@ -5,7 +5,7 @@
 
 (() => {
   const $ = (sel, root = document) => root.querySelector(sel);
-  const fmt = (v, digits = 4) => (typeof v === "number" ? v.toPrecision(digits) : "—");
+  const fmt = (v, digits = 4) => window.boomsimNice(v, digits); // readable.js: no -0
   const anim = { frames: [], index: 0, timer: null, traces: [], scale: 1 };
 
   // --- the disc's attitude along the flight ---------------------------------------------------

@@ -490,6 +490,7 @@
     if (!flight) ds.flown = null;
     else if (!ds.flown || ds.flown.flight !== flight) ds.flown = { key: fullKey(snapshot()), flight };
     ds.tuning = false;
+    touched(); // a throw the page filled in (Fly this throw, the tuner's) is a step of its own
   }
 
   (window.boomsimEditors ??= []).push({ init, fill, drew, flights });

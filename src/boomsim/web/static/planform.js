@@ -98,7 +98,7 @@
     const body = table.createTBody();
     for (const [name, hint] of ARM_KEYS) {
       const row = body.insertRow();
-      const unit = (hint.match(/\[[^\]]+\]/) || [""])[0];
+      const unit = name === "section" ? "" : (hint.match(/\[[^\]]+\]/) || [""])[0]; // "[section]" names a table
       row.append(el("th", { textContent: unit ? `${name} ${unit}` : name, title: hint, scope: "row" }));
       pf.arms.forEach((arm, i) => row.append(armCell(i, name, arm[name])));
     }
@@ -232,7 +232,7 @@
     box.textContent = "";
     pf.report = result.data;
     if (pf.report.density_kgpm3 !== undefined) { // the plate's: the added masses are not in mass_kg
-      $("#pf-mass").value = (pf.report.mass_kg - (pf.report.added_mass_kg || 0)).toPrecision(6);
+      $("#pf-mass").value = fmt(pf.report.mass_kg - (pf.report.added_mass_kg || 0), 6);
     }
     drawPlanform(pf.report);
     drawProps(pf.report);

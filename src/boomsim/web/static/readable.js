@@ -45,7 +45,7 @@
       const label = row.querySelector("label");
       if (!label || label.textContent.includes("[")) continue;
       const hint = row.querySelector(".hint");
-      const given = hint && hint.textContent.match(/\[([^\]]+)\]/);
+      const given = hint && hint.textContent.match(/\[(?!(?:section|boomerang|throw|air|model|solver)\])([^\]]+)\]/); // a unit, not a [table]
       const suffix = Object.keys(SUFFIX_UNITS).find((s) => label.textContent.endsWith(s));
       const unit = given ? given[1] : suffix && SUFFIX_UNITS[suffix];
       if (unit) label.textContent = `${label.textContent} [${unit}]`;
