@@ -189,7 +189,8 @@
       const designs = all.filter(validDesign).slice(0, MAX_DESIGNS);
       const names = new Set();
       const unique = designs.filter((d) => !names.has(d.name) && names.add(d.name));
-      const ignored = (data.current != null && !current) || unique.length < all.length || !Array.isArray(data.designs);
+      const ignored = (data.current != null && !current) || unique.length < all.length
+        || (data.designs !== undefined && !Array.isArray(data.designs));
       return { current, designs: unique, ignored, baseline: typeof data.baseline === "string" ? data.baseline : null };
     } catch {
       return { current: null, designs: [], ignored: true, baseline: null };
