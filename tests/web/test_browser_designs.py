@@ -196,12 +196,13 @@ CORRUPT = [
 
 
 def test_a_corrupt_or_old_store_is_ignored(page, live_server):
-    default = page.locator('#form-fields [data-key="throw.speed_mps"]').input_value()
+    speed = page.locator('#form-fields [data-key="throw.speed_mps"]')
+    default = speed.input_value()
     for raw in CORRUPT:
         page.goto(live_server + "/api/limits")  # no page script left to write the store
         page.evaluate("([k, v]) => localStorage.setItem(k, v)", [STORE, raw])
         _open(page, live_server + "/")
-        assert page.locator('#form-fields [data-key="throw.speed_mps"]').input_value() == default, raw
+        assert speed.input_value() == default, raw
         assert page.locator("#designs-box").is_hidden(), raw
         page.locator("#status.error").filter(has_text="ignored").wait_for(timeout=5_000)
     # and the page still works: a planform draws
@@ -298,7 +299,8 @@ def test_an_assessment_is_marked_stale_once_the_design_changes(page):
     page.locator('#form-fields [data-key="boomerang.mass_kg"]').fill("0.07")
     page.locator("#assess-stale").filter(has_text="Stale").wait_for(timeout=5_000)
     assert "stale" in result.get_attribute("class")
-    page.locator('#form-fields [data-key="throw.speed_mps"]').fill("23")  # the throw is only the start
+    # the throw is only where the search starts: no staleness of its own
+    page.locator('#form-fields [data-key="throw.speed_mps"]').fill("23")
     page.locator("header").click()
     page.click("#design-undo")
     page.click("#design-undo")
