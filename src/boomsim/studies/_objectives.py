@@ -122,18 +122,18 @@ class Constraint:
 
 
 def _return_violation(metrics: Mapping[str, Any], caught: bool) -> float:
-    """0 when it came back (within the catch radius for ``caught``), else 1 + the share of the
-    way out that it did not come back (a throw that came nearly back ranks above one that did
-    not turn), at most 10."""
+    """0 when it came back (to within the catch radius for ``caught``), else how far from the
+    thrower it ended as a share of how far out it went (a throw that came nearly back ranks
+    above one that did not turn), plus 1 when the model saw no return at all; at most 10."""
     miss = metrics.get("miss_distance_m")
     if miss is None or not math.isfinite(miss):
         return 10.0
-    if metrics.get("returned"):
-        if not caught or miss <= CATCH_RADIUS_M:
-            return 0.0
-        return min(1e-6 + (miss - CATCH_RADIUS_M) / CATCH_RADIUS_M, 1.0)
-    far = metrics.get("max_range_m") or 0.0
-    return min(1.0 + miss / max(far, 1e-6), 10.0)
+    returned = bool(metrics.get("returned"))
+    short = max(miss - CATCH_RADIUS_M, 0.0) if caught else (0.0 if returned else miss)
+    if returned and short == 0.0:
+        return 0.0
+    far = max(metrics.get("max_range_m") or 0.0, CATCH_RADIUS_M)
+    return min((0.0 if returned else 1.0) + 1e-6 + short / far, 10.0)
 
 
 def parse_constraint(text: str) -> Constraint:
