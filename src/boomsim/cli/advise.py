@@ -110,7 +110,11 @@ class _progress:
     """A rich progress bar on stderr while the flights fly; yields the callback (or None)."""
 
     def __init__(self, enabled: bool) -> None:
-        self.enabled, self.bar = enabled, None
+        from rich.progress import Progress, TaskID
+
+        self.enabled = enabled
+        self.bar: Progress | None = None
+        self.task = TaskID(0)
 
     def __enter__(self):
         if not self.enabled:
@@ -124,15 +128,16 @@ class _progress:
 
             from boomsim.cli._common import err
 
-            self.bar = Progress(
+            bar = Progress(
                 TextColumn("advise: flying", markup=False),
                 BarColumn(),
                 MofNCompleteColumn(),
                 console=err,
                 transient=True,
             )
-            self.task = self.bar.add_task("advise", total=total)
-            self.bar.start()
+            self.task = bar.add_task("advise", total=total)
+            bar.start()
+            self.bar = bar
         self.bar.update(self.task, completed=done, total=total)
 
     def __exit__(self, *exc) -> None:

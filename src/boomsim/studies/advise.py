@@ -13,6 +13,7 @@ flights. The 6-DOF model answers for a boomerang with a planform (arms or a pres
 from __future__ import annotations
 
 import math
+import threading
 import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -233,18 +234,20 @@ def _fly_all(configs: Sequence[Config | None], progress) -> list[Flight | Except
 
     total = len(configs)
     done = [0]
+    lock = threading.Lock()  # the progress is told from every thread, in order
     if progress is not None:
         progress(0, total)
 
     def fly(config: Config | None) -> Flight | Exception | None:
         try:
             return None if config is None else simulate(config)
-        except (ValueError, ArithmeticError) as exc:  # a case never stops the advice
+        except Exception as exc:  # a case never stops the advice (as in a study)
             return exc
         finally:
-            done[0] += 1
-            if progress is not None:
-                progress(done[0], total)
+            with lock:
+                done[0] += 1
+                if progress is not None:
+                    progress(done[0], total)
 
     with warnings.catch_warnings():  # the flights' warnings stay on each Flight
         warnings.simplefilter("ignore")
