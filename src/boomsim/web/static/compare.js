@@ -1,6 +1,7 @@
 // boomsim web app: the kept designs side by side (designs.js keeps them): a table of their mass
 // properties, last throws and verdicts, their planforms drawn over each other, and their last
-// tracks for app.js's flight plots. A pure view: designs.js owns the list and the actions. User
+// tracks for app.js's flight plots; and what of a design is kept (compact enough for the
+// browser's storage). A pure view: designs.js owns the list and the actions. User
 // text only ever as textContent; in plotly's text (which reads tags) as look-alike characters.
 "use strict";
 
@@ -122,5 +123,35 @@
       .map(({ d, i }) => ({ name: `kept: ${plotText(d.name)}`, data: d.flight, color: color(i), dash: "dot" }));
   }
 
-  window.boomsimCompare = { render, flights };
+  // --- what a kept design keeps: its report and its flight, small enough to store ----------------
+
+  const round = (v, step) => (Number.isFinite(v) ? Math.round(v / step) / Math.round(1 / step) : null);
+
+  // Every k-th point, so that at most `most` are kept (the last always).
+  function thin(list, most) {
+    const k = Math.max(1, Math.ceil(list.length / most));
+    return list.filter((_, i) => i % k === 0 || i === list.length - 1);
+  }
+
+  // The planform report's mass properties, its outline (or each arm's edges) at 0.1 mm.
+  function fromReport(r) {
+    const i = r.inertia_kgm2;
+    const rings = r.outline_m || r.arms.map((a) => [...a.leading_edge_m, ...[...a.trailing_edge_m].reverse()]);
+    return {
+      mass_kg: r.mass_kg, span_m: r.span_m, area_m2: r.area_m2, com_m: r.com_m, arms: r.arms.length,
+      i_xx: i[0][0], i_yy: i[1][1], i_zz: i[2][2], i_xy: i[0][1], added_mass_kg: r.added_mass_kg || 0,
+      outline: rings.slice(0, 64).map((ring) => thin(ring, 400).map((p) => [round(p[0], 1e-4), round(p[1], 1e-4)])),
+    };
+  }
+
+  // At most 300 samples of the path, at 1 mm.
+  function compactFlight(f) {
+    const t = f.trajectory;
+    const keep = thin(t.t_s.map((_, i) => i), 300);
+    const pick = (key, step) => keep.map((i) => (t[key][i] === null ? null : round(t[key][i], step)));
+    return { summary: f.summary, message: f.message || "", warnings: [],
+      trajectory: { t_s: pick("t_s", 1e-3), x_m: pick("x_m", 1e-3), y_m: pick("y_m", 1e-3), z_m: pick("z_m", 1e-3), theta_deg: pick("theta_deg", 1e-2) } };
+  }
+
+  window.boomsimCompare = { render, flights, fromReport, compactFlight };
 })();

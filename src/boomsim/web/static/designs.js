@@ -17,6 +17,7 @@
   const MAX_UNDO = 50;
   let page = null; // app.js's helpers (init)
   const planform = () => window.boomsimPlanform;
+  const view = () => window.boomsimCompare; // compare.js
   const ds = {
     designs: [], undo: [], last: null, lastKey: "", baseline: null, pendingLoad: true,
     timer: null, restoring: false, started: false, allowOnce: false, tuning: false,
@@ -221,24 +222,6 @@
 
   // --- keeping designs ---------------------------------------------------------------------------
 
-  const round = (v, step) => (Number.isFinite(v) ? Math.round(v / step) * step : null);
-
-  // Every k-th point, so that at most `most` are kept (the last always).
-  function thin(list, most) {
-    const k = Math.max(1, Math.ceil(list.length / most));
-    return list.filter((_, i) => i % k === 0 || i === list.length - 1);
-  }
-
-  function fromReport(r) {
-    const i = r.inertia_kgm2;
-    const rings = r.outline_m || r.arms.map((a) => [...a.leading_edge_m, ...[...a.trailing_edge_m].reverse()]);
-    return {
-      mass_kg: r.mass_kg, span_m: r.span_m, area_m2: r.area_m2, com_m: r.com_m, arms: r.arms.length,
-      i_xx: i[0][0], i_yy: i[1][1], i_zz: i[2][2], i_xy: i[0][1], added_mass_kg: r.added_mass_kg || 0,
-      outline: rings.slice(0, 64).map((ring) => thin(ring, 400).map((p) => [round(p[0], 1e-4), round(p[1], 1e-4)])),
-    };
-  }
-
   // The mass properties of the design flown: the planform's report, else the radial blades'.
   async function measure(config) {
     const b = config.boomerang || {};
@@ -248,28 +231,20 @@
     else if (b.preset) request = { path: "/api/planform", body: { preset: b.preset, masses: b.masses } };
     if (request) {
       const result = await page.api("POST", request.path, request.body);
-      if (result.ok) return fromReport(result.data);
+      if (result.ok) return view().fromReport(result.data);
     }
     const added = (b.masses || []).reduce((sum, m) => sum + (Number(m.mass_kg) || 0), 0);
     const mass = typeof b.mass_kg === "number" ? b.mass_kg + added : null;
     return { mass_kg: mass, blades: b.blades, radius_m: b.radius_m, added_mass_kg: added };
   }
 
-  function compactFlight(f) {
-    const t = f.trajectory;
-    const keep = thin(t.t_s.map((_, i) => i), 300);
-    const pick = (key, step) => keep.map((i) => (t[key][i] === null ? null : round(t[key][i], step)));
-    return { summary: f.summary, message: f.message || "", warnings: [],
-      trajectory: { t_s: pick("t_s", 1e-3), x_m: pick("x_m", 1e-3), y_m: pick("y_m", 1e-3), z_m: pick("z_m", 1e-3), theta_deg: pick("theta_deg", 1e-2) } };
-  }
-
   // The track of the design as it stands: the flight on screen if it is this design's, else one
   // flown now.
   async function track(snap) {
-    if (ds.flown && ds.flown.key === fullKey(snap)) return { flight: compactFlight(ds.flown.flight) };
+    if (ds.flown && ds.flown.key === fullKey(snap)) return { flight: view().compactFlight(ds.flown.flight) };
     const result = await page.api("POST", "/api/fly", page.readForm());
     if (!result.ok) return { flight: null, note: `not flown: ${page.errorText(result)}` };
-    return { flight: compactFlight(result.data) };
+    return { flight: view().compactFlight(result.data) };
   }
 
   const cleanName = (text) => String(text).replace(/\s+/g, " ").trim().slice(0, 60);
@@ -347,9 +322,9 @@
 
   // --- the comparison (compare.js draws it) ------------------------------------------------------
 
-  const renderDesigns = () => window.boomsimCompare.render(ds.designs,
+  const renderDesigns = () => view().render(ds.designs,
     { load: loadDesign, remove: removeDesign, rename: renameDesign });
-  const flights = () => window.boomsimCompare.flights(ds.designs);
+  const flights = () => view().flights(ds.designs);
 
   function redrawFlights() {
     if (!page.state.current && !flights().length) return;
@@ -465,6 +440,7 @@
       ds.assessed = { key: ds.assessPending ?? assessKey(snapshot()), data: event.detail };
       ds.assessPending = null;
       markStale();
+      lastOfKept((d) => assessKey(d.snapshot) === ds.assessed.key, (d) => { d.verdict = verdictOf(ds.assessed.data); });
     });
     $("#design-undo").addEventListener("click", undo);
     $("#design-keep").addEventListener("click", () => keep().catch((error) => page.setStatus(`not kept: ${error}`, true)));
@@ -474,9 +450,11 @@
   // app.js's fillForm: a load (defaults, a TOML config), unless it is the tuner's throw.
   function fill() {
     if (ds.restoring) return;
-    if (!ds.started) {
+    if (!ds.started) { // the page's start: the state that the first undo goes back to
       ds.started = true;
       restoreStored();
+      settle();
+      return;
     } else if (ds.tuning) {
       ds.tuning = false;
     } else {
@@ -486,10 +464,25 @@
     touched();
   }
 
+  // A throw or an assessment of a kept design as it was kept (loaded back, not edited) is its
+  // last one.
+  function lastOfKept(same, update) {
+    const kept = ds.designs.filter(same);
+    if (!kept.length) return;
+    kept.forEach(update);
+    writeStore();
+    renderDesigns();
+    setTimeout(redrawFlights, 0); // after app.js's draw, which is calling us
+  }
+
   function drew(flight) {
     if (ds.redrawing) return;
     if (!flight) ds.flown = null;
-    else if (!ds.flown || ds.flown.flight !== flight) ds.flown = { key: fullKey(snapshot()), flight };
+    else if (!ds.flown || ds.flown.flight !== flight) {
+      const key = fullKey(snapshot());
+      ds.flown = { key, flight };
+      lastOfKept((d) => fullKey(d.snapshot) === key, (d) => { d.flight = view().compactFlight(flight); });
+    }
     ds.tuning = false;
     touched(); // a throw the page filled in (Fly this throw, the tuner's) is a step of its own
   }
