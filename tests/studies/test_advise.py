@@ -119,6 +119,7 @@ def test_the_paper_model_is_used_when_asked_and_skips_what_it_ignores(two_blader
     result = advise(two_blader, model="paper", kinds=("coning", "tip-weight", "elevation"))
     assert result.model == "paper" and result.model_note == ""
     assert {a.kind for a in result.advice} == {"tip-weight"}  # coning, elevation: 6-DOF only
+    assert "ignores coning, twist and elevation" in result.note
     high = advise(boomsim.default_config(), "too-high", kinds=("speed",))
     assert "flies level" in high.note
 

@@ -239,11 +239,18 @@ def symptom_check(symptom: str | None, base: Outcome) -> str:
     return ""
 
 
-def model_check(symptom: str | None, model: str) -> str:
-    """A note when the paper model is asked about height: it flies level."""
+def model_check(symptom: str | None, model: str, planform: bool = False) -> str:
+    """A note when the paper model is asked about height (it flies level), and when it flies a
+    planform (it ignores coning and twist, so they are not tried)."""
+    notes = []
     if model == "paper" and symptom in ("too-high", "too-low", "hits-ground"):
-        return (
+        notes.append(
             "The paper model flies level (its height never changes), so it cannot answer "
             f"{symptom}: use the 6-DOF model (model bet)."
         )
-    return ""
+    if model == "paper" and planform:
+        notes.append(
+            "The paper model ignores coning, twist and elevation, so they were not tried "
+            "(the 6-DOF model, model bet, flies them)."
+        )
+    return " ".join(notes)

@@ -362,7 +362,14 @@ def advise(
         base=base,
         base_flight=base_flight,
         advice=tuple(items[i] for i in order),
-        note=" ".join(n for n in (symptom_check(symptom, base), model_check(symptom, name)) if n),
+        note=" ".join(
+            n
+            for n in (
+                symptom_check(symptom, base),
+                model_check(symptom, name, has_planform(base_config)),
+            )
+            if n
+        ),
     )
 
 
