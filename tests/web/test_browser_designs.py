@@ -1,6 +1,7 @@
 """Keeping and comparing designs on the page, in a real browser (designs.js, masses.js).
 
-One page and one server for the whole file; each test starts from an empty localStorage. The
+One page and one server for the whole file; each test starts from an empty localStorage. Set
+``BOOMSIM_WEB_SCREENSHOT_DESIGNS=docs/img/web-designs.png`` to write the documentation's picture. The
 oracles are the page's own earlier state (undo, cancel, reload give back what was typed), the
 preset tables (an arm's length, the arm count), the server's planform report (the masses enter the
 mass shown), and the API's messages; no flight number is pinned.
@@ -9,6 +10,7 @@ mass shown), and the API's messages; no flight number is pinned.
 from __future__ import annotations
 
 import json
+import os
 
 import pytest
 
@@ -120,6 +122,10 @@ def test_two_kept_designs_are_shown_side_by_side_and_survive_a_reload(page, live
     assert columns == ["key", "kept: two-blader", "kept: tri ‹b›blader‹/b›"]
     label = page.locator("#summary tr[data-key='flight_time_s'] td").nth(0).inner_text()
     assert label == SUMMARY_LABELS["flight_time_s"]
+
+    target = os.environ.get("BOOMSIM_WEB_SCREENSHOT_DESIGNS")  # docs/img/web-designs.png
+    if target:
+        page.locator("#designs-box").screenshot(path=target)
 
     # renamed, reloaded: still there; loaded back: the editor has its arms again
     heads.nth(0).fill("classic")

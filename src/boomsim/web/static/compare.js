@@ -110,8 +110,8 @@
     });
     Plotly.react("plot-designs", traces, {
       title: { text: "Kept planforms, seen from the top (right-handed)", font: { size: 13 } },
-      legend: { orientation: "h", x: 0, y: -0.14, yanchor: "top", font: { size: 10 } },
-      margin: { l: 50, r: 10, t: 36, b: 80 },
+      legend: { orientation: "h", x: 0, y: -0.2, yanchor: "top", font: { size: 10 } },
+      margin: { l: 50, r: 10, t: 36, b: 90 },
       xaxis: { title: { text: "x [m]" }, zeroline: false },
       yaxis: { title: { text: "y [m]" }, scaleanchor: "x", zeroline: false },
     }, { responsive: true, displaylogo: false });
