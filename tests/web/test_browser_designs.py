@@ -1,8 +1,8 @@
 """Keeping and comparing designs on the page, in a real browser (designs.js, masses.js).
 
 One page and one server for the whole file; each test starts from an empty localStorage. Set
-``BOOMSIM_WEB_SCREENSHOT_DESIGNS=docs/img/web-designs.png`` to write the documentation's picture. The
-oracles are the page's own earlier state (undo, cancel, reload give back what was typed), the
+``BOOMSIM_WEB_SCREENSHOT_DESIGNS=docs/img/web-designs.png`` to write the documentation's picture.
+The oracles are the page's own earlier state (undo, cancel, reload give back what was typed), the
 preset tables (an arm's length, the arm count), the server's planform report (the masses enter the
 mass shown), and the API's messages; no flight number is pinned.
 """
