@@ -39,6 +39,7 @@ nav:
       - Your planform: planform.md
   - Using boomsim:
       - Studies: studies.md
+      - Optimising a design: optimize.md
       - Tuning advice: advise.md
       - Fitting a track: fitting.md
       - Browser app: web.md

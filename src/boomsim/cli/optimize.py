@@ -198,6 +198,14 @@ _SHOWN = (
 )
 
 
+def _arm_label(key: str) -> str:
+    """``boomerang.arms[1].x (arm 2)``: an arm also as the tables number it."""
+    import re
+
+    match = re.match(r"^boomerang\.arms\[(\d+)\]", key)
+    return f"{key} (arm {int(match.group(1)) + 1})" if match else key
+
+
 def _print(result) -> None:
     from rich.table import Table
 
@@ -206,7 +214,7 @@ def _print(result) -> None:
         table.add_column(column, justify=justify)
     for key, value in result.values.items():
         lo, hi = result.bounds[key]
-        table.add_row(key, f"{value:.4g}", f"{lo:g} – {hi:g}")
+        table.add_row(_arm_label(key), f"{value:.4g}", f"{lo:g} – {hi:g}")
     table.add_row(result.objective, _num(result.value), "objective")
     m = result.metrics
     for label, key, scale in _SHOWN:

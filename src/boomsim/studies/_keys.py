@@ -72,6 +72,14 @@ class KeySpec:
     low_open: bool = False
     high_open: bool = False
 
+    @property
+    def shown(self) -> str:
+        """The key as a message names it: an arm also as the tables number it (arm 1 is
+        ``arms[0]``)."""
+        if self.entries == "arms" and self.index is not None:
+            return f"{self.key} (arm {self.index + 1})"
+        return self.key
+
     def allowed(self) -> str:
         """The allowed range as text: ``[-45, 45]``, ``(0, 1]``."""
         lo = "(" if self.low_open or math.isinf(self.low) else "["
@@ -85,7 +93,7 @@ class KeySpec:
         below = low < self.low or (self.low_open and low == self.low)
         above = high > self.high or (self.high_open and high == self.high)
         if below or above:
-            raise ConfigError(f"{shown}: {self.key} allows {self.allowed()}")
+            raise ConfigError(f"{shown}: {self.shown} allows {self.allowed()}")
 
 
 def _numeric(annotation: Any) -> str | None:
@@ -178,7 +186,8 @@ def _list_spec(key: str, config: Config, entries: str, index: str, name: str) ->
     at = None if index == "*" else int(index)
     if at is not None and at >= have:
         raise ConfigError(
-            f"{key}: the config has {have} {entries} (index 0 to {have - 1}, or * for all)"
+            f"{key} ({entries[:-1]} {at + 1}): the config has {have} {entries} "
+            f"(index 0 to {have - 1}, or * for all)"
         )
     return _spec(key, "boomerang", name, fields[name], entries, at)
 

@@ -288,8 +288,14 @@ def optimize(
         Seed of the search (same seed, same designs); the dispersed throws use it too.
     n_throws : int
         Dispersed throws per design for a catch rate (default 16).
-    workers, scheduler, backend, chunk_size
-        Where the flights run, as for :func:`boomsim.studies.sweep`.
+    workers : int, optional
+        Run on a local Dask cluster of this many single-threaded worker processes.
+    scheduler : str or distributed.Client, optional
+        Run on an existing Dask cluster.
+    backend : {"serial", "parallel", "dask"}, optional
+        Where the flights run, as for :func:`boomsim.studies.sweep` (default ``"parallel"``).
+    chunk_size : int, optional
+        Flights per task (default as for the other studies).
     out : str or Path, optional
         Folder for ``results.csv``, ``results.parquet``, ``best.toml`` and the store.
     resume : bool
