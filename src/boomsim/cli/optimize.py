@@ -36,7 +36,8 @@ _OBJECTIVE_HELP = (
     "catch-rate (share of a thrower's scattered throws caught within 2 m, maximised), "
     "loop-size (farthest distance [m], max), time-aloft (flight time [s], max), "
     "fast-catch (time to the catch [s], min; must come back within 2 m), "
-    "accuracy (miss distance at the return [m], min; must return), mass (kg, min)."
+    "accuracy (miss distance at the return [m], min; must return), "
+    "mass (the mass that flies [kg], min)."
 )
 
 
