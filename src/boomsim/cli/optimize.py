@@ -7,7 +7,7 @@ The search is :func:`boomsim.studies.optimize.optimize`; results go to stdout (a
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
@@ -117,7 +117,7 @@ def optimize_command(
         if key in box:
             raise ValueError(f"--vary {key}: given twice")
         box[key] = bounds
-    options = dict(budget=budget, popsize=popsize, seed=seed, n_throws=throws)
+    options: dict[str, Any] = dict(budget=budget, popsize=popsize, seed=seed, n_throws=throws)
     check_inputs(config, box, objective, constraint or (), out=out_dir, resume=resume, **options)
     if not json_out:
         note(
@@ -211,8 +211,9 @@ def _print(result) -> None:
     from rich.table import Table
 
     table = Table(title=f"boomsim optimize: best {result.objective}", header_style="bold")
-    for column, justify in (("key", "left"), ("best", "right"), ("searched", "right")):
-        table.add_column(column, justify=justify)
+    table.add_column("key")
+    table.add_column("best", justify="right")
+    table.add_column("searched", justify="right")
     for key, value in result.values.items():
         lo, hi = result.bounds[key]
         table.add_row(_arm_label(key), f"{value:.4g}", f"{lo:g} – {hi:g}")

@@ -115,13 +115,13 @@ def _spec(key: str, table: str, name: str, field: Any, entries=None, index=None)
     low, high, low_open, high_open = -math.inf, math.inf, False, False
     for item in field.metadata:
         if isinstance(item, annotated_types.Gt):
-            low, low_open = float(item.gt), True
+            low, low_open = float(item.gt), True  # type: ignore[arg-type]
         elif isinstance(item, annotated_types.Ge):
-            low = float(item.ge)
+            low = float(item.ge)  # type: ignore[arg-type]
         elif isinstance(item, annotated_types.Lt):
-            high, high_open = float(item.lt), True
+            high, high_open = float(item.lt), True  # type: ignore[arg-type]
         elif isinstance(item, annotated_types.Le):
-            high = float(item.le)
+            high = float(item.le)  # type: ignore[arg-type]
     return KeySpec(key, table, name, entries, index, kind == "int", low, high, low_open, high_open)
 
 
@@ -212,7 +212,7 @@ def changes_for(config: Config, values: Mapping[str, Any], specs: Mapping[str, K
     the arms replaces the planform in :func:`boomsim.override`, so nothing of it may be left out.
     """
     plain: dict[str, Any] = {}
-    listed = []
+    listed: list[tuple[KeySpec, Any]] = []
     for key, value in values.items():
         spec = specs[key]
         value = round(value) if spec.integer else float(value)
@@ -223,10 +223,10 @@ def changes_for(config: Config, values: Mapping[str, Any], specs: Mapping[str, K
     if not listed:
         return plain
     table = expanded_boomerang(config)
-    for entries in {spec.entries for spec, _ in listed}:
+    for entries in {str(spec.entries) for spec, _ in listed}:
         table[entries] = [dict(entry) for entry in table[entries]]
     for spec, value in listed:
-        rows = table[spec.entries]
+        rows = table[str(spec.entries)]
         for i in range(len(rows)) if spec.index is None else (spec.index,):
             rows[i][spec.name] = value
     changes = {f"boomerang.{k}": v for k, v in table.items()}

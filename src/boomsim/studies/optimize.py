@@ -358,7 +358,7 @@ def optimize(
             callback=_converged,
         )
     finally:
-        if owned is not None:
+        if owned is not None and client is not None:
             client.close()
             if owned != "client":
                 owned.close()
