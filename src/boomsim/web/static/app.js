@@ -485,7 +485,7 @@ function draw() {
 function cell(value, key = "") {
   if (value === null || value === undefined) return "—";
   if (typeof value === "number") {
-    const text = window.boomsimNice(value, 4); // no 1e-19, no -0 (designs.js)
+    const text = window.boomsimNice(value, 4); // no 1e-19, no -0 (readable.js)
     return key.startsWith("theta_") ? `${text} (layover ${window.boomsimLayover(value)})` : text;
   }
   return String(value);

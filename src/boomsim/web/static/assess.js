@@ -5,7 +5,7 @@
 
 (() => {
   const $ = (sel, root = document) => root.querySelector(sel);
-  const fmt = (v, digits = 4) => window.boomsimNice(v, digits); // designs.js: no 1e-19, no -0
+  const fmt = (v, digits = 4) => window.boomsimNice(v, digits); // readable.js: no 1e-19, no -0
   let page = null; // app.js's helpers (init)
   const formField = (key) => $(`#form-fields [data-key="${key}"]`);
   let assessed = null;
