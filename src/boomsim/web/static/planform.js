@@ -45,7 +45,7 @@
     return node;
   }
 
-  // numbers as a person reads them (designs.js): no 1e-19, no -0
+  // numbers as a person reads them (readable.js): no 1e-19, no -0
   const fmt = (v, digits = 4) => window.boomsimNice(v, digits);
   const mm = (v) => window.boomsimFixed(v * 1000, 1);
   const active = () => $("#pf-active").checked;
@@ -212,7 +212,7 @@
     const result = await page.api("POST", path, body);
     if (seq !== pf.seq) return; // a newer edit is on its way
     const box = $("#pf-error");
-    // the editor's boxes, and the added masses' (designs.js)
+    // the editor's boxes, and the added masses' (masses.js)
     const mine = "#planform-editor, #masses-editor";
     for (const node of document.querySelectorAll("#planform-editor .invalid, #masses-editor .invalid")) node.classList.remove("invalid");
     for (const node of document.querySelectorAll("[data-pf-error-for]")) node.textContent = "";
@@ -445,7 +445,7 @@
     if (active()) config.boomerang = table();
   }
 
-  // designs.js keeps, restores and compares designs, and edits the added masses, through these.
+  // designs.js keeps, restores and compares designs, masses.js edits the added masses, through these.
   window.boomsimPlanform = {
     active, request, schedule, setModel,
     hasArms: () => pf.arms.length > 0,
