@@ -23,6 +23,7 @@ from boomsim.studies.montecarlo import (
     parse_disperse,
     percentile_table,
 )
+from boomsim.studies.optimize import OptimizeResult, optimize, set_keys
 from boomsim.studies.sweep import SweepResult, grid, parse_vary, sweep
 from boomsim.studies.track import Track, TrackError, load_track
 from boomsim.studies.tune import DEFAULT_FREE, TABLE1_BOUNDS, TuneResult, tune
@@ -35,6 +36,7 @@ __all__ = [
     "FitResult",
     "MonteCarloResult",
     "Normal",
+    "OptimizeResult",
     "SweepResult",
     "Track",
     "TrackError",
@@ -46,11 +48,13 @@ __all__ = [
     "grid",
     "load_track",
     "montecarlo",
+    "optimize",
     "parse_disperse",
     "parse_distribution",
     "parse_vary",
     "percentile_table",
     "result_columns",
+    "set_keys",
     "sweep",
     "tune",
 ]
