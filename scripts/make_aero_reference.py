@@ -99,18 +99,16 @@ def _header(settings):
 def print_tables():
     """The comparison tables of docs/validation-aero.md (Markdown, to stdout)."""
     reference = json.loads((OUT / "uvlm_reference.json").read_text())
-    diag = {
-        "uniform, lift × 1/(1+2/A)": ("uniform", B.lifting_line_factor),
-        "pitt-peters, lift × 1/(1+2/A)": ("pitt-peters", B.lifting_line_factor),
-    }
+    diag = {"uniform, lift × 1/(1+2/A) only": ("uniform", B.lifting_line_factor)}
     table = B.compare(reference, diag)
     names = list(B.BOOMERANGS)
-    print("| inflow option | boomerang | " + " | ".join(B.LOADS) + " |")
-    print("|---|---|" + "---|" * len(B.LOADS))
+    columns = (*B.LOADS, *B.VECTORS)
+    print("| inflow option | boomerang | " + " | ".join(columns) + " |")
+    print("|---|---|" + "---|" * len(columns))
     for option, per in table.items():
         for bname in names:
             err = per[bname]["error"]
-            print(f"| {option} | {bname} | " + " | ".join(f"{err[k]:.2f}" for k in B.LOADS) + " |")
+            print(f"| {option} | {bname} | " + " | ".join(f"{err[k]:.2f}" for k in columns) + " |")
     print()
     print("| boomerang | μ | α [°] | lift UVLM [N] | " + " | ".join(table) + " |")
     print("|---|---|---|---|" + "---|" * len(table))

@@ -239,10 +239,15 @@ class Model(_Node):
     )
     induced_inflow: bool = Field(
         True,
-        description="6-DOF uniform momentum-theory inflow (default on: docs/validation-aero.md)",
+        description="6-DOF momentum-theory inflow (default on: docs/validation-aero.md)",
     )
     inflow_gradient: bool = Field(
-        False, description="6-DOF: Pitt-Peters fore-aft gradient on the induced inflow"
+        True,
+        description="6-DOF: Pitt-Peters fore-aft gradient on the induced inflow (default on)",
+    )
+    finite_span: bool = Field(
+        True,
+        description="6-DOF: each arm's lifting-line lift loss and induced drag (default on)",
     )
 
 

@@ -8,6 +8,8 @@ from typing import Any
 from boomsim.catalog import preset_descriptions, preset_inertia
 
 __all__ = [
+    "IDEALISED",
+    "KNOWN_RETURN_MODEL",
     "RETURNING_THROWS",
     "preset_boomerang",
     "preset_inertia",
@@ -17,10 +19,11 @@ __all__ = [
 ]
 
 #: Thrower's launches that bring a preset back to the thrower in the 6-DOF model (default
-#: tolerances and options: uniform induced inflow, 360° polars of the standard section at each
-#: element's Reynolds number, with its pitching moment), found with :func:`boomsim.studies.tune`
-#: over speed, spin, launch angle, elevation and disc incidence (docs/model.md). Values are
-#: rounded as printed; each returns within 0.5 m (tested).
+#: tolerances; the model options of :data:`KNOWN_RETURN_MODEL` where a preset has them, else the
+#: defaults: Pitt–Peters inflow and each arm's finite span, 360° polars of the standard section at
+#: each element's Reynolds number, with its pitching moment), found with
+#: :func:`boomsim.studies.tune` over speed, spin, launch angle, elevation and disc incidence
+#: (docs/model.md). Values are rounded as printed; each returns within 0.5 m (tested).
 RETURNING_THROWS: dict[str, dict[str, float]] = {
     "paper-v120": {
         "speed_mps": 31.0,
@@ -30,13 +33,34 @@ RETURNING_THROWS: dict[str, dict[str, float]] = {
         "disc_aoa_deg": 1.4,
     },
     "azuma-120": {
-        "speed_mps": 32.3,
-        "spin_hz": 10.4,
-        "launch_angle_deg": 76.0,
-        "elevation_deg": 17.8,
-        "disc_aoa_deg": 0.0,
+        "speed_mps": 38.4,
+        "spin_hz": 11.6,
+        "launch_angle_deg": 71.8,
+        "elevation_deg": 16.4,
+        "disc_aoa_deg": 0.2,
     },
 }
+
+#: Model options of a known return that differ from the defaults. ``paper-v120`` returns only
+#: without the arms' finite span (strip theory with uniform inflow, the default before the
+#: vortex-lattice comparison made the lifting line and the Pitt–Peters gradient the default):
+#: with the defaults no throw of a 432-throw grid (20–35 m/s, 8–20 rev/s, layover 10–30°,
+#: elevation 0–20°, incidence 0–10°) turns back, and its old throw lands 35 m out after 3.4 s
+#: (docs/validation.md). It stays the regression fixture of a 6-DOF return, flown as it was found.
+KNOWN_RETURN_MODEL: dict[str, dict[str, Any]] = {
+    "paper-v120": {"model.finite_span": False, "model.inflow_gradient": False},
+}
+
+
+#: Presets that are idealised: radial flat arms of constant chord, no twist, dihedral, rounded
+#: tips or hub, a uniform plate (``boomsim presets`` says so). All of the shipped ones are; a
+#: realistic preset (issue 20, item 4) would carry those features from published dimensions.
+IDEALISED = frozenset(
+    {"paper-typical", "paper-v120", "azuma-120", "triblader-98g", "triblader-52g"}
+)
+
+#: What makes a preset idealised, as ``boomsim presets`` prints it.
+IDEALISED_NOTE = "idealised: flat radial arms, no twist, dihedral, rounded tips or hub"
 
 
 def presets() -> dict[str, str]:
@@ -79,4 +103,9 @@ def returning_throw(name: str) -> dict[str, Any]:
             f"(known for: {', '.join(RETURNING_THROWS)})"
         )
     throw = {f"throw.{key}": value for key, value in RETURNING_THROWS[name].items()}
-    return {"model.name": "bet", "boomerang.preset": name, **throw}
+    return {
+        "model.name": "bet",
+        "boomerang.preset": name,
+        **KNOWN_RETURN_MODEL.get(name, {}),
+        **throw,
+    }

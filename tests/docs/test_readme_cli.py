@@ -44,7 +44,10 @@ def test_readme_cli_line_runs_as_printed(line, tmp_path, monkeypatch):
     args = shlex.split(line, comments=True)
     assert args[0] == "boomsim"
     result = CliRunner().invoke(app, args[1:])
-    assert result.exit_code == 0, f"{line}\n{result.output}"
+    # assess exits 1 with its answer when no throw inside the envelope comes back (README,
+    # "Command line"): the answer printed, not an error
+    answered = args[1] == "assess" and result.exit_code == 1 and "come back" in result.output
+    assert result.exit_code == 0 or answered, f"{line}\n{result.output}"
     assert "Traceback" not in result.output
     if "--json" in args:
         data = json.loads(result.stdout)

@@ -59,10 +59,18 @@ INFLOW_OPTIONS = {
     "none": dict(induced_inflow=False, inflow_gradient=False),
     "uniform": dict(induced_inflow=True, inflow_gradient=False),
     "pitt-peters": dict(induced_inflow=True, inflow_gradient=True),
+    # each arm's lifting line (docs/bet.md, "Finite span of the arms")
+    "none, finite span": dict(induced_inflow=False, inflow_gradient=False, finite_span=True),
+    "uniform, finite span": dict(induced_inflow=True, inflow_gradient=False, finite_span=True),
+    "pitt-peters, finite span": dict(induced_inflow=True, inflow_gradient=True, finite_span=True),
 }
 
 #: Loads compared: disc-frame force and moment components (X back, Y advancing, Z normal).
 LOADS = ("lift", "h_force", "side_force", "roll", "pitch", "spin_torque")
+
+#: The same loads as two vectors: the error of the force and of the moment as a whole
+#: (a small component such as the side force weighs by its size, not by its own scale).
+VECTORS = {"force": ("h_force", "side_force", "lift"), "moment": ("roll", "pitch", "spin_torque")}
 
 
 def uvlm_blades(b: Boomerang) -> list[uvlm.Blade]:
@@ -102,7 +110,8 @@ def blade_aspect_ratio(b: Boomerang) -> float:
 
 
 def lifting_line_factor(b: Boomerang) -> float:
-    """Prandtl's lifting-line factor ``1/(1 + 2/A)`` of one arm's aspect ratio (a diagnostic)."""
+    """Prandtl's lifting-line factor ``1/(1 + 2/A)`` of one arm's aspect ratio: the diagnostic
+    that scales the lift alone (without the induced drag of the ``finite span`` options)."""
     return 1.0 / (1.0 + 2.0 / blade_aspect_ratio(b))
 
 
@@ -198,5 +207,9 @@ def compare(reference: dict, lift_factor: dict | None = None) -> dict:
                 ref = np.array([s["loads"][load] for s in states])
                 val = np.array([x[load] for x in bet])
                 err[load] = float(np.sqrt(np.sum((val - ref) ** 2) / np.sum(ref**2)))
+            for vector, keys in VECTORS.items():
+                ref = np.array([[s["loads"][k] for k in keys] for s in states])
+                val = np.array([[x[k] for k in keys] for x in bet])
+                err[vector] = float(np.sqrt(np.sum((val - ref) ** 2) / np.sum(ref**2)))
             out[name][bname] = {"bet": bet, "error": err}
     return out

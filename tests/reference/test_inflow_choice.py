@@ -18,11 +18,20 @@ import pytest
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "aero_reference" / "uvlm_reference.json"
 
-#: The option docs/validation-aero.md recommends, and the bounds on its errors (the measured
-#: 0.51/0.40, 1.23/0.97, 0.71/0.67, 0.54/0.65, 2.45/1.83 for the two-/tri-blader, rounded up;
-#: they are large because no option models the arms' own tip and root vortices, §4).
-RECOMMENDED = "uniform"
-BOUNDS = {"lift": 0.55, "h_force": 1.35, "roll": 0.75, "pitch": 0.70, "spin_torque": 2.6}
+#: The option docs/validation-aero.md recommends (the model's default), and the bounds on its
+#: errors: the measured 0.05/0.06 (lift), 0.28/0.18 (H force), 0.14/0.21 (roll), 0.48/0.39
+#: (pitch), 0.29/0.20 (spin torque), 0.048/0.060 (force vector), 0.226/0.243 (moment vector)
+#: for the two-/tri-blader, each bound about 10–20 % above the larger of the two.
+RECOMMENDED = "pitt-peters, finite span"
+BOUNDS = {
+    "lift": 0.07,
+    "h_force": 0.32,
+    "roll": 0.24,
+    "pitch": 0.55,
+    "spin_torque": 0.33,
+    "force": 0.07,
+    "moment": 0.27,
+}
 
 
 @pytest.fixture(scope="module")
@@ -76,3 +85,38 @@ def test_gradient_trades_the_pitching_moment_for_a_side_force(table):
         assert pp["side_force"] > 2.0 * uniform["side_force"]
         for load in ("lift", "h_force", "roll", "spin_torque"):
             assert abs(pp[load] - uniform[load]) < 0.15, (bname, load)
+
+
+def test_finite_span_brings_every_load_but_the_pitch_closer(table):
+    """Each arm's lifting line (lift × 1/(1 + 2/A), induced drag Cl²/(πA)) divides the errors of
+    the lift, the H force, the roll and the spin torque (and of the force and moment vectors) by
+    2–17 under every inflow option
+    (lift 0.51 → 0.05, spin torque 2.45 → 0.31 with uniform inflow, two-blader)."""
+    for bname in B.BOOMERANGS:
+        for option in ("none", "uniform", "pitt-peters"):
+            base = table[option][bname]["error"]
+            finite = table[f"{option}, finite span"][bname]["error"]
+            for load in ("lift", "h_force", "roll", "spin_torque", "force", "moment"):
+                assert finite[load] < 0.5 * base[load], (option, bname, load)
+
+
+def test_gradient_with_finite_span_brings_the_moments_closer(table):
+    """Why the default has the gradient: once the lift is right, the Pitt–Peters gradient cuts the
+    moment error of uniform inflow by a quarter (0.30 → 0.23, 0.34 → 0.24; the pitching moment
+    0.68 → 0.48, 0.74 → 0.39) and leaves the force error unchanged (±0.002)."""
+    for bname in B.BOOMERANGS:
+        pp = table["pitt-peters, finite span"][bname]["error"]
+        uniform = table["uniform, finite span"][bname]["error"]
+        assert pp["moment"] < 0.8 * uniform["moment"]
+        assert pp["pitch"] < 0.75 * uniform["pitch"]
+        assert abs(pp["force"] - uniform["force"]) < 0.005
+
+
+def test_induced_drag_is_what_fixes_the_spin_torque(table, reference):
+    """The lift factor alone leaves the spin torque 1.3–1.6 off; the induced drag brings it to
+    0.2–0.3: the autorotation the element sum had came from the arms' missing induced drag."""
+    diag = B.compare(reference, {"lift only": ("uniform", B.lifting_line_factor)})["lift only"]
+    for bname in B.BOOMERANGS:
+        lift_only = diag[bname]["error"]["spin_torque"]
+        finite = table["uniform, finite span"][bname]["error"]["spin_torque"]
+        assert lift_only > 1.2 and finite < 0.35 and finite < 0.25 * lift_only, bname

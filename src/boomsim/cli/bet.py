@@ -37,7 +37,14 @@ def presets_command(
     """List the reference boomerangs (use one with --preset NAME)."""
     import sys
 
-    from boomsim.presets import RETURNING_THROWS, preset_boomerang, preset_text, presets
+    from boomsim.presets import (
+        IDEALISED,
+        KNOWN_RETURN_MODEL,
+        RETURNING_THROWS,
+        preset_boomerang,
+        preset_text,
+        presets,
+    )
 
     if show is not None:
         sys.stdout.write(preset_text(show))
@@ -48,6 +55,8 @@ def presets_command(
             "description": d,
             **preset_boomerang(name),
             "returning_throw": RETURNING_THROWS.get(name),
+            "returning_throw_model": KNOWN_RETURN_MODEL.get(name),
+            "idealised": name in IDEALISED,
         }
         for name, d in presets().items()
     }
@@ -79,11 +88,17 @@ def _print_presets(rows: dict) -> None:
             "known" if row["returning_throw"] else "—",
         )
     out.print(table)
+    from boomsim.presets import IDEALISED_NOTE
+
     for name, row in rows.items():
-        out.print(f"{name}: {row['description']}", soft_wrap=True)
+        idealised = f" ({IDEALISED_NOTE})" if row.get("idealised") else ""
+        out.print(f"{name}: {row['description']}{idealised}", soft_wrap=True)
         if row["returning_throw"]:
+            model = row.get("returning_throw_model") or {}
+            settings = [f"{key} = {str(value).lower()}" for key, value in model.items()]
+            with_model = f", with {' and '.join(settings)}" if settings else ""
             out.print(
-                f"  known 6-DOF return: {throw_words(row['returning_throw'])}"
+                f"  known 6-DOF return: {throw_words(row['returning_throw'])}{with_model}"
                 f" (boomsim fly --preset {name} --known-throw)",
                 soft_wrap=True,
             )

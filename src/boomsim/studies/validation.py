@@ -408,6 +408,7 @@ def _balance() -> list[Outcome]:
             "section.k_alpha": 1.0,
             "section.cd0": 0.0,
             "model.induced_inflow": False,  # the closed form has no induced inflow
+            "model.finite_span": False,  # nor a lifting-line loss
         },
     ).to_dict()
     data["boomerang"] = tomllib.loads(preset_text("paper-typical"))["boomerang"]

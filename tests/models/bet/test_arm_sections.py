@@ -23,7 +23,13 @@ from boomsim.config import ConfigError, config_from_dict, default_config
 from boomsim.geometry.planform import preset_table
 from boomsim.models.bet import aero
 from boomsim.models.bet.model import _params, blade_element_loads
-from boomsim.models.bet.params import TabulatedSection, pack_params, resample, stack_sections
+from boomsim.models.bet.params import (
+    BetOptions,
+    TabulatedSection,
+    pack_params,
+    resample,
+    stack_sections,
+)
 from boomsim.models.bet.sections import kernel_section
 from boomsim.presets import returning_throw
 from boomsim.simulate import simulate
@@ -99,8 +105,10 @@ def test_one_section_params_are_the_one_section_tables():
 
 
 def _with_section(params, geometry, config, section):
-    """``params`` with the tables (and element table) that ``section`` gives."""
-    own = pack_params(geometry, _mass(config), section)
+    """``params`` with the tables (and element table) that ``section`` gives (the element
+    table's lifting-line columns as ``params`` has them)."""
+    options = BetOptions(finite_span=params.finite_span)
+    own = pack_params(geometry, _mass(config), section, options=options)
     return params._replace(elements=own.elements, polars=own.polars, log_re=own.log_re)
 
 
@@ -137,7 +145,7 @@ def test_two_sections_load_as_the_sum_of_the_arms(arms, odd):
     for state in [(24.0, 3.0, -4.0, 0.0, 0.0, 0.0), (20.0, -2.0, 3.0, 0.4, -0.3, 60.0)]:
         total = np.array(aero._element_sum(mixed, *state, inflow))
         parts = sum(np.array(aero._element_sum(p, *state, inflow)) for p in arms)
-        assert np.abs(total).max() > 0.1  # loads to compare, not zeros
+        assert np.abs(total).max() > 0.05  # loads to compare, not zeros
         np.testing.assert_allclose(total, parts, rtol=0, atol=1e-15 * np.abs(total).max())
 
 
@@ -290,15 +298,15 @@ def _example(arm0_section):
 
 def test_the_documented_example_returns():
     """docs/planform.md: the classic two-blader with a symmetric NACA 0012 first arm returns
-    (a regression pin of the documented numbers, 0.8 m, 3.9 s, 20.5 m, to their rounding); and
+    (a regression pin of the documented numbers, 0.5 m, 7.2 s, 26.2 m, to their rounding); and
     thin-airfoil theory sees only the camber line, so a flat plate flies it to the last bit (an
     oracle: the two symmetric sections have the same thin-airfoil polars)."""
     naca, plate = _example("naca0012"), _example("flat-plate")
     s = naca.summary()
     assert s["returned"] is True
-    assert s["miss_distance_m"] == pytest.approx(0.8, abs=0.05)
-    assert s["flight_time_s"] == pytest.approx(3.9, abs=0.05)
-    assert s["max_range_m"] == pytest.approx(20.5, abs=0.05)
+    assert s["miss_distance_m"] == pytest.approx(0.5, abs=0.05)
+    assert s["flight_time_s"] == pytest.approx(7.2, abs=0.05)
+    assert s["max_range_m"] == pytest.approx(26.2, abs=0.05)
     assert np.array_equal(naca.state, plate.state)
 
 

@@ -100,6 +100,7 @@ def test_blade_element_loads_average_to_compare_averaging():
             "model.elements_per_blade": 200,
             "model.element_placement": "midpoint",  # compare_averaging's span rule
             "model.induced_inflow": False,  # compare_averaging's closed forms have none
+            "model.finite_span": False,  # nor a lifting-line loss
         },
     )
     spin_hz = 10.0
@@ -145,7 +146,12 @@ def test_cli_presets_check_averaging_fly_and_compare(tmp_path):
     )
     assert result.exit_code == 0, result.output
     assert json.loads(result.stdout)["model"] == "bet"
-    sets = [x for k, v in V120_THROW.items() if k != "model.name" for x in ("--set", f"{k}={v}")]
+    sets = [
+        x
+        for k, v in V120_THROW.items()
+        if k != "model.name"
+        for x in ("--set", f"{k}={str(v).lower() if isinstance(v, bool) else v}")
+    ]
     result = runner.invoke(app, ["compare", "--json", "--out", str(tmp_path), *sets])
     assert result.exit_code == 0, result.output
     both = json.loads(result.stdout)

@@ -79,6 +79,27 @@ def _linear_element(lin, s, sb, qd, vc, w):
     return ft, lift
 
 
+@jit(inline="always")
+def _linear_element_finite(lin, s, sb, qd, vc, w, k, f):
+    """:func:`_linear_element` of an arm of finite span (lifting line, docs/bet.md): the lift and
+    its in-plane part times ``f``, and the induced drag ``q·k·Cl²·V_c²`` along the flow.
+
+    With ``g± = Cl0±·|V_c| + Clα±·w`` the lift is ``q·f·|V_c|·g±`` (the two-dimensional
+    ``Cl·V_c² = |V_c|·g``), its in-plane part ``±q·f·w·g±`` and the drag ``q·k·f²·g±²``; like the
+    in-plane part, the drag is blended over the switch band where ``V_c`` reverses.
+    """
+    cl0p, clap, cl0m, clam, cd0, inplane = lin
+    avc = s * vc
+    gp = cl0p * avc + clap * w
+    gm = cl0m * avc + clam * w
+    lift = qd * f * avc * (gp if s > 0.0 else gm)
+    a = 0.5 * (1.0 + sb)
+    ft = -qd * cd0 * vc * avc - qd * k * f * f * (a * gp * gp - (1.0 - a) * gm * gm)
+    if inplane:
+        ft += qd * f * w * (a * gp - (1.0 - a) * gm)
+    return ft, lift
+
+
 @jit
 def _element_sum(p, vx, vy, vz, wx, wy, wz, inflow):
     """Aerodynamic force and moment about the centre of mass, summed over the elements of the
@@ -110,6 +131,7 @@ def _element_sum(p, vx, vy, vz, wx, wy, wz, inflow):
     gx0, gx1 = kx * ex[0] / radius, kx * ex[1] / radius
     gy0, gy1 = ky * ey[0] / radius, ky * ey[1] / radius
     tabulated = c.tabulated
+    finite = c.finite_span
     band = c.switch_band
     smooth = band > 0.0
     cl0p, clap = c.cl0, c.cla
@@ -207,6 +229,9 @@ def _element_sum(p, vx, vy, vz, wx, wy, wz, inflow):
                         cm += g * (
                             polars[r, 3, lo] + f * (polars[r, 3, hi] - polars[r, 3, lo]) - cm
                         )
+                    if finite:  # the arm's lifting line: lift × f, induced drag k·Cl²
+                        cl *= elements[i, 19]
+                        cd += elements[i, 18] * cl * cl
                     # lift ⟂ the in-plane flow, drag along it; the section moment about the
                     # quarter chord of the edge that meets the flow, nose (that edge) up positive
                     ft_x = qd * u * (cl * sg * w - cd * vc)
@@ -223,6 +248,8 @@ def _element_sum(p, vx, vy, vz, wx, wy, wz, inflow):
             mx += m_a * ax
             my += m_a * ay
             mz += m_a * az
+        elif finite:
+            ft, fn = _linear_element_finite(lin, s, sb, qd, vc, w, elements[i, 18], elements[i, 19])
         else:
             ft, fn = _linear_element(lin, s, sb, qd, vc, w)
         ex_ = ft * tx + fn * nx

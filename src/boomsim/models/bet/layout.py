@@ -21,11 +21,13 @@ class Params(NamedTuple):
     """Kernel parameters of one flight, SI units, radians, body frame with origin at the centre
     of mass (built by :func:`boomsim.models.bet.params.pack_params`).
 
-    ``elements`` (n, 18), one row per element: columns ``0:3`` mid-chord point ``r`` [m],
+    ``elements`` (n, 20), one row per element: columns ``0:3`` mid-chord point ``r`` [m],
     ``3:6`` unit chordwise vector to the leading edge ``t``, ``6:9`` unit section normal
     ``nrm``, ``9`` chord [m], ``10`` span length ``dr`` [m], ``11`` pitch [rad]; derived once:
     ``12`` ``½·C·dr`` [m²], ``13:16`` ``t × nrm`` (the spanwise unit vector); ``16``, ``17``
-    the element's section (below).
+    the element's section (below); ``18`` the induced-drag factor ``k = 1/(π·A)`` of the
+    element's arm and ``19`` its lifting-line lift factor ``f = 1/(1 + a₀·k)`` (``finite_span``;
+    docs/bet.md, "Finite span of the arms").
 
     ``polars`` (K, 4, m): the section tables, rows incidence [rad, ascending over −π…π, one grid
     for every table], cl, cd, cm (about the quarter chord of the edge that meets the flow, nose
@@ -35,7 +37,7 @@ class Params(NamedTuple):
     ``16`` and ``17``: the first table of the element's section and its ``k``.
     """
 
-    elements: np.ndarray  #: (n, 18) element table (columns above)
+    elements: np.ndarray  #: (n, 20) element table (columns above)
     inertia_b: np.ndarray  #: (3, 3) inertia tensor about the centre of mass [kg·m²]
     inertia_inv_b: np.ndarray  #: (3, 3) its inverse [1/(kg·m²)]
     polars: np.ndarray  #: (K, 4, m) section tables (tabulated sections)
@@ -55,6 +57,9 @@ class Params(NamedTuple):
     induced: bool  #: the uniform induced inflow (momentum theory) is on
     inflow_gradient: bool  #: with ``induced``: add the Pitt–Peters fore–aft gradient
     inflow_iterations: int  #: fixed-point iterations of the induced inflow
+    finite_span: (
+        bool  #: each arm's lifting-line loss: lift × f, induced drag k·Cl² (columns 18, 19)
+    )
     disc_area: float  #: disc area πR_tip² [m²] (induced inflow)
     wind_e: tuple  #: constant wind, earth frame, 3 floats [m/s]
     wind_ref_e: tuple  #: power-law wind at the reference height, earth frame, 3 floats [m/s]

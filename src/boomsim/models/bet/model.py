@@ -126,7 +126,9 @@ def _params(config: Config, n_elements: int | None = None):
         exponent=air.wind_profile_exponent,
     )
     options = prm.BetOptions(
-        induced_inflow=config.model.induced_inflow, inflow_gradient=config.model.inflow_gradient
+        induced_inflow=config.model.induced_inflow,
+        inflow_gradient=config.model.inflow_gradient,
+        finite_span=config.model.finite_span,
     )
     params = prm.pack_params(
         geometry,
@@ -245,7 +247,10 @@ def _constant_params(config: Config, n_elements: int):
         for arm in data["boomerang"]["arms"]:
             arm.pop("section", None)
         config = config_from_dict(data)
-    linear = override(config, {"section.mode": "constants", "model.induced_inflow": False})
+    linear = override(
+        config,
+        {"section.mode": "constants", "model.induced_inflow": False, "model.finite_span": False},
+    )
     return _params(linear, n_elements)
 
 

@@ -241,6 +241,10 @@ class BetOptions:
         description where an element's chordwise flow ``V_c`` reverses (``docs/bet.md``); 0 is
         the sharp switch. Only the tabulated section uses it (the linear section's loads
         vanish where ``V_c`` reverses).
+    finite_span : bool
+        Each arm's own trailing vortices as a lifting line of the arm's aspect ratio ``A``:
+        the section lift times ``f = 1/(1 + a₀/(πA))`` and the induced drag ``Cl²/(πA)``
+        (docs/bet.md, "Finite span of the arms"); off by default here, on in the config.
     """
 
     induced_inflow: bool = False
@@ -250,6 +254,7 @@ class BetOptions:
     min_normal_z: float = -0.5
     return_turn_rad: float = math.pi
     switch_band_mps: float = 0.5
+    finite_span: bool = False
 
 
 #: The linear constants packed with a tabulated section (which does not read them).
@@ -361,8 +366,10 @@ def pack_params(
     linear = section if isinstance(section, LinearSection) else _UNUSED_LINEAR
     polars, log_re, ranges = _kernel_tables(section, geometry)
     inertia = np.ascontiguousarray(mass_props.inertia_b, dtype=float)
+    slope = linear.cla_plus_per_rad if isinstance(section, LinearSection) else TABLE_LIFT_SLOPE
+    lifting_line = lifting_line_columns(geometry, slope, options.finite_span)
     return Params(
-        elements=_element_table(geometry, ranges),
+        elements=_element_table(geometry, ranges, lifting_line),
         inertia_b=inertia,
         inertia_inv_b=inverse_3x3(inertia),
         polars=polars,
@@ -382,6 +389,7 @@ def pack_params(
         induced=bool(options.induced_inflow),
         inflow_gradient=bool(options.inflow_gradient),
         inflow_iterations=int(options.inflow_iterations),
+        finite_span=bool(options.finite_span),
         disc_area=float(math.pi * geometry.tip_radius_m**2),
         wind_e=_vector3(wind.constant_e),
         wind_ref_e=_vector3(wind.reference_e),
@@ -426,9 +434,45 @@ def _vector3(values) -> tuple[float, float, float]:
     return x, y, z
 
 
-def _element_table(geometry: ElementGeometry, ranges: np.ndarray) -> np.ndarray:
-    """The (n, 18) element table of :class:`~boomsim.models.bet.layout.Params` (``ranges``
-    (n, 2): each element's first table and table count)."""
+#: Lift slope a₀ [1/rad] of a tabulated section in the lifting-line factor (thin-airfoil 2π;
+#: a linear section uses its own Clα+).
+TABLE_LIFT_SLOPE = 2.0 * math.pi
+
+
+def arm_aspect_ratios(geometry: ElementGeometry) -> np.ndarray:
+    """Aspect ratio ``A = b²/S`` of each arm as a wing (n_arms,): ``b`` the arm's length along its
+    elements (Σ dr), ``S`` its area (Σ C·dr)."""
+    n_arms = int(geometry.arm.max()) + 1
+    span = np.zeros(n_arms)
+    area = np.zeros(n_arms)
+    for k in range(n_arms):
+        on = geometry.arm == k
+        span[k] = float(np.sum(geometry.dr[on]))
+        area[k] = float(np.sum(geometry.chord[on] * geometry.dr[on]))
+    return span * span / area
+
+
+def lifting_line_columns(geometry: ElementGeometry, lift_slope: float, on: bool) -> np.ndarray:
+    """Columns 18, 19 of the element table (n, 2): ``k = 1/(πA)`` and ``f = 1/(1 + a₀·k)`` of
+    each element's arm (``A`` from :func:`arm_aspect_ratios`); ``(0, 1)`` when ``on`` is False.
+
+    Prandtl's lifting line for an elliptic loading: an arm of aspect ratio ``A`` sees the induced
+    angle ``α_i = Cl/(πA)``, so the lift of a section of slope ``a₀`` falls to ``f`` of the
+    two-dimensional value and tilts back by ``α_i``, a drag ``Cl·α_i = k·Cl²`` (docs/bet.md).
+    """
+    n = geometry.dr.size
+    if not on:
+        return np.column_stack([np.zeros(n), np.ones(n)])
+    k = 1.0 / (math.pi * arm_aspect_ratios(geometry))[geometry.arm]
+    return np.column_stack([k, 1.0 / (1.0 + lift_slope * k)])
+
+
+def _element_table(
+    geometry: ElementGeometry, ranges: np.ndarray, lifting_line: np.ndarray
+) -> np.ndarray:
+    """The (n, 20) element table of :class:`~boomsim.models.bet.layout.Params` (``ranges``
+    (n, 2): each element's first table and table count; ``lifting_line`` (n, 2): columns 18,
+    19 from :func:`lifting_line_columns`)."""
     return np.ascontiguousarray(
         np.column_stack(
             [
@@ -441,6 +485,7 @@ def _element_table(geometry: ElementGeometry, ranges: np.ndarray) -> np.ndarray:
                 0.5 * geometry.chord * geometry.dr,
                 np.cross(geometry.t_b, geometry.nrm_b),
                 ranges,
+                lifting_line,
             ]
         ),
         dtype=float,
