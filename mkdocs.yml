@@ -38,6 +38,7 @@ nav:
       - Sections and polars: airfoil.md
       - Your planform: planform.md
   - Using boomsim:
+      - A worked design: design-example.md
       - Studies: studies.md
       - Optimising a design: optimize.md
       - Tuning advice: advise.md

@@ -36,8 +36,21 @@ def tip_weights(config, mass_kg):
     return config_from_dict(data)
 
 
+#: The throw the table is flown from: the example's throw before the arms' finite span became
+#: the default (docs/advise.md), a thrower's 14 rev/s. Under the default model it lands 21 m
+#: out, so the table shows what each change does to a flight that does not come back; the
+#: example file's own throw (23.7 rev/s) returns.
+LORE_THROW = {
+    "throw.speed_mps": 27.8,
+    "throw.spin_hz": 14.0,
+    "throw.launch_angle_deg": 65.2,
+    "throw.elevation_deg": 8.5,
+    "throw.disc_aoa_deg": 0.4,
+}
+
+
 def main() -> None:
-    base = load_config(EXAMPLE)
+    base = override(load_config(EXAMPLE), LORE_THROW)
     t = base.throw
     changes = {
         "as thrown": base,

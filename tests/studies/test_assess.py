@@ -55,7 +55,7 @@ def test_throwers_words():
 
 @pytest.mark.slow
 def test_example_comes_back_and_the_numbers_follow_from_its_throws():
-    result = assess(load_config(EXAMPLE), n=16, seed=3)
+    result = assess(load_config(EXAMPLE), n=16, seed=3, max_flights=400)  # the oracle is the table
     data = result.to_dict()
     assert set(KEYS) <= set(data)
     # under the default aerodynamics the example returns only at 23.7 rev/s, outside the
