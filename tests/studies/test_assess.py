@@ -84,7 +84,10 @@ def test_a_design_that_cannot_return_says_so():
 
 @pytest.mark.slow
 def test_cli_assess_json():
-    result = CliRunner().invoke(app, ["assess", str(EXAMPLE), "--n", "4", "--json"])
+    # the paper model answers in a second (the example in 6-DOF searches 1000 throws: 25 s)
+    result = CliRunner().invoke(
+        app, ["assess", "--preset", "paper-typical", "--model", "paper", "--n", "4", "--json"]
+    )
     assert result.exit_code in (0, 1), result.output
     data = json.loads(result.stdout)
     assert set(KEYS) <= set(data) and data["n"] == 4
