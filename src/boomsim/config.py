@@ -249,6 +249,10 @@ class Model(_Node):
         True,
         description="6-DOF: each arm's lifting-line lift loss and induced drag (default on)",
     )
+    inflow_solver: Literal["fixed-point", "secant"] = Field(
+        "fixed-point",
+        description="6-DOF inflow: 3 fixed-point iterations, or a secant (2 element sums)",
+    )
 
 
 class Solver(_Node):

@@ -128,6 +128,8 @@ def body_loads(params, vx, vy, vz, wx, wy, wz):
         ex = (-vx / v_par, -vy / v_par) if v_par > 0.0 else none
         ey = (-ex[1], ex[0])  # z_b × e_x
         tip_speed = max(abs(wz) * radius, 1e-6)
+        if c.inflow_secant:
+            return _secant_inflow(params, vx, vy, vz, wx, wy, wz, loads, ex, ey, radius, tip_speed)
         for _ in range(c.inflow_iterations):
             speed = math.sqrt(v_par * v_par + (vz + v0) ** 2)
             v0 = loads[2] / (denom0 * max(speed, 1e-3))
@@ -137,6 +139,48 @@ def body_loads(params, vx, vy, vz, wx, wy, wz):
             inflow = (v0, kx, ky, ex, ey, radius)
             loads = _element_sum(params, vx, vy, vz, wx, wy, wz, inflow)
     return loads[0], loads[1], loads[2], loads[3], loads[4], loads[5], v0
+
+
+#: Scalar iterations of the momentum equation on the secant's linear thrust (no element sums).
+SECANT_ITERATIONS = 30
+
+
+@jit(inline="always")
+def _secant_inflow(params, vx, vy, vz, wx, wy, wz, loads0, ex, ey, radius, tip_speed):
+    """:func:`body_loads`' inflow by a secant (``model.inflow_solver = "secant"``): two element
+    sums instead of ``inflow_iterations + 1``.
+
+    The loads at ``v_0 = 0`` (``loads0``) and at the first fixed-point value ``v_1`` define each
+    load as a line in ``v_0``; the momentum equation is solved on the line's thrust by
+    :data:`SECANT_ITERATIONS` scalar fixed-point steps, and every load is read off the lines at
+    the solution. Exact when the loads are linear in ``v_0`` (a flat section's normal force,
+    no gradient); otherwise its error is of second order in ``v_0`` (docs/bet.md, "Speed").
+    """
+    c = params
+    denom0 = 2.0 * c.rho * c.disc_area
+    v_par = math.sqrt(vx * vx + vy * vy)
+    v1 = loads0[2] / (denom0 * max(math.sqrt(v_par * v_par + vz * vz), 1e-3))
+    if v1 == 0.0:
+        return loads0[0], loads0[1], loads0[2], loads0[3], loads0[4], loads0[5], 0.0
+    kx = ky = 0.0
+    if c.inflow_gradient:
+        kx, ky = inflow_gradient(v_par / tip_speed, (vz + v1) / tip_speed)
+    loads1 = _element_sum(params, vx, vy, vz, wx, wy, wz, (v1, kx, ky, ex, ey, radius))
+    slope = (loads1[2] - loads0[2]) / v1
+    v = v1
+    for _ in range(SECANT_ITERATIONS):
+        speed = math.sqrt(v_par * v_par + (vz + v) ** 2)
+        v = (loads0[2] + slope * v) / (denom0 * max(speed, 1e-3))
+    g = v / v1
+    return (
+        loads0[0] + g * (loads1[0] - loads0[0]),
+        loads0[1] + g * (loads1[1] - loads0[1]),
+        loads0[2] + g * (loads1[2] - loads0[2]),
+        loads0[3] + g * (loads1[3] - loads0[3]),
+        loads0[4] + g * (loads1[4] - loads0[4]),
+        loads0[5] + g * (loads1[5] - loads0[5]),
+        v,
+    )
 
 
 @jit(inline="always")

@@ -57,6 +57,7 @@ class Params(NamedTuple):
     induced: bool  #: the uniform induced inflow (momentum theory) is on
     inflow_gradient: bool  #: with ``induced``: add the Pitt–Peters fore–aft gradient
     inflow_iterations: int  #: fixed-point iterations of the induced inflow
+    inflow_secant: bool  #: solve the inflow by a secant (two element sums) instead
     finite_span: (
         bool  #: each arm's lifting-line loss: lift × f, induced drag k·Cl² (columns 18, 19)
     )

@@ -129,6 +129,7 @@ def _params(config: Config, n_elements: int | None = None):
         induced_inflow=config.model.induced_inflow,
         inflow_gradient=config.model.inflow_gradient,
         finite_span=config.model.finite_span,
+        inflow_solver=config.model.inflow_solver,
     )
     params = prm.pack_params(
         geometry,

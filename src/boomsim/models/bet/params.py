@@ -241,6 +241,10 @@ class BetOptions:
         description where an element's chordwise flow ``V_c`` reverses (``docs/bet.md``); 0 is
         the sharp switch. Only the tabulated section uses it (the linear section's loads
         vanish where ``V_c`` reverses).
+    inflow_solver : {"fixed-point", "secant"}
+        How the induced inflow is solved: ``inflow_iterations`` fixed-point iterations, or a
+        secant through the loads at ``v_0 = 0`` and at the first iterate (two element sums;
+        docs/bet.md, "Speed").
     finite_span : bool
         Each arm's own trailing vortices as a lifting line of the arm's aspect ratio ``A``:
         the section lift times ``f = 1/(1 + a₀/(πA))`` and the induced drag ``Cl²/(πA)``
@@ -255,6 +259,7 @@ class BetOptions:
     return_turn_rad: float = math.pi
     switch_band_mps: float = 0.5
     finite_span: bool = False
+    inflow_solver: str = "fixed-point"
 
 
 #: The linear constants packed with a tabulated section (which does not read them).
@@ -389,6 +394,7 @@ def pack_params(
         induced=bool(options.induced_inflow),
         inflow_gradient=bool(options.inflow_gradient),
         inflow_iterations=int(options.inflow_iterations),
+        inflow_secant=_inflow_secant(options.inflow_solver),
         finite_span=bool(options.finite_span),
         disc_area=float(math.pi * geometry.tip_radius_m**2),
         wind_e=_vector3(wind.constant_e),
@@ -402,6 +408,16 @@ def pack_params(
         nz_min=float(options.min_normal_z),
         return_turn=float(options.return_turn_rad),
     )
+
+
+#: The inflow solvers of ``BetOptions.inflow_solver`` (and ``model.inflow_solver``).
+INFLOW_SOLVERS = ("fixed-point", "secant")
+
+
+def _inflow_secant(solver: str) -> bool:
+    if solver not in INFLOW_SOLVERS:
+        raise ValueError(f"inflow_solver = {solver!r}: allowed {', '.join(INFLOW_SOLVERS)}")
+    return solver == "secant"
 
 
 def inverse_3x3(m: np.ndarray) -> np.ndarray:

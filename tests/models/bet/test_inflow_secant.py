@@ -1,0 +1,92 @@
+"""The secant inflow solver (``model.inflow_solver = "secant"``, docs/bet.md, "Speed"): two
+element sums per load evaluation instead of the fixed point's four.
+
+Oracles: exactness where the loads are linear in the inflow (a linear section without in-plane
+lift on flat radial arms, no gradient: the normal velocity, and with it every load, is linear in
+``v_0``) against the fixed point iterated to convergence; the error bound on 200 random flight
+states of the default aerodynamics, measured against the converged fixed point (largest 2.2 %
+of the largest force component, median 4e-4; the default three iterations: 7.8 % and 7e-6: the
+secant is worse in the median and better in the worst case); and
+a known return that still comes back.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import boomsim
+from boomsim import ConfigError, default_config, override, simulate
+from boomsim.models.bet import kernel as k
+from boomsim.models.bet.model import _params
+from boomsim.presets import returning_throw
+
+
+def _states(n, seed=0):
+    rng = np.random.default_rng(seed)
+    for _ in range(n):
+        speed = rng.uniform(5.0, 30.0)
+        alpha = np.radians(rng.uniform(-15.0, 20.0))
+        psi = rng.uniform(0.0, 2.0 * np.pi)
+        v = (
+            speed * np.cos(alpha) * np.cos(psi),
+            speed * np.cos(alpha) * np.sin(psi),
+            -speed * np.sin(alpha),
+        )
+        yield (*v, rng.normal(0.0, 2.0), rng.normal(0.0, 2.0), rng.uniform(30.0, 120.0))
+
+
+def test_secant_is_exact_when_the_loads_are_linear_in_the_inflow():
+    config = override(
+        default_config(),
+        {
+            "model.name": "bet",
+            "boomerang.preset": "paper-typical",
+            "section.mode": "constants",
+            "section.in_plane_lift": False,
+            "model.inflow_gradient": False,
+            "model.finite_span": False,
+        },
+    )
+    base = _params(config)[0]  # (params, geometry, ...)
+    converged = base._replace(inflow_iterations=60)
+    secant = base._replace(inflow_secant=True)
+    for state in _states(20, seed=1):
+        ref = np.array(k.body_loads(converged, *state))
+        got = np.array(k.body_loads(secant, *state))
+        scale = np.abs(ref[:6]).max()
+        # measured 1.4e-15 of the largest load with the secant's 30 scalar steps on its line
+        # (ten steps left 8e-7 at a slowly contracting state); the default model's nonlinear
+        # loads differ by up to 2e-2 (next test)
+        np.testing.assert_allclose(got[:6], ref[:6], rtol=0, atol=1e-12 * scale)
+        assert got[6] == pytest.approx(ref[6], rel=1e-12, abs=1e-15)
+
+
+@pytest.mark.parametrize("preset", ["azuma-120", "triblader-98g"])
+def test_secant_error_on_flight_states_is_bounded(preset):
+    config = override(default_config(), {"model.name": "bet", "boomerang.preset": preset})
+    base = _params(config)[0]  # (params, geometry, ...)
+    converged = base._replace(inflow_iterations=40)
+    secant = base._replace(inflow_secant=True)
+    errors = []
+    for state in _states(200):
+        ref = np.array(k.body_loads(converged, *state))
+        got = np.array(k.body_loads(secant, *state))
+        errors.append(np.abs(got[:3] - ref[:3]).max() / np.abs(ref[:3]).max())
+    assert max(errors) < 0.025  # measured 0.012 (azuma-120), 0.022 (triblader-98g)
+    assert np.median(errors) < 1e-3  # measured 1.1e-4, 4.4e-4
+
+
+def test_a_known_return_still_comes_back_with_the_secant():
+    config = override(default_config(), returning_throw("azuma-120"))
+    fixed = simulate(config).summary()
+    secant = simulate(override(config, {"model.inflow_solver": "secant"})).summary()
+    assert fixed["returned"] and secant["returned"]
+    assert secant["miss_distance_m"] < 0.5  # measured 0.26 (fixed point 0.19, converged 0.03)
+    assert secant["flight_time_s"] == pytest.approx(fixed["flight_time_s"], abs=0.05)
+
+
+def test_an_unknown_solver_is_refused_by_name():
+    with pytest.raises(ConfigError, match="inflow_solver"):
+        override(default_config(), {"model.inflow_solver": "newton"})
+    assert boomsim.default_config().model.inflow_solver == "fixed-point"
