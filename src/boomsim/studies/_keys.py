@@ -24,6 +24,7 @@ import annotated_types
 
 from boomsim._config_boomerang import AddedMass, Arm
 from boomsim.config import Config, ConfigError, override
+from boomsim.studies._study import check_key
 
 __all__ = ["KeySpec", "changes_for", "key_spec", "set_keys"]
 
@@ -149,14 +150,8 @@ def key_spec(key: str, config: Config) -> KeySpec:
             f"{key}: an entry key is boomerang.arms[I].key or boomerang.arms[*].key "
             "(I from 0; * is every arm)"
         )
-    parts = key.split(".")
-    tables = ", ".join(Config.model_fields)
-    if len(parts) != 2 or parts[0] not in Config.model_fields:
-        raise ConfigError(f"{key}: keys are <table>.<key> with table one of {tables}")
-    table, name = parts
+    table, name = check_key(key).split(".")
     fields = Config.model_fields[table].annotation.model_fields  # type: ignore[union-attr]
-    if name not in fields:
-        raise ConfigError(f"{key}: unknown key (allowed in table {table}: {', '.join(fields)})")
     if table == "boomerang" and name in _LISTS:
         raise ConfigError(
             f"{key}: vary one key of its entries, e.g. boomerang.{name}[0].KEY or "

@@ -108,17 +108,21 @@ def test_tabulated_section_lift_factor_and_induced_drag_coefficient():
     assert -two_d[1] == pytest.approx(q_s * 0.02, rel=1e-12)
 
 
-def test_option_off_is_the_two_dimensional_sum_bit_for_bit():
-    """``finite_span`` off packs k = 0, f = 1 and takes the old code path: the same bits."""
+def test_option_off_packs_no_loss_and_the_finite_branch_reduces_to_it():
+    """``finite_span`` off packs k = 0, f = 1 and takes the old code path (its bits are the
+    stored flight records', tests/regression); the finite-span branch with those same k = 0,
+    f = 1 gives the two-dimensional loads to rounding (1e-13 of the largest), so the branch adds
+    nothing but the lifting line."""
     section = LinearSection(0.3, 5.0, -1.0, 1.0, 0.01, in_plane_lift=True)
-    p = _params(section, False)
-    assert np.all(p.elements[:, 18] == 0.0) and np.all(p.elements[:, 19] == 1.0)
-    on = _params(section, True)
-    loads_off = k.body_loads(p, -3.0, 14.0, -2.0, 0.4, -0.2, 60.0)
-    loads_on = k.body_loads(on, -3.0, 14.0, -2.0, 0.4, -0.2, 60.0)
-    assert loads_off != loads_on
-    # the same flight state through a fresh pack gives the same bits
-    assert k.body_loads(_params(section, False), -3.0, 14.0, -2.0, 0.4, -0.2, 60.0) == loads_off
+    off = _params(section, False)
+    assert np.all(off.elements[:, 18] == 0.0) and np.all(off.elements[:, 19] == 1.0)
+    state = (-3.0, 14.0, -2.0, 0.4, -0.2, 60.0)
+    two_d = np.array(k.body_loads(off, *state))
+    finite_branch = np.array(k.body_loads(off._replace(finite_span=True), *state))
+    on = np.array(k.body_loads(_params(section, True), *state))
+    scale = np.abs(two_d[:6]).max()
+    np.testing.assert_allclose(finite_branch[:6], two_d[:6], rtol=0, atol=1e-13 * scale)
+    assert np.abs(on[:6] - two_d[:6]).max() > 0.05 * scale  # the loss itself is not small
 
 
 def test_finite_span_removes_energy_it_never_adds():

@@ -129,7 +129,8 @@ def body_loads(params, vx, vy, vz, wx, wy, wz):
         ey = (-ex[1], ex[0])  # z_b × e_x
         tip_speed = max(abs(wz) * radius, 1e-6)
         if c.inflow_secant:
-            return _secant_inflow(params, vx, vy, vz, wx, wy, wz, loads, ex, ey, radius, tip_speed)
+            inflow = (denom0, v_par, ex, ey, radius, tip_speed)
+            return _secant_inflow(params, vx, vy, vz, wx, wy, wz, loads, inflow)
         for _ in range(c.inflow_iterations):
             speed = math.sqrt(v_par * v_par + (vz + v0) ** 2)
             v0 = loads[2] / (denom0 * max(speed, 1e-3))
@@ -146,7 +147,7 @@ SECANT_ITERATIONS = 30
 
 
 @jit(inline="always")
-def _secant_inflow(params, vx, vy, vz, wx, wy, wz, loads0, ex, ey, radius, tip_speed):
+def _secant_inflow(params, vx, vy, vz, wx, wy, wz, loads0, inflow):
     """:func:`body_loads`' inflow by a secant (``model.inflow_solver = "secant"``): two element
     sums instead of ``inflow_iterations + 1``.
 
@@ -155,10 +156,10 @@ def _secant_inflow(params, vx, vy, vz, wx, wy, wz, loads0, ex, ey, radius, tip_s
     :data:`SECANT_ITERATIONS` scalar fixed-point steps, and every load is read off the lines at
     the solution. Exact when the loads are linear in ``v_0`` (a flat section's normal force,
     no gradient); otherwise its error is of second order in ``v_0`` (docs/bet.md, "Speed").
+    ``inflow = (2ρA, V_∥, e_x, e_y, R, ΩR)`` as :func:`body_loads` has computed them.
     """
     c = params
-    denom0 = 2.0 * c.rho * c.disc_area
-    v_par = math.sqrt(vx * vx + vy * vy)
+    denom0, v_par, ex, ey, radius, tip_speed = inflow
     v1 = loads0[2] / (denom0 * max(math.sqrt(v_par * v_par + vz * vz), 1e-3))
     if v1 == 0.0:
         return loads0[0], loads0[1], loads0[2], loads0[3], loads0[4], loads0[5], 0.0
