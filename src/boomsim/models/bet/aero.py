@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from boomsim.numerics.jit import jit
 
 
@@ -110,8 +112,174 @@ def _element_sum(p, vx, vy, vz, wx, wy, wz, inflow):
     induced inflow along −z_b at an element at ``r``, ``v0·(1 + kx·(r·e_x) / R + ky·(r·e_y) / R)``
     [m/s] (``e_x``, ``e_y`` in-plane unit vectors, body frame, as 2-tuples).
     Returns ``(Fx, Fy, Fz, Mx, My, Mz)`` in the body frame [N, N·m].
+
+    Tabulated sections go through :func:`_element_sum_phased`, the linear constants through
+    :func:`_element_sum_lag`; both give the same bits as :func:`_element_sum_lag` (tested).
     """
-    return _element_sum_lag(p, vx, vy, vz, wx, wy, wz, inflow, None, None)
+    return _element_sum_lag_or_phased(p, vx, vy, vz, wx, wy, wz, inflow, None, None)
+
+
+@jit(inline="always")
+def _element_sum_lag_or_phased(p, vx, vy, vz, wx, wy, wz, inflow, sep, rate):
+    """:func:`_element_sum_lag`, by way of :func:`_element_sum_phased` where that applies
+    (tabulated sections without dynamic stall: ``rate`` None, pruned by numba at compile time)."""
+    if rate is None:
+        if p.tabulated:
+            return _element_sum_phased(p, vx, vy, vz, wx, wy, wz, inflow)
+    return _element_sum_lag(p, vx, vy, vz, wx, wy, wz, inflow, sep, rate)
+
+
+@jit
+def _element_sum_phased(p, vx, vy, vz, wx, wy, wz, inflow):
+    """:func:`_element_sum_lag` of tabulated sections without dynamic stall, in three passes over
+    the elements, with the same arithmetic and so the same bits (tested):
+
+    1. kinematics: each element's ``V_c``, ``w``, ``U``, smoothed edge sign and the incidence of
+       its first flow (forward unless the flow is wholly reversed) — a short loop without table
+       reads, which the CPU overlaps from element to element;
+    2. the tables: Reynolds weight, incidence look-up, interpolation, the element's ``F_t``,
+       ``F_n`` and section moment (an element inside the switch band also evaluates its second
+       flow, as :func:`_element_sum_lag` does);
+    3. the sum of forces and moments, in element order.
+
+    In one loop each element is one long chain of dependent operations (the polynomial ``atan2``
+    alone is about 50 cycles) that the next element cannot start before: split, the sum of a
+    12-element boomerang costs about 0.6 of the single loop (docs/bet.md, "Speed").
+    """
+    elements, polars, log_re = p.elements, p.polars, p.log_re
+    n = elements.shape[0]
+    c = p
+    rho = c.rho
+    fx = fy = fz = mx = my = mz = 0.0
+    if rho == 0.0:
+        return fx, fy, fz, mx, my, mz
+    viscosity = c.viscosity
+    m_alpha = polars.shape[2]
+    alpha0 = polars[0, 0, 0]
+    alpha1 = polars[0, 0, m_alpha - 1]
+    alpha_scale = (m_alpha - 1) / (alpha1 - alpha0)  # exact interval on a uniform grid
+    v0, kx, ky, ex, ey, radius = inflow
+    graded = v0 != 0.0 and (kx != 0.0 or ky != 0.0)
+    gx0, gx1 = kx * ex[0] / radius, kx * ex[1] / radius
+    gy0, gy1 = ky * ey[0] / radius, ky * ey[1] / radius
+    finite = c.finite_span
+    band = c.switch_band
+    smooth = band > 0.0
+    work = np.empty((8, n))  # rows: V_c, w, U, s, first incidence, F_t, F_n, section moment
+    for i in range(n):  # 1. kinematics
+        rx, ry, rz = elements[i, 0], elements[i, 1], elements[i, 2]
+        v_i = v0
+        if graded:
+            v_i = v0 * (1.0 + gx0 * rx + gx1 * ry + gy0 * rx + gy1 * ry)
+        ux = vx + wy * rz - wz * ry
+        uy = vy + wz * rx - wx * rz
+        uz = vz + wx * ry - wy * rx + v_i
+        vc = ux * elements[i, 3] + uy * elements[i, 4] + uz * elements[i, 5]
+        w = -(ux * elements[i, 6] + uy * elements[i, 7] + uz * elements[i, 8])
+        s = 1.0 if vc >= 0.0 else -1.0
+        if smooth:
+            s = _switch(vc, band)
+        spin = wx * elements[i, 13] + wy * elements[i, 14] + wz * elements[i, 15]
+        w += 0.25 * elements[i, 9] * s * spin
+        sg = -1.0 if s == -1.0 else 1.0  # the first flow: forward unless wholly reversed
+        work[0, i] = vc
+        work[1, i] = w
+        work[2, i] = math.sqrt(vc * vc + w * w)
+        work[3, i] = s
+        work[4, i] = sg * elements[i, 11] + atan2(w, sg * vc)
+    for i in range(n):  # 2. the tables
+        vc, w, u, s = work[0, i], work[1, i], work[2, i], work[3, i]
+        chord = elements[i, 9]
+        qd = rho * elements[i, 12]
+        ft = fn = m_a = 0.0
+        if u != 0.0:
+            t0 = int(elements[i, 16])  # the section's first table (forward, lowest Re)
+            k_re = int(elements[i, 17])  # its number of Reynolds numbers
+            j, g = t0, 0.0  # table and weight in log Re, held at the section's ends
+            if k_re > 1:
+                lre = math.log(rho * u * chord / viscosity)
+                last = t0 + k_re - 1
+                if lre >= log_re[last]:
+                    j, g = last - 1, 1.0
+                elif lre > log_re[t0]:
+                    while log_re[j + 1] <= lre:
+                        j += 1
+                    g = (lre - log_re[j]) / (log_re[j + 1] - log_re[j])
+            blend = 0.5 * (1.0 + s)  # weight of the forward-flow description
+            for flow in range(2):  # 0: forward, 1: reversed (tables k_re rows further)
+                if flow == 0:
+                    if s == -1.0:
+                        continue
+                    sg = 1.0
+                    a = work[4, i]
+                else:
+                    if s == 1.0:
+                        continue
+                    sg = -1.0
+                    a = work[4, i] if s == -1.0 else -elements[i, 11] + atan2(w, -vc)
+                if a < -math.pi or a >= math.pi:
+                    a = a - 2.0 * math.pi * math.floor((a + math.pi) / (2.0 * math.pi))
+                if math.isnan(a):  # a NaN state: NaN loads (the integrator reports it)
+                    lo, f = 0, a
+                elif a <= alpha0:
+                    lo, f = 0, 0.0
+                elif a >= alpha1:
+                    lo, f = m_alpha - 2, 1.0
+                else:
+                    lo = min(max(int((a - alpha0) * alpha_scale), 0), m_alpha - 2)
+                    while polars[0, 0, lo] > a:
+                        lo -= 1
+                    while polars[0, 0, lo + 1] <= a:
+                        lo += 1
+                    f = (a - polars[0, 0, lo]) / (polars[0, 0, lo + 1] - polars[0, 0, lo])
+                hi = lo + 1
+                r = j + flow * k_re
+                cl = polars[r, 1, lo] + f * (polars[r, 1, hi] - polars[r, 1, lo])
+                cd = polars[r, 2, lo] + f * (polars[r, 2, hi] - polars[r, 2, lo])
+                cm = polars[r, 3, lo] + f * (polars[r, 3, hi] - polars[r, 3, lo])
+                if g != 0.0:
+                    r += 1
+                    cl += g * (polars[r, 1, lo] + f * (polars[r, 1, hi] - polars[r, 1, lo]) - cl)
+                    cd += g * (polars[r, 2, lo] + f * (polars[r, 2, hi] - polars[r, 2, lo]) - cd)
+                    cm += g * (polars[r, 3, lo] + f * (polars[r, 3, hi] - polars[r, 3, lo]) - cm)
+                if finite:
+                    cl *= elements[i, 19]
+                    cd += elements[i, 18] * cl * cl
+                ft_x = qd * u * (cl * sg * w - cd * vc)
+                fn_x = qd * u * (cl * sg * vc + cd * w)
+                m_x = qd * u * u * chord * cm
+                if s == 1.0 or s == -1.0:
+                    ft, fn, m_a = ft_x, fn_x, sg * m_x
+                elif flow == 0:
+                    ft, fn, m_a = blend * ft_x, blend * fn_x, blend * m_x
+                else:
+                    ft += (1.0 - blend) * ft_x
+                    fn += (1.0 - blend) * fn_x
+                    m_a -= (1.0 - blend) * m_x
+        work[5, i] = ft
+        work[6, i] = fn
+        work[7, i] = m_a
+    for i in range(n):  # 3. the sum, in element order
+        tx, ty, tz = elements[i, 3], elements[i, 4], elements[i, 5]
+        nx, ny, nz = elements[i, 6], elements[i, 7], elements[i, 8]
+        ft, fn, m_a = work[5, i], work[6, i], work[7, i]
+        mx += m_a * elements[i, 13]
+        my += m_a * elements[i, 14]
+        mz += m_a * elements[i, 15]
+        ex_ = ft * tx + fn * nx
+        ey_ = ft * ty + fn * ny
+        ez_ = ft * tz + fn * nz
+        off = 0.25 * elements[i, 9] * work[3, i]
+        px = elements[i, 0] + off * tx
+        py = elements[i, 1] + off * ty
+        pz = elements[i, 2] + off * tz
+        fx += ex_
+        fy += ey_
+        fz += ez_
+        mx += py * ez_ - pz * ey_
+        my += pz * ex_ - px * ez_
+        mz += px * ey_ - py * ex_
+    return fx, fy, fz, mx, my, mz
 
 
 @jit

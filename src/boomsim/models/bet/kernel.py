@@ -50,6 +50,7 @@ import numpy as np
 from boomsim.models.bet.aero import (  # noqa: F401 (atan2, inflow_gradient re-exported)
     _element_sum,
     _element_sum_lag,
+    _element_sum_lag_or_phased,
     atan2,
     inflow_gradient,
 )
@@ -134,7 +135,7 @@ def body_loads_lag(params, vx, vy, vz, wx, wy, wz, sep, rate):
     """
     none = (1.0, 0.0)
     still = (0.0, 0.0, 0.0, none, none, 1.0)
-    loads = _element_sum_lag(params, vx, vy, vz, wx, wy, wz, still, sep, rate)
+    loads = _element_sum_lag_or_phased(params, vx, vy, vz, wx, wy, wz, still, sep, rate)
     v0 = 0.0
     c = params
     if c.induced and c.rho > 0.0:
@@ -154,7 +155,7 @@ def body_loads_lag(params, vx, vy, vz, wx, wy, wz, sep, rate):
             if c.inflow_gradient:
                 kx, ky = inflow_gradient(v_par / tip_speed, (vz + v0) / tip_speed)
             inflow = (v0, kx, ky, ex, ey, radius)
-            loads = _element_sum_lag(params, vx, vy, vz, wx, wy, wz, inflow, sep, rate)
+            loads = _element_sum_lag_or_phased(params, vx, vy, vz, wx, wy, wz, inflow, sep, rate)
     return loads[0], loads[1], loads[2], loads[3], loads[4], loads[5], v0
 
 
@@ -185,7 +186,7 @@ def _secant_inflow(params, vx, vy, vz, wx, wy, wz, loads0, inflow, sep, rate):
     if rate is not None:  # dynamic stall: the rates at v_0 = 0 kept, to read them off lines too
         first = rate.copy()
     inflow1 = (v1, kx, ky, ex, ey, radius)
-    loads1 = _element_sum_lag(params, vx, vy, vz, wx, wy, wz, inflow1, sep, rate)
+    loads1 = _element_sum_lag_or_phased(params, vx, vy, vz, wx, wy, wz, inflow1, sep, rate)
     slope = (loads1[2] - loads0[2]) / v1
     # v_i after i steps, from v_0 = v_1 of the fixed point. The steps are a function of v alone,
     # so once the arithmetic repeats a value the rest of the SECANT_ITERATIONS steps is known:
