@@ -105,16 +105,13 @@ def _all_steps(loads0, slope, v1, v_par, vz, denom0, n=k.SECANT_ITERATIONS):
     return v
 
 
-def test_stopping_at_a_repeated_value_gives_the_same_bits():
-    """The kernel stops its scalar steps once the arithmetic repeats a value (a fixed point or a
-    2-cycle); the result must be the bits that all 30 steps give, on every flight state."""
-    config = override(default_config(), {"model.name": "bet", "boomerang.preset": "triblader-98g"})
-    params = _params(config)[0]
+def _secant_lines(params, states):
+    """For each state: the secant's thrust line ``(T_0, T', v_1)`` and ``(V_∥, V_⊥, 2ρA)``, as
+    the kernel builds them (the element sums at ``v_0 = 0`` and at ``v_1``)."""
     radius = math.sqrt(params.disc_area / math.pi)
     denom0 = 2.0 * params.rho * params.disc_area
     none = (1.0, 0.0)
-    cycles = 0
-    for state in _states(300, seed=5):
+    for state in states:
         vx, vy, vz, _, _, wz = state
         loads0 = k._element_sum(params, *state, (0.0, 0.0, 0.0, none, none, 1.0))
         v_par = math.sqrt(vx * vx + vy * vy)  # as the kernel: hypot rounds differently
@@ -125,9 +122,62 @@ def test_stopping_at_a_repeated_value_gives_the_same_bits():
         kx, ky = k.inflow_gradient(v_par / tip, (vz + v1) / tip)
         loads1 = k._element_sum(params, *state, (v1, kx, ky, ex, ey, radius))
         slope = (loads1[2] - loads0[2]) / v1
-        want = _all_steps(loads0[2], slope, v1, v_par, vz, denom0)
-        got = k.body_loads(params, *state)[6]
+        yield state, (loads0[2], slope, v1, v_par, vz, denom0)
+
+
+def _triblader():
+    config = override(default_config(), {"model.name": "bet", "boomerang.preset": "triblader-98g"})
+    return _params(config)[0]
+
+
+def test_the_fixed_point_stops_at_a_repeated_value_with_the_same_bits():
+    """The fall-back scalar steps stop once the arithmetic repeats a value (a fixed point or a
+    2-cycle); the result must be the bits that all 30 steps give, on every flight state."""
+    cycles = 0
+    for _, (t0, slope, v1, v_par, vz, denom0) in _secant_lines(_triblader(), _states(300, 5)):
+        want = _all_steps(t0, slope, v1, v_par, vz, denom0)
+        got = k._momentum_fixed_point(t0, slope, denom0, v_par, vz, v1)
         assert got == want  # bit for bit
-        cycles += want != _all_steps(loads0[2], slope, want, v_par, vz, denom0, 1)
+        cycles += want != _all_steps(t0, slope, want, v_par, vz, denom0, 1)
     # states that end on a 2-cycle (or have not settled after 30 steps): the branch is exercised
     assert cycles > 15  # measured 33 of 300
+
+
+def test_newton_solves_the_momentum_equation_where_the_fixed_point_converges():
+    """Newton's root of ``v·2ρA·S(v) = T_0 + T'·v`` (the kernel's inflow, ``body_loads``' last
+    value): its residual is at rounding level, and it is the value that the fixed-point steps
+    settle on (iterated 2,000 times here), to a few units in the last place."""
+    params = _triblader()
+    same_bits = 0
+    worst = 0.0
+    for state, (t0, slope, v1, v_par, vz, denom0) in _secant_lines(params, _states(300, 5)):
+        v = k.body_loads(params, *state)[6]
+        assert v == k._momentum_root(t0, slope, denom0, v_par, vz, v1)
+        speed = math.sqrt(v_par * v_par + (vz + v) ** 2)
+        assert v * denom0 * speed - (t0 + slope * v) == pytest.approx(0.0, abs=1e-13 * abs(t0))
+        settled = _all_steps(t0, slope, v1, v_par, vz, denom0, 2000)
+        worst = max(worst, abs(v - settled) / abs(settled))
+        same_bits += v == k._momentum_fixed_point(t0, slope, denom0, v_par, vz, v1)
+    assert worst < 2e-15  # measured 5.8e-16 (2.6 units in the last place)
+    assert same_bits < 250  # measured 182 of 300 with the 30 steps' bits, the rest within 3 ulp
+
+
+def test_newton_falls_back_to_the_fixed_point_outside_its_conditions():
+    """Where Newton's conditions fail the result is the fixed point's, as before Newton: ``S``
+    under 1e-3 m/s; a derivative ``G'`` ≤ 0 at ``v_1``; and a root Newton converges to that
+    repels the fixed-point map (``|φ'| ≥ 1``), which the fixed-point steps never settle on."""
+    cases = [
+        (1e-9, 0.0, 1.0, 0.0, 0.0, 1e-6),  # S(v) under 1e-3 m/s
+        (1.0, 10.0, 1.0, 0.5, 0.0, 0.5),  # G'(v_1) < 0
+        (1.0, -5.0, 1.0, 1.0, 0.0, 1.0),  # root v ≈ 0.166 with φ' ≈ −5
+    ]
+    for t0, slope, denom0, v_par, vz, v1 in cases:
+        want = k._momentum_fixed_point(t0, slope, denom0, v_par, vz, v1)
+        assert k._momentum_root(t0, slope, denom0, v_par, vz, v1) == want
+    # the repelling root is a root, and not the fixed point's answer
+    t0, slope, denom0, v_par, vz, v1 = cases[2]
+    v = 0.166
+    for _ in range(50):  # Newton by hand
+        speed = math.sqrt(v_par**2 + v**2)
+        v -= (v * speed - t0 - slope * v) / (speed + v * v / speed - slope)
+    assert abs(k._momentum_fixed_point(t0, slope, denom0, v_par, vz, v1) - v) > 0.01

@@ -159,7 +159,8 @@ def body_loads_lag(params, vx, vy, vz, wx, wy, wz, sep, rate):
     return loads[0], loads[1], loads[2], loads[3], loads[4], loads[5], v0
 
 
-#: Scalar iterations of the momentum equation on the secant's linear thrust (no element sums).
+#: Fixed-point steps of the momentum equation on the secant's linear thrust (no element sums),
+#: where Newton's method (:func:`_momentum_root`) does not apply.
 SECANT_ITERATIONS = 30
 
 
@@ -169,10 +170,11 @@ def _secant_inflow(params, vx, vy, vz, wx, wy, wz, loads0, inflow, sep, rate):
     sums instead of ``inflow_iterations + 1``.
 
     The loads at ``v_0 = 0`` (``loads0``) and at the first fixed-point value ``v_1`` define each
-    load as a line in ``v_0``; the momentum equation is solved on the line's thrust by
-    :data:`SECANT_ITERATIONS` scalar fixed-point steps, and every load is read off the lines at
-    the solution. Exact when the loads are linear in ``v_0`` (a flat section's normal force,
-    no gradient); otherwise its error is of second order in ``v_0`` (docs/bet.md, "Speed").
+    load as a line in ``v_0``; the momentum equation is solved on the line's thrust
+    (:func:`_momentum_root`: Newton's method, the fixed-point steps where it does not apply),
+    and every load is read off the lines at the solution. Exact when the loads are linear in
+    ``v_0`` (a flat section's normal force, no gradient); otherwise its error is of second
+    order in ``v_0`` (docs/bet.md, "Speed").
     ``inflow = (2ρA, V_∥, e_x, e_y, R, ΩR)`` as :func:`body_loads` has computed them.
     """
     c = params
@@ -188,21 +190,7 @@ def _secant_inflow(params, vx, vy, vz, wx, wy, wz, loads0, inflow, sep, rate):
     inflow1 = (v1, kx, ky, ex, ey, radius)
     loads1 = _element_sum_lag_or_phased(params, vx, vy, vz, wx, wy, wz, inflow1, sep, rate)
     slope = (loads1[2] - loads0[2]) / v1
-    # v_i after i steps, from v_0 = v_1 of the fixed point. The steps are a function of v alone,
-    # so once the arithmetic repeats a value the rest of the SECANT_ITERATIONS steps is known:
-    # stopping there gives the same bits as running them all, in about 19 steps instead of 30.
-    v = v1
-    v_prev = math.nan
-    for i in range(SECANT_ITERATIONS):
-        speed = math.sqrt(v_par * v_par + (vz + v) ** 2)
-        v_next = (loads0[2] + slope * v) / (denom0 * max(speed, 1e-3))
-        if v_next == v:  # a fixed point: every later step gives v
-            break
-        if v_next == v_prev:  # a 2-cycle: the last step lands on v_i when its parity is i's
-            if (SECANT_ITERATIONS - i) % 2 == 1:
-                v = v_next
-            break
-        v_prev, v = v, v_next
+    v = _momentum_root(loads0[2], slope, denom0, v_par, vz, v1)
     g = v / v1
     if rate is not None:
         for i in range(rate.size):
@@ -216,6 +204,65 @@ def _secant_inflow(params, vx, vy, vz, wx, wy, wz, loads0, inflow, sep, rate):
         loads0[5] + g * (loads1[5] - loads0[5]),
         v,
     )
+
+
+#: Newton steps on the secant's momentum equation before the fixed point takes over.
+NEWTON_ITERATIONS = 8
+
+
+@jit(inline="always")
+def _momentum_root(thrust0, slope, denom0, v_par, vz, v1):
+    """The inflow ``v`` of the momentum equation on the secant's thrust line,
+    ``v·2ρA·S(v) = T_0 + T'·v`` with ``S(v) = sqrt(V_∥² + (V_⊥ + v)²)`` (:func:`_secant_inflow`).
+
+    Newton's method from the first fixed-point value ``v_1``: converged when a step is below
+    1e-14 of ``v`` (quadratic convergence: about four steps). The root is taken only where the
+    fixed-point map ``φ(v) = (T_0 + T'·v)/(2ρA·S(v))`` attracts (``|φ'| < 1``), so that it is
+    the value the fixed-point iteration tends to. Otherwise (no convergence in
+    :data:`NEWTON_ITERATIONS` steps, ``S`` under 1e-3 m/s, a repelling root) the result is
+    :func:`_momentum_fixed_point`'s, as before Newton.
+    """
+    v = v1
+    p2 = v_par * v_par
+    for _ in range(NEWTON_ITERATIONS):
+        z = vz + v
+        speed = math.sqrt(p2 + z * z)
+        if not speed > 1e-3:
+            break
+        residual = v * denom0 * speed - (thrust0 + slope * v)
+        derivative = denom0 * (speed + v * z / speed) - slope
+        if not derivative > 0.0:
+            break
+        step = residual / derivative
+        v -= step
+        if abs(step) <= 1e-14 * abs(v):
+            z = vz + v
+            speed = math.sqrt(p2 + z * z)
+            if speed > 1e-3 and abs(slope - v * denom0 * z / speed) < denom0 * speed:
+                return v
+            break
+    return _momentum_fixed_point(thrust0, slope, denom0, v_par, vz, v1)
+
+
+@jit(inline="always")
+def _momentum_fixed_point(thrust0, slope, denom0, v_par, vz, v1):
+    """:func:`_momentum_root` by :data:`SECANT_ITERATIONS` fixed-point steps from ``v_1``."""
+    # v_i after i steps, from v_0 = v_1 of the fixed point. The steps are a function of v alone,
+    # so once the arithmetic repeats a value the rest of the SECANT_ITERATIONS steps is known:
+    # stopping there gives the same bits as running them all, in about 19 steps instead of 30.
+    v = v1
+    v_prev = math.nan
+    for i in range(SECANT_ITERATIONS):
+        speed = math.sqrt(v_par * v_par + (vz + v) ** 2)
+        v_next = (thrust0 + slope * v) / (denom0 * max(speed, 1e-3))
+        if v_next == v:  # a fixed point: every later step gives v
+            break
+        if v_next == v_prev:  # a 2-cycle: the last step lands on v_i when its parity is i's
+            if (SECANT_ITERATIONS - i) % 2 == 1:
+                v = v_next
+            break
+        v_prev, v = v, v_next
+    return v
 
 
 @jit(inline="always")
