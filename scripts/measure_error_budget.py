@@ -20,6 +20,7 @@ import numpy as np
 
 import boomsim
 from boomsim.config import load_config
+from boomsim.models.bet import kernel as bet_kernel
 from boomsim.models.bet import model as bet_model
 from boomsim.presets import returning_throw
 
@@ -27,14 +28,17 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 from measure_bet import SPREAD  # noqa: E402
 
-#: (inflow solver, rtol); atol is rtol / 100 as in the defaults.
+#: (inflow solver, rtol, the wobble's tolerance factor); atol is rtol / 100 as in
+#: the defaults. Factor 1 holds every component to rtol (the settings before the wobble's
+#: tolerance was chosen), 10 is the default (``kernel.WOBBLE_TOLERANCE``).
 CANDIDATES = [
-    ("fixed-point", 1e-6),
-    ("fixed-point", 1e-5),
-    ("secant", 1e-6),
-    ("secant", 3e-6),
-    ("secant", 1e-5),
-    ("secant", 3e-5),
+    ("fixed-point", 1e-6, 1.0),
+    ("secant", 1e-6, 1.0),
+    ("secant", 1e-5, 1.0),
+    ("secant", 3e-5, 1.0),
+    ("secant", 1e-6, 10.0),
+    ("secant", 1e-5, 10.0),
+    ("secant", 1e-5, 30.0),
 ]
 REFERENCE_ITERATIONS = 25
 _iterations = {"n": None}
@@ -72,11 +76,16 @@ def scattered(rng, config, n: int) -> list[boomsim.Config]:
     return out
 
 
-def fly(config, solver: str, rtol: float, iterations: int | None = None):
+def fly(config, solver: str, rtol: float, wobble: float, iterations: int | None = None):
     _iterations["n"] = iterations
+    default_wobble = bet_kernel.WOBBLE_TOLERANCE
+    bet_kernel.WOBBLE_TOLERANCE = wobble  # read by integrate_bet at each call
     changes = {"model.inflow_solver": solver, "solver.rtol": rtol, "solver.atol": rtol * 1e-2}
-    flight = boomsim.simulate(boomsim.override(config, changes))
-    _iterations["n"] = None
+    try:
+        flight = boomsim.simulate(boomsim.override(config, changes))
+    finally:
+        _iterations["n"] = None
+        bet_kernel.WOBBLE_TOLERANCE = default_wobble
     returned = bool(flight.returned)
     i = flight.returned_index if returned and flight.returned_index is not None else -1
     return np.asarray(flight.state[i, 0:3]), returned, int(flight.nfev)
@@ -85,31 +94,35 @@ def fly(config, solver: str, rtol: float, iterations: int | None = None):
 def main() -> None:
     n = int(sys.argv[1]) if len(sys.argv) > 1 else 6
     rng = np.random.default_rng(1)
-    rows: dict[tuple[str, float], list[tuple[str, float, bool, int]]] = {c: [] for c in CANDIDATES}
+    rows: dict[tuple, list[tuple[str, float, bool, int]]] = {c: [] for c in CANDIDATES}
     for name, config in cases().items():
         for throw in scattered(rng, config, n):
-            p_ref, ret_ref, _ = fly(throw, "fixed-point", 1e-9, REFERENCE_ITERATIONS)
-            for solver, rtol in CANDIDATES:
-                p, ret, nfev = fly(throw, solver, rtol)
-                rows[(solver, rtol)].append(
+            p_ref, ret_ref, _ = fly(throw, "fixed-point", 1e-9, 1.0, REFERENCE_ITERATIONS)
+            for solver, rtol, wobble in CANDIDATES:
+                p, ret, nfev = fly(throw, solver, rtol, wobble)
+                rows[(solver, rtol, wobble)].append(
                     (name, float(np.linalg.norm(p - p_ref)), ret != ret_ref, nfev)
                 )
-    print("inflow, rtol: catch-point distance from the reference (median, 90 %, worst), "
-          "verdict changes, mean rhs evaluations; worst per case")  # fmt: skip
-    for (solver, rtol), found in rows.items():
+    print("inflow, rtol, wobble factor: catch-point distance from the reference (median, 90 %, "
+          "worst), verdict changes, mean rhs evaluations; worst per case")  # fmt: skip
+    for (solver, rtol, wobble), found in rows.items():
         d = np.array([r[1] for r in found])
         per_case = ", ".join(
             f"{name} {max(r[1] for r in found if r[0] == name):.2f} m"
             for name in dict.fromkeys(r[0] for r in found)
         )
         print(
-            f"{solver:11s} {rtol:.0e}: {np.median(d):.3f} / {np.quantile(d, 0.9):.3f} / "
-            f"{d.max():.3f} m, {sum(r[2] for r in found)}/{len(found)}, "
+            f"{solver:11s} {rtol:.0e} {wobble:4g}: {np.median(d):.3f} / "
+            f"{np.quantile(d, 0.9):.3f} / {d.max():.3f} m, "
+            f"{sum(r[2] for r in found)}/{len(found)}, "
             f"{np.mean([r[3] for r in found]):.0f} evaluations; {per_case}"
         )
     rng = np.random.default_rng(7)
     for name, config in cases().items():
-        points = np.array([fly(t, "secant", 1e-5)[0][:2] for t in scattered(rng, config, 30)[1:]])
+        throws = scattered(rng, config, 30)[1:]
+        points = np.array(
+            [fly(t, "secant", 1e-5, bet_kernel.WOBBLE_TOLERANCE)[0][:2] for t in throws]
+        )
         rms = np.sqrt(((points - points.mean(axis=0)) ** 2).sum(axis=1).mean())
         print(f"thrower's catch-point scatter, {name}: {rms:.2f} m rms")
 

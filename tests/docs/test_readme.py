@@ -4,6 +4,8 @@ import re
 import warnings
 from pathlib import Path
 
+import _pins
+
 README = Path(__file__).resolve().parents[2] / "README.md"
 
 
@@ -17,7 +19,9 @@ def test_readme_python_example_runs(capsys, tmp_path, monkeypatch):
         for block in blocks:
             exec(compile(block, "README.md", "exec"), {})
     printed = capsys.readouterr().out.split("\n")
-    # the 6-DOF return of paper-v120: the number the README's comment prints, to its rounding
+    # the 6-DOF return of paper-v120: the number the README's comment prints, to its rounding or
+    # to the flight's measured cross-machine spread (its regression pin's tolerance), the larger
     said = re.search(r"the 6-DOF blade-element model: ([0-9.]+) m", README.read_text())
     assert said, "README says what the 6-DOF return misses by"
-    assert abs(float(printed[1]) - float(said.group(1))) <= 0.005
+    spread = _pins.load_tolerances()["paper-v120|returning_throw|bet"]["miss_distance_m"]
+    assert abs(float(printed[1]) - float(said.group(1))) <= max(0.005, spread)

@@ -78,7 +78,7 @@ def _rms_norm(err, y, y_new, rtol, atol):
 
 
 @jit
-def _rms_norm_grouped(err, y, y_new, rtol, atol, groups):
+def _rms_norm_grouped(err, y, y_new, rtol, atol, groups, group_scale=None):
     """RMS error norm in which each component is scaled by the magnitude of its group.
 
     ``groups[i]`` labels component ``i`` (the components of a group are contiguous): the scale
@@ -86,6 +86,9 @@ def _rms_norm_grouped(err, y, y_new, rtol, atol, groups):
     of its group. For the components of a vector (a position, a velocity, a quaternion) the
     error is then measured relative to the vector's length, the same in every frame, instead
     of relative to a component that passes through zero twice per revolution of a spinning body.
+    ``group_scale`` (one float per component): component ``i``'s tolerance times
+    ``group_scale[i]``, a component held looser (> 1) or tighter than the others, still
+    relative to its group's length.
     """
     n = err.size
     acc = 0.0
@@ -98,7 +101,10 @@ def _rms_norm_grouped(err, y, y_new, rtol, atol, groups):
         while j < n and groups[j] == groups[i]:
             a += y[j] * y[j]
             b += y_new[j] * y_new[j]
-            e += err[j] * err[j]
+            if group_scale is None:
+                e += err[j] * err[j]
+            else:
+                e += (err[j] / group_scale[j]) ** 2
             j += 1
         scale = atol + rtol * np.sqrt(max(a, b))
         acc += e / (scale * scale)
@@ -180,7 +186,7 @@ def _locate(events, params, i_event, t, y, h, k, g_old):
 
 
 @jit
-def _stages(rhs, t, y, h, params, k, ytmp, y_new, err, rtol, atol, groups=None):
+def _stages(rhs, t, y, h, params, k, ytmp, y_new, err, rtol, atol, groups=None, group_scale=None):
     """One Dormand–Prince step of size ``h`` from ``(t, y)``: stages into ``k[1:7]``, the 5th-order
     solution into ``y_new``, the error estimate into ``err``; returns its RMS norm (6 rhs calls).
     """
@@ -219,7 +225,7 @@ def _stages(rhs, t, y, h, params, k, ytmp, y_new, err, rtol, atol, groups=None):
         )
     if groups is None:
         return _rms_norm(err, y, y_new, rtol, atol)
-    return _rms_norm_grouped(err, y, y_new, rtol, atol, groups)
+    return _rms_norm_grouped(err, y, y_new, rtol, atol, groups, group_scale)
 
 
 @jit
@@ -255,7 +261,19 @@ def _dense_outputs(ts, ys, stored, j_out, t0, dt_out, t, t_stop, y, h, k):
 
 @jit
 def dopri5(
-    rhs, events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_out=0.0, groups=None
+    rhs,
+    events,
+    t0,
+    y0,
+    params,
+    t_end,
+    rtol,
+    atol,
+    max_steps,
+    h_max,
+    dt_out=0.0,
+    groups=None,
+    group_scale=None,
 ):
     """Integrate ``y' = rhs(t, y, params)`` from ``t0`` to ``t_end`` or the first event.
 
@@ -263,7 +281,8 @@ def dopri5(
     like ``solve_ivp``'s ``t_eval``) plus the final time; otherwise at every accepted step.
     ``groups`` (an int array, one label per component, contiguous groups) measures the error of
     each group relative to the group's Euclidean length (:func:`_rms_norm_grouped`); ``None``
-    measures each component relative to itself, as scipy does.
+    measures each component relative to itself, as scipy does. ``group_scale`` (with
+    ``groups``; a float per component) multiplies each group's tolerance.
 
     Returns
     -------
@@ -316,7 +335,9 @@ def dopri5(
         if not h >= 1e-14 * max(1.0, abs(t)):  # also a NaN step (a NaN state): fail, never spin
             status = STATUS_FAILED
             break
-        err_norm = _stages(rhs, t, y, h, params, k, ytmp, y_new, err, rtol, atol, groups)
+        err_norm = _stages(
+            rhs, t, y, h, params, k, ytmp, y_new, err, rtol, atol, groups, group_scale
+        )
         nfev += 6
         if not np.isfinite(err_norm):
             h *= _MIN_FACTOR

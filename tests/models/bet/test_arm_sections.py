@@ -298,7 +298,7 @@ def _example(arm0_section):
 
 def test_the_documented_example_returns():
     """docs/planform.md: the classic two-blader with a symmetric NACA 0012 first arm returns
-    (a regression pin of the documented numbers, 0.5 m, 7.2 s, 26.2 m, to their rounding); and
+    (a regression pin of the documented numbers, 0.5 m, 7.2 s, 26.1 m, to their rounding); and
     thin-airfoil theory sees only the camber line, so a flat plate flies it to the last bit (an
     oracle: the two symmetric sections have the same thin-airfoil polars)."""
     naca, plate = _example("naca0012"), _example("flat-plate")
@@ -306,7 +306,7 @@ def test_the_documented_example_returns():
     assert s["returned"] is True
     assert s["miss_distance_m"] == pytest.approx(0.5, abs=0.05)
     assert s["flight_time_s"] == pytest.approx(7.2, abs=0.05)
-    assert s["max_range_m"] == pytest.approx(26.2, abs=0.05)
+    assert s["max_range_m"] == pytest.approx(26.1, abs=0.05)
     assert np.array_equal(naca.state, plate.state)
 
 

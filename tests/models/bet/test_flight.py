@@ -95,20 +95,32 @@ def test_mirrored_planform_flies_the_mirrored_trajectory():
 
 def test_trajectory_converges_as_rtol_shrinks():
     # A physical section (kα = +1): with kα = −1 the disc tumbles and neighbouring trajectories
-    # diverge, which measures the chaos, not the integrator.
+    # diverge, which measures the chaos, not the integrator. The reference holds every component
+    # to rtol (wobble_tolerance 1); the default holds the wobble ω_x, ω_y to 10·rtol
+    # (docs/bet.md, "The wobble's tolerance") and converges as well.
     params = _params(section=PHYSICAL)
     y0 = initial_state(20.0, SPIN, THETA, 0.0, 1.8, elevation_rad=0.2)
-    ref = integrate_bet(params, y0, 1.0, rtol=1e-11, atol=1e-13, use_events=False).y[-1]
-    errors = []
-    for rtol in (1e-4, 1e-6, 1e-8):
-        y = integrate_bet(params, y0, 1.0, rtol=rtol, atol=rtol * 1e-2, use_events=False).y[-1]
-        errors.append(np.linalg.norm(y[0:3] - ref[0:3]))
-    assert errors[0] > errors[1] > errors[2]
-    # measured with the vector error norm (docs/bet.md): 1.1e-2, 8.5e-4, 6.6e-5 m (scipy's
+    ref = integrate_bet(
+        params, y0, 1.0, rtol=1e-11, atol=1e-13, use_events=False, wobble_tolerance=1.0
+    ).y[-1]
+    errors = {}
+    for wobble in (1.0, None):
+        errors[wobble] = []
+        for rtol in (1e-4, 1e-6, 1e-8):
+            y = integrate_bet(
+                params, y0, 1.0, rtol=rtol, atol=rtol * 1e-2, use_events=False,
+                wobble_tolerance=wobble,
+            ).y[-1]  # fmt: skip
+            errors[wobble].append(np.linalg.norm(y[0:3] - ref[0:3]))
+        assert errors[wobble][0] > errors[wobble][1] > errors[wobble][2]
+    # measured with the vector error norm (docs/bet.md): 1.1e-2, 1.1e-3, 5.9e-5 m (scipy's
     # component norm: 7.2e-3, 1.4e-4, 2.1e-5 m); the linear section's in-plane lift, blended over
     # the switch band where V_c reverses, is the least smooth term
-    assert errors[1] < 1.2e-3
-    assert errors[2] < 1e-4
+    assert errors[1.0][1] < 1.2e-3
+    assert errors[1.0][2] < 1e-4
+    # the default wobble tolerance: 9.2e-3, 1.15e-3, 2.15e-4 m
+    assert errors[None][1] < 1.3e-3
+    assert errors[None][2] < 2.5e-4
 
 
 def test_constant_wind_is_a_galilean_shift():

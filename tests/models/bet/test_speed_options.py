@@ -99,14 +99,57 @@ def test_smoothed_switch_makes_the_loads_continuous_where_the_flow_reverses():
 
 def test_vector_and_component_norms_converge_to_the_same_flight():
     # Same equations, two ways of measuring the local error: at tight tolerance both reach the
-    # same state (oracle: each other at 1e-10; measured 6.8e-7 m apart after 0.5 s).
+    # same state (oracle: each other at 1e-10; measured 6.8e-7 m apart after 0.5 s). Every
+    # vector is held to rtol (wobble_tolerance 1), as the component norm holds every component.
     planform = PRESETS["paper-v120"]
     params = pack_params(
         discretize(planform, 6, placement="gauss"), mass_properties(planform), _flat_plate()
     )
     y0 = initial_state(25.0, 2 * math.pi * 12, math.radians(70), 0.0, 1.8, math.radians(5))
-    a = integrate_bet(params, y0, 0.5, 1e-10, 1e-12, use_events=False, error_norm="vector")
+    a = integrate_bet(
+        params, y0, 0.5, 1e-10, 1e-12, use_events=False, error_norm="vector", wobble_tolerance=1.0
+    )
     b = integrate_bet(params, y0, 0.5, 1e-10, 1e-12, use_events=False, error_norm="component")
     assert np.linalg.norm(a.y[-1, 0:3] - b.y[-1, 0:3]) < 1e-6
     with pytest.raises(ValueError, match="error_norm = 'max'"):
         integrate_bet(params, y0, 0.5, error_norm="max")
+
+
+def test_group_scale_multiplies_a_groups_tolerance():
+    """The grouped RMS norm with a component's tolerance times c is the norm with that
+    component's error divided by c (oracle: the definition; two of ω's three components)."""
+    from boomsim.numerics.dopri5 import _rms_norm_grouped
+
+    rng = np.random.default_rng(2)
+    groups = kernel.ERROR_GROUPS
+    y, y_new, err = rng.normal(size=(3, groups.size))
+    scale = np.ones(groups.size)
+    scale[10:12] = 10.0
+    divided = err / scale
+    got = _rms_norm_grouped(err, y, y_new, 1e-5, 1e-7, groups, scale)
+    want = _rms_norm_grouped(divided, y, y_new, 1e-5, 1e-7, groups)
+    assert got == pytest.approx(want, rel=1e-14)
+    assert got < _rms_norm_grouped(err, y, y_new, 1e-5, 1e-7, groups)
+
+
+def test_the_angular_velocity_tolerance_is_the_default_and_checked():
+    """The default holds the wobble ω_x, ω_y to WOBBLE_TOLERANCE (10) × rtol: fewer evaluations
+    than every component at rtol (the paper-v120 return: measured 6,356 against 8,552); a factor
+    that is not a positive finite number is refused."""
+    import boomsim
+    from boomsim.models.bet.model import _initial_state, _params
+    from boomsim.presets import returning_throw
+
+    assert kernel.WOBBLE_TOLERANCE == 10.0
+    config = boomsim.override(boomsim.default_config(), returning_throw("paper-v120"))
+    params = _params(config)[0]
+    y0 = _initial_state(config)
+    default = integrate_bet(params, y0, 20.0, 1e-5, 1e-7)
+    ten = integrate_bet(params, y0, 20.0, 1e-5, 1e-7, wobble_tolerance=10.0)
+    assert default.nfev == ten.nfev
+    one = integrate_bet(params, y0, 20.0, 1e-5, 1e-7, wobble_tolerance=1.0)
+    assert np.array_equal(default.y, ten.y)
+    assert default.nfev < 0.8 * one.nfev
+    for bad in (0.0, -1.0, math.inf, math.nan):
+        with pytest.raises(ValueError, match="wobble_tolerance"):
+            integrate_bet(params, y0, 1.0, wobble_tolerance=bad)

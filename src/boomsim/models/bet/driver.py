@@ -21,12 +21,14 @@ def fly(y0, params, t0, t_end, rtol, atol, max_steps, h_max, dt_out):
 
 
 @jit(nogil=True)
-def fly_grouped(y0, params, t0, t_end, rtol, atol, max_steps, h_max, dt_out, groups):
+def fly_grouped(y0, params, t0, t_end, rtol, atol, max_steps, h_max, dt_out, groups, scale):
     """As :func:`fly`, the error of each vector of the state measured against its length
-    (``groups``: :data:`boomsim.models.bet.kernel.ERROR_GROUPS`)."""
+    (``groups``: :data:`boomsim.models.bet.kernel.ERROR_GROUPS`), each vector's tolerance times
+    ``scale`` (:func:`boomsim.models.bet.dynamics.integrate_bet`)."""
     return dopri5(
-        bet.rhs, bet.events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_out, groups
-    )
+        bet.rhs, bet.events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_out, groups,
+        scale,
+    )  # fmt: skip
 
 
 @jit(nogil=True)
@@ -38,8 +40,9 @@ def fly_lag(y0, params, t0, t_end, rtol, atol, max_steps, h_max, dt_out):
 
 
 @jit(nogil=True)
-def fly_grouped_lag(y0, params, t0, t_end, rtol, atol, max_steps, h_max, dt_out, groups):
+def fly_grouped_lag(y0, params, t0, t_end, rtol, atol, max_steps, h_max, dt_out, groups, scale):
     """As :func:`fly_grouped`, with dynamic stall's separation points in the state."""
     return dopri5(
-        bet.rhs_lag, bet.events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_out, groups
-    )
+        bet.rhs_lag, bet.events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_out,
+        groups, scale,
+    )  # fmt: skip

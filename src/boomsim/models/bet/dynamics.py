@@ -238,6 +238,7 @@ def integrate_bet(
     use_events: bool = True,
     dt_out: float = 0.0,
     error_norm: str = "vector",
+    wobble_tolerance: float | None = None,
 ) -> BetSolution:
     """Integrate a BET flight with the compiled Dormand–Prince 5(4) integrator.
 
@@ -267,6 +268,11 @@ def integrate_bet(
         ``"vector"`` (default) measures the local error of position, velocity, quaternion and
         angular velocity relative to each vector's length; ``"component"`` relative to each
         component, as ``scipy.integrate.solve_ivp`` (docs/bet.md, "Error norm").
+    wobble_tolerance : float, optional
+        With ``"vector"``: the tolerance of ``ω_x``, ``ω_y`` (the body-frame wobble, relative
+        to ``|ω_b|``) as a multiple of the others' (default
+        :data:`~boomsim.models.bet.kernel.WOBBLE_TOLERANCE`, 10; 1 holds every component to
+        rtol, as before it was chosen).
     """
     if error_norm not in ("vector", "component"):
         raise ValueError(f"error_norm = {error_norm!r}: allowed 'vector' or 'component'")
@@ -285,8 +291,13 @@ def integrate_bet(
     lagged = n > _k.N_STATE
     if error_norm == "vector":
         groups = np.concatenate([_k.ERROR_GROUPS, np.full(n - _k.N_STATE, 5, dtype=np.int64)])
+        wobble = _k.WOBBLE_TOLERANCE if wobble_tolerance is None else float(wobble_tolerance)
+        if not (math.isfinite(wobble) and wobble > 0.0):
+            raise ValueError(f"wobble_tolerance = {wobble_tolerance!r}: a positive finite number")
+        scale = np.ones(n)
+        scale[10:12] = wobble  # ω_x, ω_y; the spin ω_z keeps rtol
         fly = _flight.fly_grouped_lag if lagged else _flight.fly_grouped
-        t, y, status, event, nfev = fly(*args, groups)
+        t, y, status, event, nfev = fly(*args, groups, scale)
     else:
         t, y, status, event, nfev = (_flight.fly_lag if lagged else _flight.fly)(*args)
     return BetSolution(t=t, y=y, status=int(status), event_index=int(event), nfev=int(nfev))

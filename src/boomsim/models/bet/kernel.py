@@ -70,6 +70,14 @@ QUAT_GAIN = 10.0
 #: separation points of dynamic stall that follow form one more vector (group 5).
 ERROR_GROUPS = np.array([0, 0, 0, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 4], dtype=np.int64)
 
+#: Tolerance of the body-frame wobble ``ω_x``, ``ω_y`` against the other components' (docs/bet.md,
+#: "The wobble's tolerance"): their local error is held to 10·rtol of ``|ω_b|``; the spin ``ω_z``
+#: and every other vector to rtol. The wobble passes into the attitude, whose error is held to
+#: rtol, at the next step. Over 48 thrower's throws around three known returns the catch points
+#: moved a median 0.16 m from the converged reference instead of 0.14 m, no verdict changed, at
+#: 3/4 of the evaluations.
+WOBBLE_TOLERANCE = 10.0
+
 #: Event indices of :func:`events`.
 EVENT_GROUND = 0
 EVENT_MIN_SPEED = 1
