@@ -98,6 +98,7 @@ class Solver(_Node):
     #: budget (docs/bet.md, "Speed"): over 21 thrower's throws around three known returns, the
     #: catch point within 0.17 m (median) and 0.53 m (worst) of rtol 1e-9 with the inflow
     #: converged, under 1/4 of the catch radius and of the thrower's own catch-point scatter.
+    #: The body-frame wobble ω_x, ω_y is held to 10 × rtol (``bet.kernel.WOBBLE_TOLERANCE``).
     DEFAULT_TOLERANCES: ClassVar[dict[str, tuple[float, float]]] = {
         "paper": (1e-6, 1e-8),
         "bet": (1e-5, 1e-7),

@@ -165,7 +165,7 @@ class Throw(_Node):
     """Launch conditions (right-handed unless ``handedness = "left"``)."""
 
     speed_mps: float = Field(
-        20.0, gt=0.0, le=60.0, description="launch speed V [m/s]", allow_inf_nan=False
+        20.0, ge=0.1, le=60.0, description="launch speed V [m/s]", allow_inf_nan=False
     )
     spin_hz: float = Field(10.0, gt=0.0, le=60.0, description="spin [rev/s]", allow_inf_nan=False)
     launch_angle_deg: float = Field(

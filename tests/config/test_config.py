@@ -41,7 +41,9 @@ def test_set_values_parse_as_toml_literals():
 @pytest.mark.parametrize(
     "data,needles",
     [
-        ({"throw": {"speed_mps": -3}}, ["throw.speed_mps", "-3", "(0, 60]"]),
+        ({"throw": {"speed_mps": -3}}, ["throw.speed_mps", "-3", "[0.1, 60]"]),
+        # a vanishing speed overflowed the paper model's trim (1/V²): refused by its range
+        ({"throw": {"speed_mps": 1e-300}}, ["throw.speed_mps", "1e-300", "[0.1, 60]"]),
         ({"throw": {"speedo": 3}}, ["throw.speedo", "unknown key", "speed_mps"]),
         ({"boomerang": {"blades": 0}}, ["boomerang.blades", "[1, 8]"]),
         ({"model": {"name": "xx"}}, ["model.name", "'paper' or 'bet'"]),
@@ -122,6 +124,6 @@ def test_node_only_override_errors_name_the_table():
     """A bad value on the node-only path gets the whole tree's message (table.key, range)."""
     with pytest.raises(ConfigError) as info:
         override(default_config(), {"throw.speed_mps": -3})
-    assert "throw.speed_mps" in str(info.value) and "(0, 60]" in str(info.value)
+    assert "throw.speed_mps" in str(info.value) and "[0.1, 60]" in str(info.value)
     with pytest.raises(ConfigError, match=r"throw\.speedo.*unknown key"):
         override(default_config(), {"throw.speedo": 3})

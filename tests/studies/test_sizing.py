@@ -61,7 +61,7 @@ def test_montecarlo_is_refused_over_the_limit_and_names_seed():
 
 
 def test_every_case_failing_is_counted_with_the_commonest_error():
-    # Oracle: speed 100 m/s is outside throw.speed_mps's range (0, 60], so each case fails.
+    # Oracle: speed 100 m/s is outside throw.speed_mps's range [0.1, 60], so each case fails.
     result = sweep(
         boomsim.default_config(),
         {"throw.speed_mps": [100.0, 200.0], "throw.spin_hz": [9.0, 10.0]},

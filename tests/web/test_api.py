@@ -124,7 +124,7 @@ def test_out_of_range_has_the_cli_message(client):
     with pytest.raises(ConfigError) as cli_error:
         config_from_dict({"throw": {"speed_mps": -3}})
     assert response.json()["detail"] == [{"loc": "throw.speed_mps", "msg": str(cli_error.value)}]
-    assert "allowed range (0, 60]" in str(cli_error.value)
+    assert "allowed range [0.1, 60]" in str(cli_error.value)
 
 
 def test_wrong_types(client):
