@@ -2,9 +2,10 @@
 
 A plain script (``python benchmarks/bench_assess.py``, or a section of ``make bench``): it prints,
 it asserts nothing about time. The case: ``paper-v120`` in the 6-DOF model, which cannot return
-inside the thrower's envelope, so the search spends its whole budget (300 flights) before the 200
-dispersed throws — the slowest answer assess gives. The baseline is the same assessment with the
-dispersed throws flown on one thread (``backend="serial"``); the two are interleaved, best of 5.
+inside the thrower's envelope, so the search spends its whole budget (``assess.MAX_FLIGHTS``,
+1,000 flights) before the 200 dispersed throws — the slowest answer assess gives. The baseline
+is the same assessment with the dispersed throws flown on one thread (``backend="serial"``); the
+two are interleaved, best of 5.
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ from __future__ import annotations
 import time
 
 from boomsim.config import default_config, override
-from boomsim.studies.assess import assess
+from boomsim.studies.assess import MAX_FLIGHTS, assess
 
 CONFIG = override(default_config(), {"boomerang.preset": "paper-v120", "model.name": "bet"})
 
@@ -30,7 +31,7 @@ def run(repeat: int = 5) -> list[tuple[str, float, float]]:
     for _ in range(repeat):
         ours = min(ours, _timed("parallel"))
         base = min(base, _timed("serial"))
-    return [("assess paper-v120 (bet): 300-flight search + 200 throws", ours, base)]
+    return [(f"assess paper-v120 (bet): {MAX_FLIGHTS}-flight search + 200 throws", ours, base)]
 
 
 if __name__ == "__main__":
