@@ -35,3 +35,13 @@ def test_verdict_does_not_depend_on_the_starting_throw():
 def test_global_points_is_checked():
     with pytest.raises(ValueError, match=r"global_points = -1: .*\[0, inf\)"):
         tune(default_config(), global_points=-1)
+
+
+def test_the_global_stage_stays_inside_the_flight_budget():
+    """``max_flights`` below ``global_points``: the search flies the first ``max_flights`` Sobol
+    points and no more (it flew all 64 before); a budget above them leaves them whole."""
+    keys = ("throw.speed_mps", "throw.spin_hz", "throw.launch_angle_deg")
+    small = tune(default_config(), keys, global_points=64, max_flights=10)
+    assert small.nfev == 10
+    whole = tune(default_config(), keys, global_points=8, max_flights=9)
+    assert 8 <= whole.nfev <= 9

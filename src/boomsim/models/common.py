@@ -96,6 +96,10 @@ def throw_frame(x_e, y_e, cos_heading, sin_heading, sign):
     )
 
 
+class IgnoredInputWarning(UserWarning):
+    """A config value the flight's model has no use for was set."""
+
+
 def flight_of(
     config: Config,
     *,

@@ -157,8 +157,9 @@ def tune(
     global_points : int
         0 (default): search from the config's values first. Otherwise a search that does not
         depend on them: this many points of a scrambled Sobol sequence (fixed seed) spread over
-        the bounds, flown as one batch, then local searches from the best :data:`GLOBAL_STARTS`
-        of them (the config's values are not used).
+        the bounds, flown as one batch (the first ``max_flights`` of them when the budget is
+        smaller), then local searches from the best :data:`GLOBAL_STARTS` of them (the config's
+        values are not used).
 
     Returns
     -------
@@ -362,7 +363,7 @@ class _Search:
         from boomsim.studies._lockstep import run_lockstep
 
         sampler = qmc.Sobol(d=len(self.free), scramble=True, seed=GLOBAL_SEED)
-        starts = list(sampler.random(n_points))
+        starts = list(sampler.random(n_points))[: self.max_flights]  # never past the budget
         ranked = np.argsort(self.scores(starts), kind="stable")
         if self.found or self.flights >= self.max_flights:
             return

@@ -214,3 +214,22 @@ def test_the_averaging_check_ignores_dynamic_stall():
     with_option = compare_averaging(_lagged(), 20.0, 10.0).relative_errors()
     without = compare_averaging(override(default_config(), TRI), 20.0, 10.0).relative_errors()
     assert with_option == without  # the constants' proof (largest 2.9e-6), the option left out
+
+
+def test_a_lag_without_dynamic_stall_is_said_to_be_ignored():
+    """``model.separation_lag_chords`` set while dynamic stall is off: one IgnoredInputWarning
+    naming both keys, kept in the flight's warnings; none at the default or with the lag on."""
+    from boomsim.models.common import IgnoredInputWarning
+
+    base = {"model.name": "bet", "solver.max_time_s": 0.05}
+    with pytest.warns(IgnoredInputWarning, match="separation_lag_chords = 6 .*dynamic_stall"):
+        flight = simulate(override(default_config(), {**base, "model.separation_lag_chords": 6}))
+    assert any("separation_lag_chords" in w for w in flight.warnings)
+    for changes in (
+        {},
+        {"model.dynamic_stall": "separation-lag", "model.separation_lag_chords": 6},
+    ):
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", IgnoredInputWarning)
+            flight = simulate(override(default_config(), {**base, **changes}))
+        assert not any("separation_lag_chords" in w for w in flight.warnings)

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 import threading
+import warnings
 from dataclasses import dataclass
 from typing import Any
 
@@ -242,8 +243,23 @@ def _series(
     }
 
 
+def _ignored_inputs(config: Config) -> list[str]:
+    """Warnings for keys this config sets that its 6-DOF flight does not use."""
+    model = config.model
+    default = type(model).model_fields["separation_lag_chords"].default
+    if model.dynamic_stall == "none" and model.separation_lag_chords != default:
+        return [
+            f"model.separation_lag_chords = {model.separation_lag_chords:g} is not used with "
+            "model.dynamic_stall = 'none' (set model.dynamic_stall = 'separation-lag')"
+        ]
+    return []
+
+
 def simulate_bet(config: Config) -> Flight:
     """Fly ``config`` with the 6-DOF blade-element model."""
+    ignored = _ignored_inputs(config)
+    for text in ignored:
+        warnings.warn(text, common.IgnoredInputWarning, stacklevel=3)
     params, geometry, cl0 = _params(config)
     y0 = dyn.with_separation(params, _initial_state(config))
     solver = config.solver
@@ -271,6 +287,7 @@ def simulate_bet(config: Config) -> Flight:
         cl0_plus_used=cl0,
         nfev=sol.nfev,
         state_columns=STATE_COLUMNS,
+        warnings=ignored,
     )
 
 

@@ -95,8 +95,8 @@ def trim_cl0(config: Config) -> float:
     return need / (scale * c_mx0)
 
 
-class IgnoredInputWarning(UserWarning):
-    """A config value the paper's level-flight model has no use for was set."""
+#: A config value the paper's level-flight model has no use for was set (:mod:`common`'s).
+IgnoredInputWarning = common.IgnoredInputWarning
 
 
 def _ignored_inputs(config: Config) -> list[str]:
