@@ -24,7 +24,7 @@ def test_page_throws_and_shows_the_flight(browser, live_server, tmp_path, watch_
     speed.fill("-3")
     page.click("#throw")
     error = page.locator('[data-error-for="throw.speed_mps"]')
-    error.filter(has_text="greater than 0").wait_for(timeout=30_000)
+    error.filter(has_text="greater than or equal to 0.1").wait_for(timeout=30_000)
     assert "allowed range" in error.inner_text()
     assert page.locator("#plot-3d .main-svg").count() == 0
 

@@ -64,7 +64,7 @@ def _csv(rows):
         (
             {"track_csv": EXAMPLE.read_text(), "config": {"throw": {"speed_mps": -1}}},
             "throw.speed_mps",
-            "greater than 0",
+            "greater than or equal to 0.1",
         ),
     ],
 )

@@ -65,7 +65,7 @@ def config_error_details(message: str) -> list[dict[str, str]]:
     Parameters
     ----------
     message : str
-        The error's text, e.g. ``"throw.speed_mps = -3: Input should be greater than 0 (allowed
+        The error's text, e.g. ``"throw.spin_hz = -3: Input should be greater than 0 (allowed
         range (0, 60])"``.
 
     Returns
