@@ -282,7 +282,7 @@ def dopri5(
     ``groups`` (an int array, one label per component, contiguous groups) measures the error of
     each group relative to the group's Euclidean length (:func:`_rms_norm_grouped`); ``None``
     measures each component relative to itself, as scipy does. ``group_scale`` (with
-    ``groups``; a float per component) multiplies each group's tolerance.
+    ``groups``; a float per component) multiplies each component's tolerance.
 
     Returns
     -------

@@ -144,7 +144,8 @@ def _element_sum_phased(p, vx, vy, vz, wx, wy, wz, inflow):
 
     In one loop each element is one long chain of dependent operations (the polynomial ``atan2``
     alone is about 50 cycles) that the next element cannot start before: split, the sum of a
-    12-element boomerang costs about 0.6 of the single loop (docs/bet.md, "Speed").
+    12-element boomerang costs about 0.6 of the single loop (docs/bet.md, "The element sum in
+    three passes").
     """
     elements, polars, log_re = p.elements, p.polars, p.log_re
     n = elements.shape[0]

@@ -23,8 +23,8 @@ def fly(y0, params, t0, t_end, rtol, atol, max_steps, h_max, dt_out):
 @jit(nogil=True)
 def fly_grouped(y0, params, t0, t_end, rtol, atol, max_steps, h_max, dt_out, groups, scale):
     """As :func:`fly`, the error of each vector of the state measured against its length
-    (``groups``: :data:`boomsim.models.bet.kernel.ERROR_GROUPS`), each vector's tolerance times
-    ``scale`` (:func:`boomsim.models.bet.dynamics.integrate_bet`)."""
+    (``groups``: :data:`boomsim.models.bet.kernel.ERROR_GROUPS`), each component's tolerance
+    times ``scale`` (:func:`boomsim.models.bet.dynamics.integrate_bet`)."""
     return dopri5(
         bet.rhs, bet.events, t0, y0, params, t_end, rtol, atol, max_steps, h_max, dt_out, groups,
         scale,

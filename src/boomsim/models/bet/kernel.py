@@ -227,8 +227,8 @@ def _momentum_root(thrust0, slope, denom0, v_par, vz, v1):
     1e-14 of ``v`` (quadratic convergence: about four steps). The root is taken only where the
     fixed-point map ``φ(v) = (T_0 + T'·v)/(2ρA·S(v))`` attracts (``|φ'| < 1``), so that it is
     the value the fixed-point iteration tends to. Otherwise (no convergence in
-    :data:`NEWTON_ITERATIONS` steps, ``S`` under 1e-3 m/s, a repelling root) the result is
-    :func:`_momentum_fixed_point`'s, as before Newton.
+    :data:`NEWTON_ITERATIONS` steps, ``S`` under 1e-3 m/s, a derivative ``G' ≤ 0`` on the way,
+    a repelling root) the result is :func:`_momentum_fixed_point`'s, as before Newton.
     """
     v = v1
     p2 = v_par * v_par
