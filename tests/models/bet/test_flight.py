@@ -118,9 +118,9 @@ def test_trajectory_converges_as_rtol_shrinks():
     # the switch band where V_c reverses, is the least smooth term
     assert errors[1.0][1] < 1.2e-3
     assert errors[1.0][2] < 1e-4
-    # the default wobble tolerance: 9.2e-3, 1.15e-3, 2.15e-4 m
-    assert errors[None][1] < 1.3e-3
-    assert errors[None][2] < 2.5e-4
+    # the default wobble tolerance: 6.3e-3, 3.5e-4, 1.3e-4 m
+    assert errors[None][1] < 5e-4
+    assert errors[None][2] < 2e-4
 
 
 def test_constant_wind_is_a_galilean_shift():

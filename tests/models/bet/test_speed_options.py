@@ -132,7 +132,7 @@ def test_group_scale_multiplies_a_groups_tolerance():
     assert got < _rms_norm_grouped(err, y, y_new, 1e-5, 1e-7, groups)
 
 
-def test_the_angular_velocity_tolerance_is_the_default_and_checked():
+def test_the_wobble_tolerance_is_the_default_and_checked():
     """The default holds the wobble ω_x, ω_y to WOBBLE_TOLERANCE (10) × rtol: fewer evaluations
     than every component at rtol (the paper-v120 return: measured 6,356 against 8,552); a factor
     that is not a positive finite number is refused."""
@@ -149,7 +149,7 @@ def test_the_angular_velocity_tolerance_is_the_default_and_checked():
     assert default.nfev == ten.nfev
     one = integrate_bet(params, y0, 20.0, 1e-5, 1e-7, wobble_tolerance=1.0)
     assert np.array_equal(default.y, ten.y)
-    assert default.nfev < 0.8 * one.nfev
+    assert default.nfev < 0.8 * one.nfev  # measured 0.74
     for bad in (0.0, -1.0, math.inf, math.nan):
         with pytest.raises(ValueError, match="wobble_tolerance"):
             integrate_bet(params, y0, 1.0, wobble_tolerance=bad)
