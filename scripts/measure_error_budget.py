@@ -9,6 +9,12 @@ reference's, whether ``returned`` changed, and the rhs evaluations. Then the thr
 catch-point scatter (30 throws per case, seed 7, at the default settings).
 
     .venv/bin/python scripts/measure_error_budget.py [N]      # N = 6 (docs/bet.md): ~5 minutes
+    .venv/bin/python scripts/measure_error_budget.py N --span
+
+``--span`` measures the span rule instead (docs/bet.md, "Gauss stations by the error budget"):
+the reference is also flown with :data:`REFERENCE_STATIONS` Gauss stations per blade, and the
+candidates are the default settings with each of :data:`SPAN_CANDIDATES` stations, so that the
+distance is the whole error of the flight a user gets: span rule, inflow and integrator.
 """
 
 from __future__ import annotations
@@ -41,6 +47,10 @@ CANDIDATES = [
     ("secant", 1e-5, 30.0),
 ]
 REFERENCE_ITERATIONS = 25
+#: ``--span``: Gauss stations per blade of the reference (within 0.3–0.9 cm of 200 midpoints,
+#: docs/bet.md "Span rule"), and of the candidates (default settings otherwise).
+REFERENCE_STATIONS = 12
+SPAN_CANDIDATES = (4, 5, 6)
 _iterations = {"n": None}
 _params = bet_model._params
 
@@ -76,11 +86,20 @@ def scattered(rng, config, n: int) -> list[boomsim.Config]:
     return out
 
 
-def fly(config, solver: str, rtol: float, wobble: float, iterations: int | None = None):
+def fly(
+    config,
+    solver: str,
+    rtol: float,
+    wobble: float,
+    iterations: int | None = None,
+    stations: int | None = None,
+):
     _iterations["n"] = iterations
     default_wobble = bet_kernel.WOBBLE_TOLERANCE
     bet_kernel.WOBBLE_TOLERANCE = wobble  # read by integrate_bet at each call
     changes = {"model.inflow_solver": solver, "solver.rtol": rtol, "solver.atol": rtol * 1e-2}
+    if stations is not None:
+        changes["model.elements_per_blade"] = stations
     try:
         flight = boomsim.simulate(boomsim.override(config, changes))
     finally:
@@ -91,8 +110,43 @@ def fly(config, solver: str, rtol: float, wobble: float, iterations: int | None 
     return np.asarray(flight.state[i, 0:3]), returned, int(flight.nfev)
 
 
+def span_budget(n: int) -> None:
+    """``--span``: the default settings with each of :data:`SPAN_CANDIDATES` stations against
+    the reference with :data:`REFERENCE_STATIONS`."""
+    rng = np.random.default_rng(1)
+    wobble = bet_kernel.WOBBLE_TOLERANCE
+    rows: dict[int, list[tuple[str, float, bool, int]]] = {k: [] for k in SPAN_CANDIDATES}
+    for name, config in cases().items():
+        for throw in scattered(rng, config, n):
+            p_ref, ret_ref, _ = fly(
+                throw, "fixed-point", 1e-9, 1.0, REFERENCE_ITERATIONS, REFERENCE_STATIONS
+            )
+            for k in SPAN_CANDIDATES:
+                p, ret, nfev = fly(throw, "secant", 1e-5, wobble, stations=k)
+                rows[k].append((name, float(np.linalg.norm(p - p_ref)), ret != ret_ref, nfev))
+    print(
+        f"stations (reference: {REFERENCE_STATIONS}, inflow converged, rtol 1e-9): catch-point "
+        "distance (median, 90 %, worst), verdict changes, mean rhs evaluations; worst per case"
+    )
+    for k, found in rows.items():
+        d = np.array([r[1] for r in found])
+        per_case = ", ".join(
+            f"{name} {max(r[1] for r in found if r[0] == name):.2f} m"
+            for name in dict.fromkeys(r[0] for r in found)
+        )
+        print(
+            f"{k} stations: {np.median(d):.3f} / {np.quantile(d, 0.9):.3f} / {d.max():.3f} m, "
+            f"{sum(r[2] for r in found)}/{len(found)}, "
+            f"{np.mean([r[3] for r in found]):.0f} evaluations; {per_case}"
+        )
+
+
 def main() -> None:
-    n = int(sys.argv[1]) if len(sys.argv) > 1 else 6
+    args = [a for a in sys.argv[1:] if a != "--span"]
+    n = int(args[0]) if args else 6
+    if "--span" in sys.argv[1:]:
+        span_budget(n)
+        return
     rng = np.random.default_rng(1)
     rows: dict[tuple, list[tuple[str, float, bool, int]]] = {c: [] for c in CANDIDATES}
     for name, config in cases().items():

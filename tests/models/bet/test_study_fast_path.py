@@ -1,5 +1,6 @@
-"""The study fast path (issue 22): a throw's change validates only its node, and the planform's
-elements and mass properties are reused between flights of one boomerang node.
+"""The study fast path (issue 22): a throw's change validates only its node, the planform's
+elements and mass properties are reused between flights of one boomerang node, and so are the
+packed kernel parameters between throws.
 
 Oracle: the same flight set up from scratch (the whole tree validated from its dict, so a new
 ``boomerang`` node and a cache miss). Bit-for-bit is right here: both flights run on this
@@ -58,3 +59,54 @@ def test_the_cache_survives_threads_that_fill_it_at_once():
         results = list(pool.map(lambda c: bm._geometry(c, None), configs))
     assert len(results) == 64 and all(g.r_b.shape[1] == 3 for _, g in results)
     assert len(bm._GEOMETRY_CACHE) <= bm._GEOMETRY_CACHE_SIZE
+
+
+def test_the_throws_of_one_node_share_one_packed_params():
+    """The packed kernel parameters are reused between throws (a throw does not change them),
+    and packed again for whatever does: the air, the model's options, the hand (the mirrored
+    twin's zero wind is -0.0, and a zero's sign can reach the last bit of a flight)."""
+    base = config_from_dict({"boomerang": {"preset": "triblader-98g"}, "model": {"name": "bet"}})
+    params = bm._params(base)[0]
+    throw = boomsim.override(base, {"throw.speed_mps": 21.5, "throw.launch_angle_deg": 70.0})
+    assert bm._params(throw)[0] is params
+    for other in (
+        {"air.density_kgpm3": 1.1},
+        {"model.inflow_gradient": False},
+        {"throw.handedness": "left"},
+    ):
+        assert bm._params(boomsim.override(base, other))[0] is not params, other
+    fresh = bm._packed(*bm._geometry(base, None), *_pack_inputs(base))
+    assert fresh is params  # the same key: the cache's entry
+    bm._PARAMS_CACHE.clear()
+    repacked = bm._params(base)[0]
+    assert repacked is not params
+    for field, value in params._asdict().items():
+        np.testing.assert_array_equal(getattr(repacked, field), value, err_msg=field)
+
+
+def _pack_inputs(config):
+    """The section, air, wind and options that ``bm._params`` packs for ``config``."""
+    captured = {}
+    original = bm._packed
+
+    def spy(mass, geometry, section, air, wind, options):
+        captured.update(section=section, air=air, wind=wind, options=options)
+        return original(mass, geometry, section, air, wind, options)
+
+    bm._packed = spy
+    try:
+        bm._params(config)
+    finally:
+        bm._packed = original
+    return captured["section"], captured["air"], captured["wind"], captured["options"]
+
+
+def test_the_params_cache_is_bounded_under_threads():
+    from concurrent.futures import ThreadPoolExecutor
+
+    base = config_from_dict({"boomerang": {"preset": "triblader-98g"}, "model": {"name": "bet"}})
+    configs = [boomsim.override(base, {"air.density_kgpm3": 1.0 + 0.01 * i}) for i in range(40)]
+    with ThreadPoolExecutor(max_workers=8) as pool:
+        packed = list(pool.map(lambda c: bm._params(c)[0], configs))
+    assert [p.rho for p in packed] == [c.air.density_kgpm3 for c in configs]
+    assert len(bm._PARAMS_CACHE) <= bm._PARAMS_CACHE_SIZE

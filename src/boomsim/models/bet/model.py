@@ -37,6 +37,7 @@ from boomsim.models.bet import dynamics as dyn
 from boomsim.models.bet import kernel as kb
 from boomsim.models.bet import params as prm
 from boomsim.models.bet.sections import kernel_section
+from boomsim.models.bet.series import SERIES_ROWS, flight_series
 
 __all__ = [
     "AveragingComparison",
@@ -139,6 +140,41 @@ def _geometry(config: Config, n_elements: int | None):
     return mass, geometry
 
 
+#: The last few packed kernel parameters, by the identity of what they are packed from (the
+#: cached geometry and mass, the section objects) and the value of the rest (air, wind,
+#: options): a study of throws packs one set again and again, since the shipped standard
+#: section's tables over Reynolds number are one object (docs/bet.md, "The study fast path").
+#: The kernel only reads a ``Params``, so the flights of a study share one, on any thread.
+_PARAMS_CACHE: dict[tuple, tuple[tuple, kb.Params]] = {}
+_PARAMS_CACHE_SIZE = 8
+_PARAMS_LOCK = threading.Lock()
+
+
+def _section_key(section) -> tuple:
+    """The cache key of a kernel section: a linear section by value, tables by identity."""
+    if isinstance(section, prm.LinearSection):
+        return ("linear", section)
+    parts = section if isinstance(section, tuple) else (section,)
+    return ("tables", *(id(s) for s in parts))
+
+
+def _packed(mass, geometry, section, air, wind, options) -> kb.Params:
+    """:func:`~boomsim.models.bet.params.pack_params`, the last few kept (``_PARAMS_CACHE``)."""
+    # the wind's zeros by their sign as well (0.0 == -0.0, but the mirrored twin's is -0.0)
+    signs = tuple(math.copysign(1.0, v) for v in (*wind.constant_e, *wind.reference_e))
+    key = (id(mass), id(geometry), _section_key(section), air, wind, signs, options)
+    held = (mass, geometry, section)  # held: the identities in the key cannot be reused
+    hit = _PARAMS_CACHE.get(key)
+    if hit is not None and all(a is b for a, b in zip(hit[0], held, strict=True)):
+        return hit[1]
+    params = prm.pack_params(geometry, mass, section, air, wind, options)
+    with _PARAMS_LOCK:
+        while len(_PARAMS_CACHE) >= _PARAMS_CACHE_SIZE:
+            _PARAMS_CACHE.pop(next(iter(_PARAMS_CACHE)))
+        _PARAMS_CACHE[key] = (held, params)
+    return params
+
+
 def _params(config: Config, n_elements: int | None = None):
     mass, geometry = _geometry(config, n_elements)
     section, cl0 = kernel_section(config, geometry)
@@ -158,19 +194,12 @@ def _params(config: Config, n_elements: int | None = None):
         inflow_solver=config.model.inflow_solver,
         separation_lag_chords=_lag_chords(config),
     )
-    params = prm.pack_params(
-        geometry,
-        mass,
-        section,
-        prm.Air(
-            density_kgpm3=air.density_kgpm3,
-            gravity_mps2=air.gravity_mps2,
-            viscosity_pas=air.viscosity_pas,
-        ),
-        wind,
-        options,
+    kernel_air = prm.Air(
+        density_kgpm3=air.density_kgpm3,
+        gravity_mps2=air.gravity_mps2,
+        viscosity_pas=air.viscosity_pas,
     )
-    return params, geometry, cl0
+    return _packed(mass, geometry, section, kernel_air, wind, options), geometry, cl0
 
 
 def _lag_chords(config: Config) -> float:
@@ -210,7 +239,19 @@ def _initial_state(config: Config) -> np.ndarray:
 def _series(
     config: Config, t: np.ndarray, y: np.ndarray, tip_radius: float, params: kb.Params
 ) -> dict:
-    """Derived series in the throw frame from the right-handed twin's states."""
+    """Derived series in the throw frame from the right-handed twin's states (compiled:
+    :func:`boomsim.models.bet.series.flight_series`; :func:`_series_numpy` is its oracle)."""
+    throw = config.throw
+    sign = common.handedness_sign(throw)
+    out = flight_series(y, params, throw.heading_rad * sign, sign, tip_radius)
+    rows = dict(zip(SERIES_ROWS, out, strict=True))
+    return {"t_s": t, "x_m": rows.pop("x_m"), "y_m": rows.pop("y_m"), "z_m": y[:, 2], **rows}
+
+
+def _series_numpy(
+    config: Config, t: np.ndarray, y: np.ndarray, tip_radius: float, params: kb.Params
+) -> dict:
+    """:func:`_series` in numpy array operations (the compiled pass's oracle)."""
     throw = config.throw
     sign = common.handedness_sign(throw)
     heading0 = throw.heading_rad * sign
