@@ -106,3 +106,40 @@ def test_optimize_on_dask_is_the_serial_search(client):
     dask = optimize(BASE, vary, "accuracy", scheduler=client, **kwargs)
     assert len(serial.table) == 24
     pd.testing.assert_frame_equal(serial.table, dask.table, check_exact=True)
+
+
+def test_streamed_bet_chunks_equal_serial_with_chunks_that_set_the_model():
+    """A 6-DOF study on the parallel backend streams its cases through one pool (the next
+    chunk queued behind the current one): the same rows as serial, in order, also when a chunk
+    has a case that sets the model (run as a chunk of its own, after those before it)."""
+    bet = boomsim.override(BASE, {"model.name": "bet", "solver.max_time_s": 0.3})
+    vary = {"model.name": ["bet", "paper"], "throw.speed_mps": [20.0, -1.0, 22.0]}
+    serial = sweep(bet, vary, backend="serial", chunk_size=1).table
+    parallel = sweep(bet, vary, backend="parallel", chunk_size=2).table
+    assert list(serial["model"].fillna("-")) == ["bet", "-", "bet", "paper", "-", "paper"]
+    pd.testing.assert_frame_equal(serial, parallel, check_exact=True)
+    vary = {"throw.speed_mps": [18.0, 19.0, 20.0, 21.0, 22.0], "throw.spin_hz": [9.0, 11.0]}
+    serial = sweep(bet, vary, backend="serial").table
+    parallel = sweep(bet, vary, backend="parallel", chunk_size=3).table
+    pd.testing.assert_frame_equal(serial, parallel, check_exact=True)
+
+
+def test_a_failing_chunk_handler_stops_the_streamed_flights():
+    """An error while a finished chunk is handed on (here the progress callback) reaches the
+    caller, and no worker thread is left flying the queued cases."""
+    import re
+    import threading
+
+    bet = boomsim.override(BASE, {"model.name": "bet", "solver.max_time_s": 0.3})
+    vary = {"throw.speed_mps": [18.0 + 0.5 * i for i in range(12)]}
+    calls = []
+
+    def progress(done, total):
+        calls.append(done)
+        if done > 0:
+            raise RuntimeError("stop here")
+
+    with pytest.raises(RuntimeError, match="stop here"):
+        sweep(bet, vary, backend="parallel", chunk_size=2, progress=progress)
+    assert calls == [0, 2]
+    assert not [t for t in threading.enumerate() if re.fullmatch(r"boomsim_\d+", t.name)]

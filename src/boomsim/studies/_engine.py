@@ -379,6 +379,9 @@ def execute(
             on_chunk(run_chunk(base, chunk, keys))
         return
     if backend == "parallel":
+        if _streams(base):
+            _execute_streamed(base, chunks, keys, on_chunk)
+            return
         for chunk in chunks:
             on_chunk(run_chunk(base, chunk, keys, parallel=True))
         return
@@ -401,6 +404,60 @@ def execute(
             client.close()
             if owned != "client":
                 owned.close()
+
+
+def _streams(base: Config) -> bool:
+    """Whether the ``"parallel"`` backend streams ``base``'s cases through one pool of threads
+    (:func:`_execute_streamed`): 6-DOF studies on more than one thread."""
+    import numba
+
+    return base.model.name == "bet" and numba.get_num_threads() > 1
+
+
+def _execute_streamed(
+    base: Config,
+    chunks: Iterator[list[Case]],
+    keys: Sequence[str],
+    on_chunk: Callable[[pd.DataFrame], None],
+) -> None:
+    """The ``"parallel"`` backend for 6-DOF studies: every case on one pool of a thread per core,
+    the next chunk's cases queued behind the current one's, so that no thread waits at a
+    chunk's end for the last flight and the finished chunk's table is built and written while
+    the next one flies (docs/studies.md, "Backends"). Each case is computed alone and the
+    chunks are handed to ``on_chunk`` in order: the table is that of one chunk after another.
+    A chunk with a case that sets the model (``model.name``, a ``model`` table) is run as
+    :func:`run_chunk` runs it, once the chunks before it are handed on. An error or an
+    interrupt cancels the cases not yet started; those running finish first (at most one flight
+    per thread).
+    """
+    from collections import deque
+    from concurrent.futures import ThreadPoolExecutor
+
+    import numba
+
+    pool = ThreadPoolExecutor(max_workers=numba.get_num_threads(), thread_name_prefix="boomsim")
+    queued: deque = deque()
+
+    def hand_on(keep: int) -> None:
+        while len(queued) > keep:
+            done, futures = queued.popleft()
+            on_chunk(_frame(done, keys, [f.result() for f in futures]))
+
+    # the workers' flights are silenced as _simulate_rows silences them: one filter, set here
+    # for as long as any flight may run (a filter per thread would race)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            for chunk in chunks:
+                if any(_model_name(base, c) != "bet" for _, c in chunk):
+                    hand_on(0)
+                    on_chunk(run_chunk(base, chunk, keys, parallel=True))
+                    continue
+                queued.append((chunk, [pool.submit(_simulate_row, base, c) for _, c in chunk]))
+                hand_on(1)
+            hand_on(0)
+        finally:
+            pool.shutdown(wait=True, cancel_futures=True)
 
 
 def warm_up() -> None:
