@@ -62,7 +62,8 @@ DISPERSION: dict[str, tuple[str, float]] = {
 #: Throws of the global stage of the search, per number of searched keys: 2^8 for the 6-DOF
 #: model's five, 2^6 for the paper model's three (a Sobol sequence is balanced at powers of 2).
 #: 2^7 missed the example two-blader's narrow return basin (its local searches ended 12 m off);
-#: 2^8 finds it after 306 flights (docs/planform.md, "Will it come back?").
+#: 2^8 found it after 306 flights (measured before finite span and the inflow gradient became the
+#: 6-DOF defaults; the example has no return inside the envelope since: docs/planform.md).
 GLOBAL_POINTS = {5: 256, 3: 64}
 #: Flights the search may fly by default (the CLI's and the page's).
 MAX_FLIGHTS = 1000
