@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from boomsim._cancel import check as check_cancelled
 from boomsim.config import Config, ConfigError
 from boomsim.flight import Flight
 
@@ -25,6 +26,7 @@ def simulate(config: Config) -> Flight:
     """
     if not isinstance(config, Config):
         raise TypeError(f"simulate expects a boomsim Config, got {type(config).__name__}")
+    check_cancelled()  # a job past its deadline flies no more (boomsim._cancel)
     if config.model.name == "paper":
         from boomsim.models.paper.model import simulate_paper
 

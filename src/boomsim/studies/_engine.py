@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from boomsim._cancel import check as check_cancelled
 from boomsim.config import Config, ConfigError, override
 from boomsim.flight import SUMMARY_KEYS, Flight, make_summary
 
@@ -260,6 +261,7 @@ def case_rows(
     base: Config, changes: Sequence[dict[str, Any]], parallel: bool = False
 ) -> list[dict[str, Any]]:
     """Summary rows (no keys, no case index) of ``override(base, c)`` for each ``c``."""
+    check_cancelled()  # a job past its deadline flies no more batches (boomsim._cancel)
     batch = _prepare(base, changes, parallel)
     _fly(batch, parallel)
     return _finish(batch)
@@ -396,6 +398,7 @@ def execute(
             client.submit(run_chunk, base, chunk, list(keys), False, pure=False) for chunk in chunks
         ]
         for future in as_completed(futures):
+            check_cancelled()
             on_chunk(future.result())
     finally:
         if owned is not None:
@@ -449,6 +452,7 @@ def _execute_streamed(
         warnings.simplefilter("ignore")
         try:
             for chunk in chunks:
+                check_cancelled()
                 if any(_model_name(base, c) != "bet" for _, c in chunk):
                     hand_on(0)
                     on_chunk(run_chunk(base, chunk, keys, parallel=True))

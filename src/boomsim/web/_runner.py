@@ -11,6 +11,7 @@ from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
+from boomsim._cancel import cancellable
 from boomsim.config import ConfigError
 from boomsim.web._errors import ApiError, config_error_details, internal_error
 
@@ -24,8 +25,11 @@ class Runner:
 
     A slot is taken before a job starts and given back when the job's thread finishes — not when
     its request times out — so a slow flight keeps its slot and the server never runs more than
-    the limit. (A compiled flight cannot be interrupted; the caps on ``solver.max_time_s``,
-    ``solver.max_steps`` and the elements bound how long it can keep the slot.)
+    the limit. A job whose request has timed out is cancelled (:mod:`boomsim._cancel`): a
+    study (tune, assess, optimise, advise, fit) stops at its next flight, round or chunk and
+    gives its slot back. (A compiled flight cannot be interrupted; the caps on
+    ``solver.max_time_s``, ``solver.max_steps`` and the elements bound how long it can keep the
+    slot.)
     """
 
     def __init__(self, max_concurrent: int) -> None:
@@ -43,9 +47,12 @@ class Runner:
                 headers={"Retry-After": "2"},
             )
 
+        stop = threading.Event()
+
         def job() -> Any:
             try:
-                return func(*args)
+                with cancellable(stop):
+                    return func(*args)
             finally:
                 self._slots.release()
 
@@ -56,7 +63,11 @@ class Runner:
             raise ApiError.one(503, "server", "the server is shutting down") from None
         try:
             return await asyncio.wait_for(asyncio.wrap_future(future), timeout_s)
+        except asyncio.CancelledError:  # the client went away: nobody waits for the answer
+            stop.set()
+            raise
         except TimeoutError:
+            stop.set()  # the job stops at its next flight, round or chunk
             raise ApiError.one(
                 504,
                 "server",
