@@ -129,16 +129,22 @@ def span_budget(n: int) -> None:
         "distance (median, 90 %, worst), verdict changes, mean rhs evaluations; worst per case"
     )
     for k, found in rows.items():
-        d = np.array([r[1] for r in found])
-        per_case = ", ".join(
-            f"{name} {max(r[1] for r in found if r[0] == name):.2f} m"
-            for name in dict.fromkeys(r[0] for r in found)
-        )
-        print(
-            f"{k} stations: {np.median(d):.3f} / {np.quantile(d, 0.9):.3f} / {d.max():.3f} m, "
-            f"{sum(r[2] for r in found)}/{len(found)}, "
-            f"{np.mean([r[3] for r in found]):.0f} evaluations; {per_case}"
-        )
+        print(_summary_line(f"{k} stations", found))
+
+
+def _summary_line(label: str, found: list[tuple[str, float, bool, int]]) -> str:
+    """One candidate's line: the catch-point distances' median, 90 % and worst, the verdicts
+    changed, the mean evaluations and the worst per case."""
+    d = np.array([r[1] for r in found])
+    per_case = ", ".join(
+        f"{name} {max(r[1] for r in found if r[0] == name):.2f} m"
+        for name in dict.fromkeys(r[0] for r in found)
+    )
+    return (
+        f"{label}: {np.median(d):.3f} / {np.quantile(d, 0.9):.3f} / {d.max():.3f} m, "
+        f"{sum(r[2] for r in found)}/{len(found)}, "
+        f"{np.mean([r[3] for r in found]):.0f} evaluations; {per_case}"
+    )
 
 
 def main() -> None:
@@ -160,17 +166,7 @@ def main() -> None:
     print("inflow, rtol, wobble factor: catch-point distance from the reference (median, 90 %, "
           "worst), verdict changes, mean rhs evaluations; worst per case")  # fmt: skip
     for (solver, rtol, wobble), found in rows.items():
-        d = np.array([r[1] for r in found])
-        per_case = ", ".join(
-            f"{name} {max(r[1] for r in found if r[0] == name):.2f} m"
-            for name in dict.fromkeys(r[0] for r in found)
-        )
-        print(
-            f"{solver:11s} {rtol:.0e} {wobble:4g}: {np.median(d):.3f} / "
-            f"{np.quantile(d, 0.9):.3f} / {d.max():.3f} m, "
-            f"{sum(r[2] for r in found)}/{len(found)}, "
-            f"{np.mean([r[3] for r in found]):.0f} evaluations; {per_case}"
-        )
+        print(_summary_line(f"{solver:11s} {rtol:.0e} {wobble:4g}", found))
     rng = np.random.default_rng(7)
     for name, config in cases().items():
         throws = scattered(rng, config, 30)[1:]

@@ -17,24 +17,16 @@ import math
 
 import numpy as np
 
+from boomsim.flight import SERIES_KEYS
 from boomsim.models.bet.kernel import wind_e
 from boomsim.models.common import throw_frame
 from boomsim.numerics.jit import jit
 
 __all__ = ["SERIES_ROWS", "flight_series"]
 
-#: The rows of :func:`flight_series`' output, in order.
-SERIES_ROWS = (
-    "x_m",
-    "y_m",
-    "speed_mps",
-    "spin_hz",
-    "chi",
-    "theta_deg",
-    "phi_deg",
-    "heading_deg",
-    "misalignment_deg",
-)
+#: The rows of :func:`flight_series`' output, in order: the flight's series but time and height,
+#: which are the integrator's own.
+SERIES_ROWS = tuple(k for k in SERIES_KEYS if k not in ("t_s", "z_m"))
 
 _DEGREES = 180.0 / math.pi  # numpy's degrees: x·(180/π)
 
