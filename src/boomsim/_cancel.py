@@ -22,8 +22,12 @@ __all__ = ["Cancelled", "cancellable", "check"]
 _EVENT: ContextVar[threading.Event | None] = ContextVar("boomsim_cancel", default=None)
 
 
-class Cancelled(Exception):
-    """The work was cancelled: whoever asked for it has stopped waiting for the answer."""
+class Cancelled(BaseException):
+    """The work was cancelled: whoever asked for it has stopped waiting for the answer.
+
+    A ``BaseException``, like ``KeyboardInterrupt``: the studies turn a case's ``Exception``
+    into its error row and go on, and a cancelled study must not go on.
+    """
 
 
 @contextmanager

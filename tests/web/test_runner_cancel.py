@@ -89,3 +89,28 @@ def test_a_cancelled_streamed_study_leaves_no_flight_running():
         sweep(bet, vary, backend="parallel", chunk_size=2, progress=progress)
     assert seen[-1] < 12
     assert not [t for t in threading.enumerate() if re.fullmatch(r"boomsim_\d+", t.name)]
+
+
+def test_a_cancelled_serial_study_stops_instead_of_filling_error_rows(monkeypatch):
+    """A case's exception becomes its error row; cancellation is not a case's error: a serial
+    sweep (its flights in the job's own thread) cancelled during its first flight stops at the
+    second instead of recording it as failed."""
+    from boomsim.models.bet import model as bet_model
+
+    bet = boomsim.override(
+        boomsim.default_config(), {"model.name": "bet", "solver.max_time_s": 0.3}
+    )
+    event = threading.Event()
+    flown = []
+    simulate_bet = bet_model.simulate_bet
+
+    def first_then_cancel(config):
+        flown.append(config.throw.speed_mps)
+        flight = simulate_bet(config)
+        event.set()  # the caller gives up while this flight is under way
+        return flight
+
+    monkeypatch.setattr(bet_model, "simulate_bet", first_then_cancel)
+    with cancellable(event), pytest.raises(Cancelled):
+        sweep(bet, {"throw.speed_mps": [18.0, 19.0, 20.0]}, backend="serial", chunk_size=3)
+    assert flown == [18.0]
