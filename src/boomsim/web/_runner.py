@@ -63,7 +63,7 @@ class Runner:
             raise ApiError.one(503, "server", "the server is shutting down") from None
         try:
             return await asyncio.wait_for(asyncio.wrap_future(future), timeout_s)
-        except asyncio.CancelledError:  # the client went away: nobody waits for the answer
+        except asyncio.CancelledError:  # the request's task was cancelled: nobody waits
             stop.set()
             raise
         except TimeoutError:
