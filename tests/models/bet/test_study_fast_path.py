@@ -110,3 +110,15 @@ def test_the_params_cache_is_bounded_under_threads():
         packed = list(pool.map(lambda c: bm._params(c)[0], configs))
     assert [p.rho for p in packed] == [c.air.density_kgpm3 for c in configs]
     assert len(bm._PARAMS_CACHE) <= bm._PARAMS_CACHE_SIZE
+
+
+def test_params_of_hands_out_copies_that_cannot_reach_the_cache():
+    """``params_of`` is public: what a caller writes into its arrays must not reach the packed
+    parameters the flights share."""
+    config = config_from_dict({"boomerang": {"preset": "triblader-98g"}, "model": {"name": "bet"}})
+    before = boomsim.simulate(config)
+    mine = bm.params_of(config)
+    assert mine.elements is not bm._params(config)[0].elements
+    mine.elements[:, 9] *= 2.0  # doubled chords in the caller's copy only
+    after = boomsim.simulate(config)
+    np.testing.assert_array_equal(before.state, after.state)

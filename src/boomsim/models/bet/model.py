@@ -102,8 +102,14 @@ def mass_properties_of(config: Config) -> MassProperties:
 
 
 def params_of(config: Config):
-    """The kernel's :class:`~boomsim.models.bet.layout.Params` for ``config`` (as it flies)."""
-    return _params(config)[0]
+    """The kernel's :class:`~boomsim.models.bet.layout.Params` for ``config`` (as it flies).
+
+    Its arrays are the caller's own copies: the flights share the cached ones
+    (``_PARAMS_CACHE``), which nothing may write."""
+    params = _params(config)[0]
+    return params._replace(
+        **{k: v.copy() for k, v in params._asdict().items() if isinstance(v, np.ndarray)}
+    )
 
 
 def initial_state_of(config: Config) -> np.ndarray:
