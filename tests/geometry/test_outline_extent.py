@@ -27,3 +27,19 @@ def test_coordinates_that_overflow_in_metres_are_refused(data, scale):
 def test_an_outline_inside_the_extent_is_read():
     shape = parse_outline(b"0,0\n300,0\n300,40\n0,40\n", "csv")  # 0.3 m × 0.04 m in mm
     assert shape.area == pytest.approx(0.3 * 0.04, rel=1e-12)
+
+
+def test_an_svg_curve_past_the_float_limit_is_refused_without_a_warning():
+    """A quadratic through ±1e308 evaluates to inf − inf inside svgelements (numpy's
+    RuntimeWarning, seen in the SVG fuzzer): the ring is refused by its message, and nothing
+    is warned."""
+    import warnings
+
+    svg = (
+        b'<svg xmlns="http://www.w3.org/2000/svg" width="100mm" height="100mm" '
+        b'viewBox="0 0 100 100"><path d="M0 0 Q 1e308 1e308 -1e308 1e308 Z"/></svg>'
+    )
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(OutlineError, match="not a finite number"):
+            parse_outline(svg, "svg")

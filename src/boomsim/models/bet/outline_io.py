@@ -208,9 +208,12 @@ def _svg_subpath(se, path, vertices: _Vertices) -> tuple[np.ndarray, bool]:
             continue
         ts = np.linspace(0.0, 1.0, 25)[1:]
         vertices.add(len(ts))
-        for t in ts:
-            p = seg.point(float(t))
-            points.append((p.x, p.y))
+        # a curve through coordinates near the float limit evaluates to inf/NaN (svgelements'
+        # numpy warns): the non-finite ring is refused with a message below, not a warning
+        with np.errstate(over="ignore", invalid="ignore"):
+            for t in ts:
+                p = seg.point(float(t))
+                points.append((p.x, p.y))
     xy = np.array(points, dtype=float).reshape(-1, 2)
     if len(xy) > 1 and np.all(np.isfinite(xy)):  # a non-finite ring is refused by _rings_of
         gap = np.hypot(*(xy[0] - xy[-1]))
