@@ -159,7 +159,9 @@ def test_newton_solves_the_momentum_equation_where_the_fixed_point_converges():
         worst = max(worst, abs(v - settled) / abs(settled))
         same_bits += v == k._momentum_fixed_point(t0, slope, denom0, v_par, vz, v1)
     assert worst < 2e-15  # measured 5.8e-16 (2.6 units in the last place)
-    assert same_bits < 250  # measured 182 of 300 with the 30 steps' bits, the rest within 3 ulp
+    # Newton's root, not the fixed point's: in some states the last bits differ (measured: 182
+    # of 300 with the 30 steps' bits, the rest within 3 ulp); all 300 equal would mean no Newton
+    assert same_bits < 250
 
 
 def test_newton_falls_back_to_the_fixed_point_outside_its_conditions():

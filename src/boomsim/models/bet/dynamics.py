@@ -295,7 +295,7 @@ def integrate_bet(
         if not (math.isfinite(wobble) and wobble > 0.0):
             raise ValueError(f"wobble_tolerance = {wobble_tolerance!r}: a positive finite number")
         scale = np.ones(n)
-        scale[10:12] = wobble  # ω_x, ω_y; the spin ω_z keeps rtol
+        scale[_k.WOBBLE_COMPONENTS] = wobble  # the spin ω_z keeps rtol
         fly = _flight.fly_grouped_lag if lagged else _flight.fly_grouped
         t, y, status, event, nfev = fly(*args, groups, scale)
     else:

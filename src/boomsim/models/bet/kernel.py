@@ -77,6 +77,8 @@ ERROR_GROUPS = np.array([0, 0, 0, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 4], dtype=np.int
 #: moved a median 0.16 m from the converged reference instead of 0.14 m, no verdict changed, at
 #: 3/4 of the evaluations.
 WOBBLE_TOLERANCE = 10.0
+#: The state's ``ω_x``, ``ω_y`` (the wobble); ``ω_z`` after them is the spin.
+WOBBLE_COMPONENTS = slice(10, 12)
 
 #: Event indices of :func:`events`.
 EVENT_GROUND = 0

@@ -23,6 +23,7 @@ from __future__ import annotations
 import math
 import threading
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -117,33 +118,59 @@ def initial_state_of(config: Config) -> np.ndarray:
     return _initial_state(config)
 
 
+class _IdentityCache:
+    """The last ``size`` values built, by a key that holds ids of objects: each entry keeps those
+    objects (``held``), so that their ids cannot be reused while it lives, and a hit must find
+    the very same objects. Shared by the study engine's worker threads (insertion and eviction
+    under a lock; a read is one dict look-up)."""
+
+    def __init__(self, size: int) -> None:
+        self.size = size
+        self._entries: dict[tuple, tuple[tuple, Any]] = {}
+        self._lock = threading.Lock()
+
+    def __len__(self) -> int:
+        return len(self._entries)
+
+    def clear(self) -> None:
+        with self._lock:
+            self._entries.clear()
+
+    def get(self, key: tuple, held: tuple, build: Callable[[], Any]) -> Any:
+        hit = self._entries.get(key)
+        if hit is not None and all(a is b for a, b in zip(hit[0], held, strict=True)):
+            return hit[1]
+        value = build()
+        with self._lock:
+            while len(self._entries) >= self.size:
+                self._entries.pop(next(iter(self._entries)))
+            self._entries[key] = (held, value)
+        return value
+
+
 #: The last few planforms' mass properties and elements, by the identity of the config's
-#: ``boomerang`` node (held, so that the identity cannot be reused): a study of throws shares
-#: one node between its cases (:func:`boomsim.config.override`), and the planform's polygon
-#: moments and Gauss stations cost more than the rest of a flight's set-up.
-_GEOMETRY_CACHE: dict[tuple[int, str, int], tuple[Any, MassProperties, Any]] = {}
+#: ``boomerang`` node: a study of throws shares one node between its cases
+#: (:func:`boomsim.config.override`), and the planform's polygon moments and Gauss stations cost
+#: more than the rest of a flight's set-up.
 _GEOMETRY_CACHE_SIZE = 8
-_GEOMETRY_LOCK = threading.Lock()
+_GEOMETRY_CACHE = _IdentityCache(_GEOMETRY_CACHE_SIZE)
 
 
 def _geometry(config: Config, n_elements: int | None):
     placement = config.model.element_placement if n_elements is None else "midpoint"
     n = n_elements or config.model.elements_per_blade
+
+    def build() -> tuple[MassProperties, Any]:
+        planform = planform_of(config)
+        mass = _mass(config, planform)
+        geometry = discretize(planform, n, placement, mass.com_b)
+        for value in vars(geometry).values():  # shared between flights: never written
+            if isinstance(value, np.ndarray):
+                value.flags.writeable = False
+        return mass, geometry
+
     key = (id(config.boomerang), placement, n)
-    hit = _GEOMETRY_CACHE.get(key)
-    if hit is not None and hit[0] is config.boomerang:
-        return hit[1], hit[2]
-    planform = planform_of(config)
-    mass = _mass(config, planform)
-    geometry = discretize(planform, n, placement, mass.com_b)
-    for value in vars(geometry).values():  # shared between flights: never written
-        if isinstance(value, np.ndarray):
-            value.flags.writeable = False
-    with _GEOMETRY_LOCK:  # the study engine flies 6-DOF cases on worker threads
-        while len(_GEOMETRY_CACHE) >= _GEOMETRY_CACHE_SIZE:
-            _GEOMETRY_CACHE.pop(next(iter(_GEOMETRY_CACHE)))
-        _GEOMETRY_CACHE[key] = (config.boomerang, mass, geometry)
-    return mass, geometry
+    return _GEOMETRY_CACHE.get(key, (config.boomerang,), build)
 
 
 #: The last few packed kernel parameters, by the identity of what they are packed from (the
@@ -151,9 +178,8 @@ def _geometry(config: Config, n_elements: int | None):
 #: options): a study of throws packs one set again and again, since the shipped standard
 #: section's tables over Reynolds number are one object (docs/bet.md, "The study fast path").
 #: The kernel only reads a ``Params``, so the flights of a study share one, on any thread.
-_PARAMS_CACHE: dict[tuple, tuple[tuple, kb.Params]] = {}
 _PARAMS_CACHE_SIZE = 8
-_PARAMS_LOCK = threading.Lock()
+_PARAMS_CACHE = _IdentityCache(_PARAMS_CACHE_SIZE)
 
 
 def _section_key(section) -> tuple:
@@ -169,16 +195,11 @@ def _packed(mass, geometry, section, air, wind, options) -> kb.Params:
     # the wind's zeros by their sign as well (0.0 == -0.0, but the mirrored twin's is -0.0)
     signs = tuple(math.copysign(1.0, v) for v in (*wind.constant_e, *wind.reference_e))
     key = (id(mass), id(geometry), _section_key(section), air, wind, signs, options)
-    held = (mass, geometry, section)  # held: the identities in the key cannot be reused
-    hit = _PARAMS_CACHE.get(key)
-    if hit is not None and all(a is b for a, b in zip(hit[0], held, strict=True)):
-        return hit[1]
-    params = prm.pack_params(geometry, mass, section, air, wind, options)
-    with _PARAMS_LOCK:
-        while len(_PARAMS_CACHE) >= _PARAMS_CACHE_SIZE:
-            _PARAMS_CACHE.pop(next(iter(_PARAMS_CACHE)))
-        _PARAMS_CACHE[key] = (held, params)
-    return params
+    return _PARAMS_CACHE.get(
+        key,
+        (mass, geometry, section),
+        lambda: prm.pack_params(geometry, mass, section, air, wind, options),
+    )
 
 
 def _params(config: Config, n_elements: int | None = None):
