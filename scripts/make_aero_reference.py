@@ -6,12 +6,14 @@ incidence at one speed, and writes the revolution-averaged loads (the last of ``
 revolutions, after the wake has developed) with their inputs to
 ``tests/data/aero_reference/uvlm_reference.json``. ``--convergence`` instead reruns one state
 with a finer step, more strips, a longer wake and one more revolution
-(``uvlm_convergence.json``). ``--table`` runs nothing: it prints the comparison of the
-blade-element model's inflow options with the stored reference as the Markdown tables of
-docs/validation-aero.md.
+(``uvlm_convergence.json``). ``--camber`` runs the tri-blader flat and with a 3 % parabolic
+camber at the states :data:`CAMBER_STATES` (``uvlm_camber.json``). ``--table`` runs nothing:
+it prints the comparison of the blade-element model's inflow options with the stored reference
+as the Markdown tables of docs/validation-aero.md.
 
-Usage: ``python scripts/make_aero_reference.py [--convergence | --table]`` (the reference
-takes about 30 min on one core, the convergence check 6 min, the table seconds).
+Usage: ``python scripts/make_aero_reference.py [--convergence | --camber | --table]`` (the
+reference takes about 30 min on one core, the convergence check 6 min, the camber 18 min, the
+table seconds).
 """
 
 from __future__ import annotations
@@ -44,21 +46,39 @@ SETTINGS = dict(
 )
 
 
-def run_state(b, mu, incidence_deg, s=SETTINGS):
-    """Revolution mean of the lattice's loads at one state, and its run data."""
+#: The cambered reference (``--camber``, docs/validation-aero.md, "Camber"): the tri-blader's
+#: plates with a parabolic camber line 3 % of the chord high (thin airfoil: Cl0 4πh = 0.377,
+#: Cm −πh = −0.094, Vassberg's section's constants) and flat, at these (μ, incidence) states.
+#: The bound lattice's core is 0.02 chords there: at the default 0.002 the newest wake ring of
+#: the arm ahead, a sliver along the span, passes a cambered lattice's collocation points and the
+#: lift jumps where the arms point along the flow (two-blader, μ = 1.5, 5°: lift 1.80 N with the
+#: small core, 1.40 N with 0.02; the flat plate moves by 0.7 %).
+CAMBER = 0.03
+CAMBER_BOUND_CORE = 0.02
+CAMBER_STATES = ((0.6, 5.0), (1.0, 0.0), (1.0, 5.0), (1.0, 10.0), (1.5, 0.0), (1.5, 5.0),
+                 (1.5, 10.0), (2.5, 5.0))  # fmt: skip
+
+
+def run_state(b, mu, incidence_deg, s=SETTINGS, camber=0.0, bound_core=None):
+    """Revolution mean of the lattice's loads at one state, and its run data (``camber`` in
+    chords; ``bound_core`` in chords, None: the lattice's default)."""
     radius = b.tip_radius_m
     vi = B.v_inf(SPEED_MPS, incidence_deg)
     omega = vi[0] / (mu * radius)  # μ from the in-plane speed U·cos α
     period = 2.0 * math.pi / omega
     n_per_rev = math.ceil(period * (SPEED_MPS + omega * radius) / (s["step_chords"] * b.chord_m))
     dt = period / n_per_rev
+    core = {} if bound_core is None else {"bound_core": bound_core}
     opts = uvlm.Options(
-        n_span=s["n_span"], n_chord=s["n_chord"], wake_age_s=s["wake_radii"] * radius / SPEED_MPS
+        n_span=s["n_span"],
+        n_chord=s["n_chord"],
+        wake_age_s=s["wake_radii"] * radius / SPEED_MPS,
+        **core,
     )
     n_rev = s["n_rev"]
     t0 = time.perf_counter()
     r = uvlm.simulate(
-        B.uvlm_blades(b),
+        B.uvlm_blades(b, camber),
         vi,
         omega,
         dt,
@@ -128,11 +148,35 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--convergence", action="store_true")
     ap.add_argument("--table", action="store_true")
+    ap.add_argument("--camber", action="store_true")
     args = ap.parse_args(argv)
     if args.table:
         print_tables()
         return
     OUT.mkdir(parents=True, exist_ok=True)
+    if args.camber:
+        b = B.BOOMERANGS["tri-blader"]
+        rows = []
+        for mu, inc in CAMBER_STATES:
+            flat = run_state(b, mu, inc, bound_core=CAMBER_BOUND_CORE)
+            cambered = run_state(b, mu, inc, camber=CAMBER, bound_core=CAMBER_BOUND_CORE)
+            row = {
+                k: flat[k] for k in ("advance_ratio", "incidence_deg", "speed_mps", "spin_radps")
+            }
+            rows.append({**row, "flat": flat["loads"], "camber": cambered["loads"]})
+            print(mu, inc, flat["loads"], cambered["loads"], flush=True)
+        doc = {
+            **_header(SETTINGS),
+            "what": "revolution-averaged loads of the tri-blader's plates, flat and with a "
+            "parabolic camber line, from the vortex-lattice oracle tests/reference/uvlm.py "
+            "(docs/validation-aero.md, 'Camber')",
+            "boomerang": b.name,
+            "camber": CAMBER,
+            "bound_core_chords": CAMBER_BOUND_CORE,
+            "states": rows,
+        }
+        (OUT / "uvlm_camber.json").write_text(json.dumps(doc, indent=1) + "\n")
+        return
     if args.convergence:
         b = B.BOOMERANGS["two-blader"]
         variants = {

@@ -48,6 +48,11 @@ class Model(_Node):
         True,
         description="6-DOF: each arm's lifting-line lift loss and induced drag (default on)",
     )
+    spanwise_couple: bool = Field(
+        True,
+        description="6-DOF: the couple of the flow along each arm's span on its chordwise "
+        "vorticity (default on: docs/validation-aero.md)",
+    )
     inflow_solver: Literal["fixed-point", "secant"] = Field(
         "secant",
         description="6-DOF inflow: a secant (2 element sums, default) or 3 fixed-point iterations",

@@ -33,11 +33,11 @@ RETURNING_THROWS: dict[str, dict[str, float]] = {
         "disc_aoa_deg": 1.4,
     },
     "azuma-120": {
-        "speed_mps": 38.4,
-        "spin_hz": 11.6,
-        "launch_angle_deg": 71.8,
-        "elevation_deg": 16.4,
-        "disc_aoa_deg": 0.2,
+        "speed_mps": 35.2,
+        "spin_hz": 13.3,
+        "launch_angle_deg": 76.2,
+        "elevation_deg": 15.4,
+        "disc_aoa_deg": 0.3,
     },
 }
 
@@ -46,9 +46,14 @@ RETURNING_THROWS: dict[str, dict[str, float]] = {
 #: vortex-lattice comparison made the lifting line and the Pitt–Peters gradient the default):
 #: with the defaults no throw of a 432-throw grid (20–35 m/s, 8–20 rev/s, layover 10–30°,
 #: elevation 0–20°, incidence 0–10°) turns back, and its old throw lands 35 m out after 3.4 s
-#: (docs/validation.md). It stays the regression fixture of a 6-DOF return, flown as it was found.
+#: (docs/validation.md); the spanwise couple, the default since, would make it miss by 3.1 m. It
+#: stays the regression fixture of a 6-DOF return, flown as it was found.
 KNOWN_RETURN_MODEL: dict[str, dict[str, Any]] = {
-    "paper-v120": {"model.finite_span": False, "model.inflow_gradient": False},
+    "paper-v120": {
+        "model.finite_span": False,
+        "model.inflow_gradient": False,
+        "model.spanwise_couple": False,
+    },
 }
 
 

@@ -27,7 +27,7 @@ import uvlm
 from boomsim.geometry.elements import discretize, mass_properties
 from boomsim.geometry.planform import Arm, Planform
 from boomsim.models.bet import kernel as _k
-from boomsim.models.bet.params import Air, BetOptions, LinearSection, pack_params
+from boomsim.models.bet.params import Air, BetOptions, LinearSection, TabulatedSection, pack_params
 
 RHO = 1.225  # [kg/m³], the config's sea-level density
 
@@ -63,6 +63,13 @@ INFLOW_OPTIONS = {
     "none, finite span": dict(induced_inflow=False, inflow_gradient=False, finite_span=True),
     "uniform, finite span": dict(induced_inflow=True, inflow_gradient=False, finite_span=True),
     "pitt-peters, finite span": dict(induced_inflow=True, inflow_gradient=True, finite_span=True),
+    # and the spanwise flow's couple on each arm's chordwise vorticity (docs/bet.md)
+    "uniform, finite span, couple": dict(
+        induced_inflow=True, inflow_gradient=False, finite_span=True, spanwise_couple=True
+    ),
+    "pitt-peters, finite span, couple": dict(
+        induced_inflow=True, inflow_gradient=True, finite_span=True, spanwise_couple=True
+    ),
 }
 
 #: Loads compared: disc-frame force and moment components (X back, Y advancing, Z normal).
@@ -73,8 +80,9 @@ LOADS = ("lift", "h_force", "side_force", "roll", "pitch", "spin_torque")
 VECTORS = {"force": ("h_force", "side_force", "lift"), "moment": ("roll", "pitch", "spin_torque")}
 
 
-def uvlm_blades(b: Boomerang) -> list[uvlm.Blade]:
-    """The lattice's blades (body frame, right-handed, spin about +Z)."""
+def uvlm_blades(b: Boomerang, camber: float = 0.0) -> list[uvlm.Blade]:
+    """The lattice's blades (body frame, right-handed, spin about +Z); ``camber``: the height of
+    a parabolic camber line in chords (0: flat plates)."""
     r0, length = b.root_offset_m, b.tip_radius_m - b.root_offset_m
     return [
         uvlm.Blade(
@@ -83,6 +91,7 @@ def uvlm_blades(b: Boomerang) -> list[uvlm.Blade]:
             length,
             b.chord_m,
             math.radians(b.pitch_deg),
+            camber=camber,
         )
         for a in b.azimuths()
     ]
@@ -212,4 +221,62 @@ def compare(reference: dict, lift_factor: dict | None = None) -> dict:
                 val = np.array([[x[k] for k in keys] for x in bet])
                 err[vector] = float(np.sqrt(np.sum((val - ref) ** 2) / np.sum(ref**2)))
             out[name][bname] = {"bet": bet, "error": err}
+    return out
+
+
+def camber_bet_params(b: Boomerang, option: str, camber: float, moment_only: bool = False):
+    """Kernel parameters of the element sum for the cambered plate of the lattice: thin-airfoil
+    theory for a parabolic camber line of height ``camber`` (chords) at pitch θ, as a linear
+    section, ``Cl = 2π(α + θ + 2h/c)`` forward and ``2π(α − θ + 2h/c)`` reversed (the arc is the
+    same seen from either edge, the pitch reverses), or with ``moment_only`` its section moment
+    alone, ``Cm = −πh/c`` about the quarter chord of the edge that meets the flow in both flows
+    (a table with no lift or drag). The two element sums add to the cambered plate's."""
+    p = planform(b)
+    geometry = discretize(p, 40, "midpoint")
+    if moment_only:
+        a = np.linspace(-math.pi, math.pi, 361)
+        zero = np.zeros((1, a.size))
+        cm = np.full((1, a.size), -math.pi * camber)
+        section = TabulatedSection(a, zero, zero, a, zero, zero, cm, cm, None)
+    else:
+        theta = math.radians(b.pitch_deg)
+        cl0_fwd = 2.0 * math.pi * (theta + 2.0 * camber)
+        cl0_rev = 2.0 * math.pi * (-theta + 2.0 * camber)
+        section = LinearSection(
+            cl0_plus=cl0_fwd,
+            cla_plus_per_rad=2.0 * math.pi,
+            k0=cl0_rev / cl0_fwd,
+            ka=1.0,
+            cd0=0.0,
+            in_plane_lift=True,
+        )
+    return pack_params(
+        geometry,
+        mass_properties(p),
+        section,
+        Air(density_kgpm3=RHO),
+        options=BetOptions(**INFLOW_OPTIONS[option]),
+    )
+
+
+def camber_increments(reference: dict, option: str) -> list[dict]:
+    """Per state of the cambered reference (``uvlm_camber.json``): the change of each load from
+    the flat to the cambered plate in the lattice and in the element sum under ``option``
+    (``{"lattice": {load: Δ}, "bet": {load: Δ}, "bet_moment": {load: Cm part}}``)."""
+    b = BOOMERANGS[reference["boomerang"]]
+    h = reference["camber"]
+    flat = bet_params(b, option)
+    lift_part = camber_bet_params(b, option, h)
+    moment_part = camber_bet_params(b, option, h, moment_only=True)
+    out = []
+    for s in reference["states"]:
+        args = (s["speed_mps"], s["incidence_deg"], s["spin_radps"])
+        f0, f1, fm = (bet_average(p, *args) for p in (flat, lift_part, moment_part))
+        out.append(
+            {
+                "lattice": {k: s["camber"][k] - s["flat"][k] for k in LOADS},
+                "bet": {k: f1[k] + fm[k] - f0[k] for k in LOADS},
+                "bet_moment": {k: fm[k] for k in LOADS},
+            }
+        )
     return out

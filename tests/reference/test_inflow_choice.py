@@ -19,18 +19,18 @@ import pytest
 DATA = Path(__file__).resolve().parents[1] / "data" / "aero_reference" / "uvlm_reference.json"
 
 #: The option docs/validation-aero.md recommends (the model's default), and the bounds on its
-#: errors: the measured 0.05/0.06 (lift), 0.28/0.18 (H force), 0.14/0.21 (roll), 0.48/0.39
-#: (pitch), 0.29/0.20 (spin torque), 0.048/0.060 (force vector), 0.226/0.243 (moment vector)
+#: errors: the measured 0.05/0.06 (lift), 0.28/0.18 (H force), 0.14/0.21 (roll), 0.29/0.21
+#: (pitch), 0.29/0.20 (spin torque), 0.048/0.060 (force vector), 0.171/0.213 (moment vector)
 #: for the two-/tri-blader, each bound about 10–20 % above the larger of the two.
-RECOMMENDED = "pitt-peters, finite span"
+RECOMMENDED = "pitt-peters, finite span, couple"
 BOUNDS = {
     "lift": 0.07,
     "h_force": 0.32,
     "roll": 0.24,
-    "pitch": 0.55,
+    "pitch": 0.34,
     "spin_torque": 0.33,
     "force": 0.07,
-    "moment": 0.27,
+    "moment": 0.24,
 }
 
 
@@ -120,3 +120,30 @@ def test_induced_drag_is_what_fixes_the_spin_torque(table, reference):
         lift_only = diag[bname]["error"]["spin_torque"]
         finite = table["uniform, finite span"][bname]["error"]["spin_torque"]
         assert lift_only > 1.2 and finite < 0.35 and finite < 0.25 * lift_only, bname
+
+
+def test_spanwise_couple_brings_the_pitch_closer_and_nothing_else_moves(table):
+    """The spanwise flow's couple (docs/bet.md) cuts the pitching-moment error of the previous
+    default by 40–45 % (0.48 → 0.29, 0.39 → 0.21) and the moment vector's by 12–24 %
+    (0.23 → 0.17, 0.24 → 0.21); its revolution mean has no force, rolling moment or spin torque,
+    so every other load's error moves by under 0.005."""
+    for bname in B.BOOMERANGS:
+        before = table["pitt-peters, finite span"][bname]["error"]
+        after = table[RECOMMENDED][bname]["error"]
+        assert after["pitch"] < 0.65 * before["pitch"], bname
+        assert after["moment"] < 0.9 * before["moment"], bname
+        for load in ("lift", "h_force", "side_force", "roll", "spin_torque", "force"):
+            assert abs(after[load] - before[load]) < 0.005, (bname, load)
+
+
+def test_with_the_couple_the_two_inflows_nearly_tie(table):
+    """With the couple, uniform inflow and the Pitt–Peters gradient are within 0.03 of each
+    other in the moment vector's error (0.143 against 0.171 for the two-blader, 0.221 against
+    0.213 for the tri-blader) and equal in the force's: the comparison no longer separates them,
+    and the default keeps the gradient (docs/validation-aero.md)."""
+    for bname in B.BOOMERANGS:
+        pp = table[RECOMMENDED][bname]["error"]
+        uniform = table["uniform, finite span, couple"][bname]["error"]
+        assert abs(pp["moment"] - uniform["moment"]) < 0.03, bname
+        assert abs(pp["force"] - uniform["force"]) < 0.003, bname
+

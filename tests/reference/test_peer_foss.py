@@ -48,6 +48,7 @@ def foss_config(throw: peer.Throw, in_plane_lift: bool = False):
         "model.induced_inflow": False,
         "model.inflow_gradient": False,
         "model.finite_span": False,
+        "model.spanwise_couple": False,
         "throw.speed_mps": throw.speed_mps,
         "throw.spin_hz": throw.spin_radps / (2 * math.pi),
         "throw.launch_angle_deg": 90.0 - math.degrees(theta0),

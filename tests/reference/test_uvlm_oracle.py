@@ -148,3 +148,76 @@ def test_mirror_image_gives_mirrored_loads():
     np.testing.assert_allclose(m.force[1:], r.force[1:] * sign, atol=1e-9 * scale)
     np.testing.assert_allclose(m.moment[1:], -r.moment[1:] * sign, atol=1e-9 * scale * radius)
     assert abs(r.moment[1:, 0]).max() > 1e-3 * scale * radius  # a rolling moment to mirror
+
+
+def _cambered_wing(camber, pitch_deg, air=1.0, aspect=20.0, n_span=24):
+    """Impulsively started rectangular wing of parabolic camber (span along Y, c = 1), 20 chords
+    after the start: (CL, Cm about the quarter chord of the edge that meets the air)."""
+    wing = [
+        uvlm.Blade((0.0, -aspect / 2, 0.0), math.pi / 2, aspect, 1.0, math.radians(pitch_deg),
+                   camber=camber)
+    ]  # fmt: skip
+    r = uvlm.simulate(
+        wing,
+        [air, 0.0, 0.0],
+        0.0,
+        0.25,
+        80,
+        rho=RHO,
+        opts=uvlm.Options(n_span=n_span, n_chord=4, descent=0.0),
+    )
+    q_s = 0.5 * RHO * aspect
+    lift = r.force[-1, 2] / q_s
+    # the leading edge is at x = −c/2 (air along +x) or +c/2 (air along −x): the quarter chord of
+    # the edge that meets the air is at x = −air/4; nose up is +M_y for air along +x
+    m_c4 = r.moment[-1, 1] - (air * 0.25) * r.force[-1, 2]
+    return lift, air * m_c4 / q_s
+
+
+def test_cambered_wing_against_thin_airfoil_theory():
+    """Parabolic camber h/c = 0.03 at zero pitch, aspect ratio 20. Thin-airfoil theory: the
+    camber lifts as the flat plate at α = 2h/c (its zero-lift angle), and its moment about the
+    quarter chord is Cm = −πh/c = −0.0942 at any incidence. Measured: the lift within 0.8 % of
+    the flat plate's at 2h/c (the same lattice's 3D slope), Cm −0.087 (−8 %, four chordwise
+    panels: eight give −0.090). Tolerances 3 % and 12 %."""
+    h = 0.03
+    cl_camber, cm_camber = _cambered_wing(h, 0.0)
+    cl_flat, cm_flat = _cambered_wing(0.0, math.degrees(2 * h))
+    assert abs(cl_camber / cl_flat - 1.0) < 0.03
+    assert abs(cm_camber / (-math.pi * h) - 1.0) < 0.12
+    assert abs(cm_flat) < 0.01  # a flat plate's lift acts at its quarter chord
+
+
+def test_cambered_arc_is_the_same_from_either_edge():
+    """The parabolic arc is symmetric fore and aft: in reversed flow (air from the trailing edge)
+    it lifts as in forward flow, with the same moment about the quarter chord of the edge that
+    meets the air (to round-off); a pitched flat plate's lift reverses."""
+    fwd = _cambered_wing(0.03, 0.0, aspect=8.0, n_span=8)
+    rev = _cambered_wing(0.03, 0.0, air=-1.0, aspect=8.0, n_span=8)
+    np.testing.assert_allclose(rev, fwd, rtol=1e-9)
+    assert fwd[0] > 0.2
+    flat_fwd = _cambered_wing(0.0, 5.0, aspect=8.0, n_span=8)
+    flat_rev = _cambered_wing(0.0, 5.0, air=-1.0, aspect=8.0, n_span=8)
+    assert flat_rev[0] == pytest.approx(-flat_fwd[0], rel=1e-9)
+
+
+@pytest.mark.parametrize("yaw_deg", [30.0, 60.0])
+def test_yawed_wing_carries_the_spanwise_flow_couple(yaw_deg):
+    """A flat rectangular wing (aspect ratio 4.7, pitch 5°) in air yawed by β toward its span.
+    Its spanwise flow ``W = U·sin β`` crossing the chordwise vorticity moves the lift toward the
+    upwind tip by ``0.75·c·tan β`` (thin-airfoil theory: ``∫Γ(x)dx = 0.75·c·Γ`` for a lift at the
+    quarter chord; the element sum's ``BetOptions.spanwise_couple``, docs/bet.md). Measured: the
+    lattice's lift centre ``M_x/F_z`` at 0.92 (30°) and 1.01 (60°) of it; tolerance 12 %."""
+    span, beta = 4.7, math.radians(yaw_deg)
+    wing = [uvlm.Blade((0.0, -span / 2, 0.0), math.pi / 2, span, 1.0, math.radians(5.0))]
+    r = uvlm.simulate(
+        wing,
+        [math.cos(beta), math.sin(beta), 0.0],
+        0.0,
+        0.25,
+        80,
+        rho=RHO,
+        opts=uvlm.Options(n_span=16, n_chord=4, descent=0.0),
+    )
+    centre = r.moment[-1, 0] / r.force[-1, 2]  # the upwind tip is at y = −span/2
+    assert centre / (-0.75 * math.tan(beta)) == pytest.approx(1.0, abs=0.12)

@@ -66,6 +66,10 @@ class Blade:
     handed : float
         +1: the leading edge is ``t = z × d`` (a right-handed boomerang spinning about +Z);
         −1: ``t = d × z`` (its mirror image, spinning about −Z).
+    camber : float
+        Height of a parabolic camber line above the chord line at mid-chord, in chords
+        (``z = camber·c·(1 − (2ξ/c)²)`` along the blade's normal, ``ξ`` from mid-chord): a
+        circular arc to thin-airfoil order, the same seen from either edge. 0: a flat plate.
     """
 
     root_b: tuple[float, float, float]
@@ -74,6 +78,7 @@ class Blade:
     chord_m: float
     pitch_rad: float = 0.0
     handed: float = 1.0
+    camber: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -224,7 +229,7 @@ class _Lattice:
     def __init__(self, blades, opts):
         self.n_b = len(blades)
         self.ns, self.nc = opts.n_span, opts.n_chord
-        root, span, t, nrm, chord = [], [], [], [], []
+        root, span, t, nrm, chord, camber = [], [], [], [], [], []
         for bl in blades:
             d = np.array([math.cos(bl.azimuth_rad), math.sin(bl.azimuth_rad), 0.0])
             t0 = bl.handed * np.cross([0.0, 0.0, 1.0], d)
@@ -235,8 +240,10 @@ class _Lattice:
             t.append(c * t0 + s * z)  # pitched chord line, toward the leading edge
             nrm.append(-s * t0 + c * z)
             chord.append(bl.chord_m)
+            camber.append(bl.camber * bl.chord_m)
         self.root, self.span = np.array(root), np.array(span)
         self.t, self.nrm, self.chord = np.array(t), np.array(nrm), np.array(chord)
+        self.camber = np.array(camber)  # [m] at mid-chord
         eta = np.linspace(0.0, 1.0, self.ns + 1)
         # spanwise stations (b, ns+1, 3) of the mid-chord line
         self.stations = self.root[:, None, :] + eta[None, :, None] * self.span[:, None, :]
@@ -259,8 +266,12 @@ class _Lattice:
         st = self.stations
         lo, hi = st[:, :-1], st[:, 1:]  # (b, ns, 3)
         tt = self.t[:, None, None, :]
-        p_lo = lo[:, :, None, :] + xi[..., None] * tt  # (b, ns, nc+1, 3)
-        p_hi = hi[:, :, None, :] + xi[..., None] * tt
+        nn = self.nrm[:, None, None, :]
+        h = self.camber[:, None, None]
+        c2 = (0.5 * self.chord[:, None, None]) ** 2
+        off = xi[..., None] * tt + (h * (1.0 - xi**2 / c2))[..., None] * nn  # camber line
+        p_lo = lo[:, :, None, :] + off  # (b, ns, nc+1, 3)
+        p_hi = hi[:, :, None, :] + off
         # front segment along n × (downstream) = n × (−s·t): root→tip if that is along +d
         down = -sgn[..., None] * self.t[:, None, :]
         front = np.cross(self.nrm[:, None, :], down)
@@ -271,7 +282,11 @@ class _Lattice:
             [first[:, :, :-1], second[:, :, :-1], second[:, :, 1:], first[:, :, 1:]], axis=3
         )
         colloc = self.mid[:, :, None, :] + xc[..., None] * tt
-        normals = np.broadcast_to(self.nrm[:, None, None, :], colloc.shape)
+        colloc = colloc + (h * (1.0 - xc**2 / c2))[..., None] * nn
+        # the camber line's normal at each collocation point: n − z'(ξ)·t, z' = −2hξ/(c/2)²
+        slope = -2.0 * h * xc / c2
+        normals = nn - slope[..., None] * tt
+        normals = normals / np.linalg.norm(normals, axis=-1, keepdims=True)
         edge = np.stack([first[:, :, -1], second[:, :, -1]], axis=2)  # wake ring's front
         return corners, colloc, np.ascontiguousarray(normals), edge
 

@@ -131,8 +131,8 @@ BALANCE_RTOL = 5e-4
 def _thin_blade_config(changes: dict | None = None, chord_m: float | None = 0.004) -> Config:
     """The ``paper-typical`` planform (with ``chord_m``, default 4 mm: chord ≪ radius, as the
     balance's closed form assumes; ``None`` keeps the preset's 0.04 m), a linear section Cl0 0.4
-    with k0 = kα = +1, no drag, no induced inflow and no lifting-line loss (the closed forms
-    have neither)."""
+    with k0 = kα = +1, no drag, no induced inflow, no lifting-line loss and no spanwise couple
+    (the closed forms have none of them)."""
     import tomllib
 
     from boomsim.config import config_from_dict
@@ -148,6 +148,7 @@ def _thin_blade_config(changes: dict | None = None, chord_m: float | None = 0.00
             "section.cd0": 0.0,
             "model.induced_inflow": False,
             "model.finite_span": False,
+            "model.spanwise_couple": False,
             "model.element_placement": "gauss",  # exact for the quadratic span loading
             **(changes or {}),
         },

@@ -297,18 +297,18 @@ def _example(arm0_section):
 
 
 def test_the_documented_example_returns():
-    """docs/planform.md: the classic two-blader with a symmetric NACA 0012 first arm returns
-    (a regression pin of the documented numbers, 0.5 m, 7.2 s, 26.1 m, to their rounding: the
-    flight gives 0.530, 7.236, 26.080, and its launch speed moved by ±1 to ±16 units in the last
-    place moves them by at most 1.1e-8, so another machine's rounding stays far inside); and
+    """docs/planform.md: the classic two-blader with a symmetric NACA 0012 first arm turns back
+    (a regression pin of the documented numbers, 2.3 m, 7.1 s, 31.8 m, to their rounding: the
+    flight gives 2.292, 7.071, 31.821, and its launch speed moved by ±1 to ±16 units in the last
+    place moves them by at most 5.4e-12, so another machine's rounding stays far inside); and
     thin-airfoil theory sees only the camber line, so a flat plate flies it to the last bit (an
     oracle: the two symmetric sections have the same thin-airfoil polars)."""
     naca, plate = _example("naca0012"), _example("flat-plate")
     s = naca.summary()
     assert s["returned"] is True
-    assert s["miss_distance_m"] == pytest.approx(0.5, abs=0.05)
-    assert s["flight_time_s"] == pytest.approx(7.2, abs=0.05)
-    assert s["max_range_m"] == pytest.approx(26.1, abs=0.05)
+    assert s["miss_distance_m"] == pytest.approx(2.3, abs=0.05)
+    assert s["flight_time_s"] == pytest.approx(7.1, abs=0.05)
+    assert s["max_range_m"] == pytest.approx(31.8, abs=0.05)
     assert np.array_equal(naca.state, plate.state)
 
 

@@ -144,11 +144,13 @@ def test_a_short_lag_converges_to_the_quasi_static_flight():
     """
     fixed = {"model.inflow_solver": "fixed-point"}
     static = _end(override(default_config(), {**TRI, **fixed}))
-    d = {a: float(np.linalg.norm(_end(_lagged(a, **fixed)) - static)) for a in (1.0, 0.25, 0.0625)}
-    # measured 8.6, 2.2 and 0.36 mm: ratios 3.9 and 6.0 per factor 4 of A
-    assert d[0.25] < d[1.0] / 3.0 and d[0.0625] < d[0.25] / 3.0
-    assert d[0.0625] < 1e-3
-    assert d[1.0] > 3e-3  # and the lag is felt: with A = 4 the point moves by 8 cm
+    lags = (0.25, 0.0625, 0.015625)
+    d = {a: float(np.linalg.norm(_end(_lagged(a, **fixed)) - static)) for a in lags}
+    # measured 10.7, 2.95 and 0.18 mm: ratios 3.6 and 16 per factor 4 of A (from A = 1, 22 mm,
+    # the first ratio is 2.1: not yet asymptotic; before the spanwise couple 8.6, 2.3, 0.35 mm)
+    assert d[0.0625] < d[0.25] / 3.0 and d[0.015625] < d[0.0625] / 3.0
+    assert d[0.015625] < 1e-3
+    assert d[0.25] > 3e-3  # and the lag is felt: with A = 4 the point moves by 8 cm
 
 
 def test_a_flight_keeps_the_rigid_body_state_and_flies_longer():
@@ -163,8 +165,8 @@ def test_a_flight_keeps_the_rigid_body_state_and_flies_longer():
     np.testing.assert_array_equal(lagged.state[-1], sol.y[-1, : k.N_STATE])
     left = simulate(_lagged(**{"throw.handedness": "left"}))  # flies the mirrored twin
     np.testing.assert_array_equal(left.state, mirror_state(lagged.state))
-    # the default throw of the tri-blader (docs/validation.md): the lag keeps it up a little
-    # longer, 0.746 -> 0.755 s (measured), and it still lands short
+    # the default throw of the tri-blader (docs/validation.md): the lag keeps it up longer,
+    # 0.91 -> 1.43 s (measured), and it still lands short
     assert lagged.summary()["flight_time_s"] > static.summary()["flight_time_s"]
     assert not lagged.returned
 
@@ -204,8 +206,9 @@ def test_the_component_norm_flies_the_lag_too():
     vector = integrate_bet(params, y0, 20.0, rtol=1e-8, atol=1e-10)
     component = integrate_bet(params, y0, 20.0, rtol=1e-8, atol=1e-10, error_norm="component")
     assert vector.event == component.event == "ground"
-    # measured 2.0e-6 m apart at the ground, after 0.755 s
-    assert np.linalg.norm(vector.y[-1, :3] - component.y[-1, :3]) < 2e-5
+    # measured 2.6e-5 m apart at the ground, after 1.43 s (2.0e-6 m after 0.755 s before the
+    # spanwise couple kept this throw up longer)
+    assert np.linalg.norm(vector.y[-1, :3] - component.y[-1, :3]) < 5e-5
 
 
 def test_the_averaging_check_ignores_dynamic_stall():

@@ -5,8 +5,9 @@ which the polar-lookup, section and frozen-flight tests hold against their own o
 three-pass sum reorders the work across elements, not the arithmetic of an element or the order
 of the sum, so the two must agree bit for bit (a refactor on one machine: same compiled code
 paths, same inputs), at random states of several boomerangs, inside the edge switch's band,
-with and without the inflow gradient and the arms' finite span, with a section of one Reynolds
-table beside one of three, and in the degenerate states (no air, no motion, a NaN state).
+with and without the inflow gradient, the arms' finite span and the spanwise flow's couple,
+with a section of one Reynolds table beside one of three, and in the degenerate states (no air,
+no motion, a NaN state).
 """
 
 import math
@@ -36,6 +37,10 @@ CONFIGS = {
         default_config(), {"boomerang.preset": "triblader-98g", "model.name": "bet"}
     ),
     "two sections": _mixed_sections,
+    "triblader with the spanwise couple": lambda: override(
+        default_config(),
+        {"boomerang.preset": "triblader-98g", "model.name": "bet", "model.spanwise_couple": True},
+    ),
 }
 
 

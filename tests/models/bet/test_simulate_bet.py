@@ -101,6 +101,7 @@ def test_blade_element_loads_average_to_compare_averaging():
             "model.element_placement": "midpoint",  # compare_averaging's span rule
             "model.induced_inflow": False,  # compare_averaging's closed forms have none
             "model.finite_span": False,  # nor a lifting-line loss
+            "model.spanwise_couple": False,  # nor the spanwise flow's couple
         },
     )
     spin_hz = 10.0

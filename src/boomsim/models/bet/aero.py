@@ -164,9 +164,11 @@ def _element_sum_phased(p, vx, vy, vz, wx, wy, wz, inflow):
     gx0, gx1 = kx * ex[0] / radius, kx * ex[1] / radius
     gy0, gy1 = ky * ey[0] / radius, ky * ey[1] / radius
     finite = c.finite_span
+    couple = c.spanwise_couple
     band = c.switch_band
     smooth = band > 0.0
-    work = np.empty((8, n))  # rows: V_c, w, U, s, first incidence, F_t, F_n, section moment
+    # rows: V_c, w, U, s, first incidence, F_t, F_n, section moment, ρG·dr, spanwise speed
+    work = np.empty((10, n))
     for i in range(n):  # 1. kinematics
         rx, ry, rz = elements[i, 0], elements[i, 1], elements[i, 2]
         v_i = v0
@@ -188,11 +190,12 @@ def _element_sum_phased(p, vx, vy, vz, wx, wy, wz, inflow):
         work[2, i] = math.sqrt(vc * vc + w * w)
         work[3, i] = s
         work[4, i] = sg * elements[i, 11] + atan2(w, sg * vc)
+        work[9, i] = ux * elements[i, 13] + uy * elements[i, 14] + uz * elements[i, 15]
     for i in range(n):  # 2. the tables
         vc, w, u, s = work[0, i], work[1, i], work[2, i], work[3, i]
         chord = elements[i, 9]
         qd = rho * elements[i, 12]
-        ft = fn = m_a = 0.0
+        ft = fn = m_a = cpl = 0.0
         if u != 0.0:
             t0 = int(elements[i, 16])  # the section's first table (forward, lowest Re)
             k_re = int(elements[i, 17])  # its number of Reynolds numbers
@@ -249,17 +252,20 @@ def _element_sum_phased(p, vx, vy, vz, wx, wy, wz, inflow):
                 ft_x = qd * u * (cl * sg * w - cd * vc)
                 fn_x = qd * u * (cl * sg * vc + cd * w)
                 m_x = qd * u * u * chord * cm
+                cp_x = qd * u * chord * (0.75 * cl + cm)  # ρ·G·dr, the same in either flow
                 if s == 1.0 or s == -1.0:
-                    ft, fn, m_a = ft_x, fn_x, sg * m_x
+                    ft, fn, m_a, cpl = ft_x, fn_x, sg * m_x, cp_x
                 elif flow == 0:
-                    ft, fn, m_a = blend * ft_x, blend * fn_x, blend * m_x
+                    ft, fn, m_a, cpl = blend * ft_x, blend * fn_x, blend * m_x, blend * cp_x
                 else:
                     ft += (1.0 - blend) * ft_x
                     fn += (1.0 - blend) * fn_x
                     m_a -= (1.0 - blend) * m_x
+                    cpl += (1.0 - blend) * cp_x
         work[5, i] = ft
         work[6, i] = fn
         work[7, i] = m_a
+        work[8, i] = cpl
     for i in range(n):  # 3. the sum, in element order
         tx, ty, tz = elements[i, 3], elements[i, 4], elements[i, 5]
         nx, ny, nz = elements[i, 6], elements[i, 7], elements[i, 8]
@@ -267,6 +273,11 @@ def _element_sum_phased(p, vx, vy, vz, wx, wy, wz, inflow):
         mx += m_a * elements[i, 13]
         my += m_a * elements[i, 14]
         mz += m_a * elements[i, 15]
+        if couple:  # the spanwise flow's couple −t·ρ(u·e_s)·G·dr
+            k = work[8, i] * work[9, i]
+            mx -= k * tx
+            my -= k * ty
+            mz -= k * tz
         ex_ = ft * tx + fn * nx
         ey_ = ft * ty + fn * ny
         ez_ = ft * tz + fn * nz
@@ -318,6 +329,7 @@ def _element_sum_lag(p, vx, vy, vz, wx, wy, wz, inflow, sep, rate):
     gy0, gy1 = ky * ey[0] / radius, ky * ey[1] / radius
     tabulated = c.tabulated
     finite = c.finite_span
+    couple = c.spanwise_couple
     band = c.switch_band
     smooth = band > 0.0
     cl0p, clap = c.cl0, c.cla
@@ -353,7 +365,7 @@ def _element_sum_lag(p, vx, vy, vz, wx, wy, wz, inflow, sep, rate):
             # The tabulated element, written out here: any helper that takes the tables makes
             # numba count references to them (six atomic operations per element, a third of
             # the element's cost).
-            ft = fn = m_a = 0.0
+            ft = fn = m_a = cpl = 0.0
             u = math.sqrt(vc * vc + w * w)
             f_st = 0.0  # the static separation point, blended like the loads
             if u != 0.0:
@@ -443,14 +455,19 @@ def _element_sum_lag(p, vx, vy, vz, wx, wy, wz, inflow, sep, rate):
                     ft_x = qd * u * (cl * sg * w - cd * vc)
                     fn_x = qd * u * (cl * sg * vc + cd * w)
                     m_x = qd * u * u * chord * cm
+                    # the spanwise flow's couple: ρ·G·dr, G = ½U·c²·(0.75·Cl + Cm) = Γ·(c − x_cp)
+                    # with x_cp from the edge that meets the flow, the same in either flow
+                    cp_x = qd * u * chord * (0.75 * cl + cm)
                     if s == 1.0 or s == -1.0:  # nose up seen from the trailing edge: −(t × nrm)
-                        ft, fn, m_a = ft_x, fn_x, sg * m_x
+                        ft, fn, m_a, cpl = ft_x, fn_x, sg * m_x, cp_x
                     elif flow == 0:  # inside the band: both descriptions of one flow, blended
                         ft, fn, m_a = blend * ft_x, blend * fn_x, blend * m_x
+                        cpl = blend * cp_x
                     else:
                         ft += (1.0 - blend) * ft_x
                         fn += (1.0 - blend) * fn_x
                         m_a -= (1.0 - blend) * m_x
+                        cpl += (1.0 - blend) * cp_x
             if rate is not None:
                 if sep is not None:  # df/dt = (f_st − f)/τ, τ = A·c/U
                     rate[i] = (f_st - sep[i]) * max(u, 1e-3) / (p.separation_lag_chords * chord)
@@ -459,10 +476,20 @@ def _element_sum_lag(p, vx, vy, vz, wx, wy, wz, inflow, sep, rate):
             mx += m_a * ax
             my += m_a * ay
             mz += m_a * az
-        elif finite:
-            ft, fn = _linear_element_finite(lin, s, sb, qd, vc, w, elements[i, 18], elements[i, 19])
         else:
-            ft, fn = _linear_element(lin, s, sb, qd, vc, w)
+            if finite:
+                ft, fn = _linear_element_finite(
+                    lin, s, sb, qd, vc, w, elements[i, 18], elements[i, 19]
+                )
+            else:
+                ft, fn = _linear_element(lin, s, sb, qd, vc, w)
+            # ρΓ·dr = F_n/|V_c| (the normal force is ρΓ|V_c|·dr), the lift at the quarter chord
+            cpl = 0.75 * chord * fn / abs(vc) if vc != 0.0 else 0.0
+        if couple:  # the spanwise flow's couple −t·ρ(u·e_s)·G·dr (docs/bet.md)
+            k = cpl * (ux * ax + uy * ay + uz * az)
+            mx -= k * tx
+            my -= k * ty
+            mz -= k * tz
         ex_ = ft * tx + fn * nx
         ey_ = ft * ty + fn * ny
         ez_ = ft * tz + fn * nz

@@ -218,6 +218,7 @@ def _params(config: Config, n_elements: int | None = None):
         induced_inflow=config.model.induced_inflow,
         inflow_gradient=config.model.inflow_gradient,
         finite_span=config.model.finite_span,
+        spanwise_couple=config.model.spanwise_couple,
         inflow_solver=config.model.inflow_solver,
         separation_lag_chords=_lag_chords(config),
     )
@@ -380,6 +381,7 @@ def _constant_params(config: Config, n_elements: int):
             "section.mode": "constants",
             "model.induced_inflow": False,
             "model.finite_span": False,
+            "model.spanwise_couple": False,
             "model.dynamic_stall": "none",
         },
     )

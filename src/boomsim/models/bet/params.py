@@ -259,6 +259,10 @@ class BetOptions:
         Dynamic stall: each element's separation point lags its static value with
         ``τ = A·c/U`` for ``A`` > 0 (:mod:`boomsim.models.bet.separation`); 0 (default) flies
         the static tables. Tabulated sections only.
+    spanwise_couple : bool
+        The couple that the flow along an arm's span exerts on the arm's chordwise (trailing)
+        vorticity: each element adds ``−t·ρ·(u·e_s)·G·dr`` with ``G = ½·U·c²·(0.75·Cl + Cm)``
+        (docs/bet.md, "The spanwise flow's couple"); off by default here, on in the config.
     """
 
     induced_inflow: bool = False
@@ -271,6 +275,7 @@ class BetOptions:
     finite_span: bool = False
     inflow_solver: str = "fixed-point"
     separation_lag_chords: float = 0.0
+    spanwise_couple: bool = False
 
 
 #: The linear constants packed with a tabulated section (which does not read them).
@@ -407,6 +412,7 @@ def pack_params(
         inflow_iterations=int(options.inflow_iterations),
         inflow_secant=_inflow_secant(options.inflow_solver),
         finite_span=bool(options.finite_span),
+        spanwise_couple=bool(options.spanwise_couple),
         disc_area=float(math.pi * geometry.tip_radius_m**2),
         wind_e=_vector3(wind.constant_e),
         wind_ref_e=_vector3(wind.reference_e),
