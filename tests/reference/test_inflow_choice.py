@@ -146,4 +146,3 @@ def test_with_the_couple_the_two_inflows_nearly_tie(table):
         uniform = table["uniform, finite span, couple"][bname]["error"]
         assert abs(pp["moment"] - uniform["moment"]) < 0.03, bname
         assert abs(pp["force"] - uniform["force"]) < 0.003, bname
-
