@@ -484,7 +484,7 @@ def _element_sum_lag(p, vx, vy, vz, wx, wy, wz, inflow, sep, rate):
             else:
                 ft, fn = _linear_element(lin, s, sb, qd, vc, w)
             # ρΓ·dr = F_n/|V_c| (the normal force is ρΓ|V_c|·dr), the lift at the quarter chord
-            cpl = 0.75 * chord * fn / abs(vc) if vc != 0.0 else 0.0
+            cpl = 0.75 * chord * fn / abs(vc) if couple and vc != 0.0 else 0.0
         if couple:  # the spanwise flow's couple −t·ρ(u·e_s)·G·dr (docs/bet.md)
             k = cpl * (ux * ax + uy * ay + uz * az)
             mx -= k * tx
