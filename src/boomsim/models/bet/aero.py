@@ -190,7 +190,8 @@ def _element_sum_phased(p, vx, vy, vz, wx, wy, wz, inflow):
         work[2, i] = math.sqrt(vc * vc + w * w)
         work[3, i] = s
         work[4, i] = sg * elements[i, 11] + atan2(w, sg * vc)
-        work[9, i] = ux * elements[i, 13] + uy * elements[i, 14] + uz * elements[i, 15]
+        if couple:
+            work[9, i] = ux * elements[i, 13] + uy * elements[i, 14] + uz * elements[i, 15]
     for i in range(n):  # 2. the tables
         vc, w, u, s = work[0, i], work[1, i], work[2, i], work[3, i]
         chord = elements[i, 9]
@@ -252,7 +253,9 @@ def _element_sum_phased(p, vx, vy, vz, wx, wy, wz, inflow):
                 ft_x = qd * u * (cl * sg * w - cd * vc)
                 fn_x = qd * u * (cl * sg * vc + cd * w)
                 m_x = qd * u * u * chord * cm
-                cp_x = qd * u * chord * (0.75 * cl + cm)  # ρ·G·dr, the same in either flow
+                cp_x = 0.0
+                if couple:  # ρ·G·dr, the same in either flow
+                    cp_x = qd * u * chord * (0.75 * cl + cm)
                 if s == 1.0 or s == -1.0:
                     ft, fn, m_a, cpl = ft_x, fn_x, sg * m_x, cp_x
                 elif flow == 0:
@@ -457,7 +460,7 @@ def _element_sum_lag(p, vx, vy, vz, wx, wy, wz, inflow, sep, rate):
                     m_x = qd * u * u * chord * cm
                     # the spanwise flow's couple: ρ·G·dr, G = ½U·c²·(0.75·Cl + Cm) = Γ·(c − x_cp)
                     # with x_cp from the edge that meets the flow, the same in either flow
-                    cp_x = qd * u * chord * (0.75 * cl + cm)
+                    cp_x = qd * u * chord * (0.75 * cl + cm) if couple else 0.0
                     if s == 1.0 or s == -1.0:  # nose up seen from the trailing edge: −(t × nrm)
                         ft, fn, m_a, cpl = ft_x, fn_x, sg * m_x, cp_x
                     elif flow == 0:  # inside the band: both descriptions of one flow, blended
