@@ -130,15 +130,19 @@ def bet_params(b: Boomerang, option: str, n_elements: int = 40, lift_factor: flo
     ``lift_factor`` scales the section's lift (a diagnostic only, e.g. the lifting-line factor
     ``1/(1 + 2/A)`` of one arm's aspect ratio ``A``; not a model option).
     """
-    p = planform(b)
     theta = math.radians(b.pitch_deg)
     a = 2.0 * math.pi * lift_factor
     section = LinearSection(
         cl0_plus=a * theta, cla_plus_per_rad=a, k0=-1.0, ka=1.0, cd0=0.0, in_plane_lift=True
     )
-    geometry = discretize(p, n_elements, "midpoint")
+    return _packed(b, section, option, n_elements)
+
+
+def _packed(b: Boomerang, section, option: str, n_elements: int = 40):
+    """The boomerang's arms with ``section`` and the inflow ``option``, packed for the kernel."""
+    p = planform(b)
     return pack_params(
-        geometry,
+        discretize(p, n_elements, "midpoint"),
         mass_properties(p),
         section,
         Air(density_kgpm3=RHO),
@@ -231,8 +235,6 @@ def camber_bet_params(b: Boomerang, option: str, camber: float, moment_only: boo
     same seen from either edge, the pitch reverses), or with ``moment_only`` its section moment
     alone, ``Cm = −πh/c`` about the quarter chord of the edge that meets the flow in both flows
     (a table with no lift or drag). The two element sums add to the cambered plate's."""
-    p = planform(b)
-    geometry = discretize(p, 40, "midpoint")
     if moment_only:
         a = np.linspace(-math.pi, math.pi, 361)
         zero = np.zeros((1, a.size))
@@ -250,13 +252,7 @@ def camber_bet_params(b: Boomerang, option: str, camber: float, moment_only: boo
             cd0=0.0,
             in_plane_lift=True,
         )
-    return pack_params(
-        geometry,
-        mass_properties(p),
-        section,
-        Air(density_kgpm3=RHO),
-        options=BetOptions(**INFLOW_OPTIONS[option]),
-    )
+    return _packed(b, section, option)
 
 
 def camber_increments(reference: dict, option: str) -> list[dict]:
