@@ -96,10 +96,10 @@ def _print_presets(rows: dict) -> None:
         if row["returning_throw"]:
             model = row.get("returning_throw_model") or {}
             settings = [f"{key} = {str(value).lower()}" for key, value in model.items()]
-            listed = " and ".join(
-                [", ".join(settings[:-1]), settings[-1]] if settings[1:] else settings
-            )
-            with_model = f", with {listed}" if settings else ""
+            with_model = ""
+            if settings:  # "a", "a and b", "a, b and c"
+                head = ", ".join(settings[:-1])
+                with_model = f", with {head + ' and ' if head else ''}{settings[-1]}"
             out.print(
                 f"  known 6-DOF return: {throw_words(row['returning_throw'])}{with_model}"
                 f" (boomsim fly --preset {name} --known-throw)",
