@@ -48,6 +48,11 @@ class Model(_Node):
         True,
         description="6-DOF: each arm's lifting-line lift loss and induced drag (default on)",
     )
+    span_loading: Literal["lifting-line", "elliptic"] = Field(
+        "lifting-line",
+        description="6-DOF finite span: each arm's lifting line solved along its span "
+        "(default: docs/validation-aero.md) or one elliptic-loading factor per arm",
+    )
     spanwise_couple: bool = Field(
         True,
         description="6-DOF: the couple of the flow along each arm's span on its chordwise "

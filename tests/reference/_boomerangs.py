@@ -70,6 +70,27 @@ INFLOW_OPTIONS = {
     "pitt-peters, finite span, couple": dict(
         induced_inflow=True, inflow_gradient=True, finite_span=True, spanwise_couple=True
     ),
+    # and each arm's lifting line solved along its span (docs/bet.md, "Finite span of the arms")
+    "uniform, lifting line, couple": dict(
+        induced_inflow=True,
+        inflow_gradient=False,
+        finite_span=True,
+        spanwise_couple=True,
+        span_loading="lifting-line",
+    ),
+    "pitt-peters, lifting line, couple": dict(
+        induced_inflow=True,
+        inflow_gradient=True,
+        finite_span=True,
+        spanwise_couple=True,
+        span_loading="lifting-line",
+    ),
+    "pitt-peters, lifting line": dict(
+        induced_inflow=True, inflow_gradient=True, finite_span=True, span_loading="lifting-line"
+    ),
+    "none, lifting line": dict(
+        induced_inflow=False, inflow_gradient=False, finite_span=True, span_loading="lifting-line"
+    ),
 }
 
 #: Loads compared: disc-frame force and moment components (X back, Y advancing, Z normal).

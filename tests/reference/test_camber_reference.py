@@ -19,7 +19,8 @@ import _boomerangs as B
 import pytest
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "aero_reference" / "uvlm_camber.json"
-DEFAULT = "pitt-peters, finite span, couple"
+DEFAULT = "pitt-peters, lifting line, couple"
+NO_COUPLE = "pitt-peters, lifting line"
 
 
 @pytest.fixture(scope="module")
@@ -29,7 +30,7 @@ def reference():
 
 @pytest.fixture(scope="module")
 def increments(reference):
-    return {o: B.camber_increments(reference, o) for o in (DEFAULT, "pitt-peters, finite span")}
+    return {o: B.camber_increments(reference, o) for o in (DEFAULT, NO_COUPLE)}
 
 
 def test_reference_holds_the_states(reference):
@@ -40,26 +41,23 @@ def test_reference_holds_the_states(reference):
 
 
 def test_camber_lift_and_roll_follow_the_lattice(increments):
-    """The lift that camber adds agrees with the lattice's within 16 % at every state (measured:
-    −15 % … +5 %), the rolling moment it adds within 30 % (measured +10 … +29 %: the element
-    sum's roll is 15–25 % strong for flat plates as well)."""
+    """The lift that camber adds agrees with the lattice's within 18 % at every state (measured:
+    −16.5 % … +2 %), the rolling moment it adds within 18 % (measured −0.5 … +16 %; with one
+    elliptic factor per arm it was +10 … +29 %, as for flat plates)."""
     for row in increments[DEFAULT]:
         lat, bet = row["lattice"], row["bet"]
-        assert bet["lift"] / lat["lift"] == pytest.approx(1.0, abs=0.16)
-        assert bet["roll"] / lat["roll"] == pytest.approx(1.0, abs=0.30)
+        assert bet["lift"] / lat["lift"] == pytest.approx(1.0, abs=0.18)
+        assert bet["roll"] / lat["roll"] == pytest.approx(1.0, abs=0.18)
 
 
 def test_section_moment_is_offset_by_the_cambers_lift_in_both(increments):
     """The camber's section moment alone would take 0.015–0.030 N·m off the disc's pitching
     moment (the element sum's Cm part); in the lattice the camber changes the pitch by
     −0.0015 … +0.017 N·m, and with the spanwise couple the element sum's change is within
-    0.008 N·m of the lattice's at every state (measured 0.0077 at most). Without the couple it
-    misses by up to 0.012 N·m (μ = 1, 0°: +0.004 against +0.016)."""
+    0.0105 N·m of the lattice's at every state (measured 0.0094 at most). Without the couple it
+    misses by up to 0.0136 N·m."""
     for row in increments[DEFAULT]:
         assert row["bet_moment"]["pitch"] < -0.014
-        assert abs(row["bet"]["pitch"] - row["lattice"]["pitch"]) < 0.008
-    worst = max(
-        abs(r["bet"]["pitch"] - r["lattice"]["pitch"])
-        for r in increments["pitt-peters, finite span"]
-    )
-    assert worst > 0.011
+        assert abs(row["bet"]["pitch"] - row["lattice"]["pitch"]) < 0.0105
+    worst = max(abs(r["bet"]["pitch"] - r["lattice"]["pitch"]) for r in increments[NO_COUPLE])
+    assert worst > 0.012

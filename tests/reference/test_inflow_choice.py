@@ -19,19 +19,22 @@ import pytest
 DATA = Path(__file__).resolve().parents[1] / "data" / "aero_reference" / "uvlm_reference.json"
 
 #: The option docs/validation-aero.md recommends (the model's default), and the bounds on its
-#: errors: the measured 0.05/0.06 (lift), 0.28/0.18 (H force), 0.14/0.21 (roll), 0.29/0.21
-#: (pitch), 0.29/0.20 (spin torque), 0.048/0.060 (force vector), 0.171/0.213 (moment vector)
-#: for the two-/tri-blader, each bound about 10–20 % above the larger of the two.
-RECOMMENDED = "pitt-peters, finite span, couple"
+#: errors: the measured 0.016/0.029 (lift), 0.090/0.126 (H force), 0.045/0.120 (roll),
+#: 0.272/0.158 (pitch), 0.380/0.270 (spin torque), 0.017/0.030 (force vector), 0.115/0.127
+#: (moment vector) for the two-/tri-blader, each bound about 10–20 % above the larger of the two.
+RECOMMENDED = "pitt-peters, lifting line, couple"
 BOUNDS = {
-    "lift": 0.07,
-    "h_force": 0.32,
-    "roll": 0.24,
-    "pitch": 0.34,
-    "spin_torque": 0.33,
-    "force": 0.07,
-    "moment": 0.24,
+    "lift": 0.035,
+    "h_force": 0.15,
+    "roll": 0.14,
+    "pitch": 0.31,
+    "spin_torque": 0.44,
+    "force": 0.035,
+    "moment": 0.15,
 }
+
+#: The previous default: one elliptic-loading factor per arm.
+ELLIPTIC = "pitt-peters, finite span, couple"
 
 
 @pytest.fixture(scope="module")
@@ -129,7 +132,7 @@ def test_spanwise_couple_brings_the_pitch_closer_and_nothing_else_moves(table):
     so every other load's error moves by under 0.005."""
     for bname in B.BOOMERANGS:
         before = table["pitt-peters, finite span"][bname]["error"]
-        after = table[RECOMMENDED][bname]["error"]
+        after = table[ELLIPTIC][bname]["error"]
         assert after["pitch"] < 0.65 * before["pitch"], bname
         assert after["moment"] < 0.9 * before["moment"], bname
         for load in ("lift", "h_force", "side_force", "roll", "spin_torque", "force"):
@@ -142,7 +145,7 @@ def test_with_the_couple_the_two_inflows_nearly_tie(table):
     0.213 for the tri-blader) and equal in the force's: the comparison no longer separates them,
     and the default keeps the gradient (docs/validation-aero.md)."""
     for bname in B.BOOMERANGS:
-        pp = table[RECOMMENDED][bname]["error"]
+        pp = table[ELLIPTIC][bname]["error"]
         uniform = table["uniform, finite span, couple"][bname]["error"]
         assert abs(pp["moment"] - uniform["moment"]) < 0.03, bname
         assert abs(pp["force"] - uniform["force"]) < 0.003, bname

@@ -95,7 +95,10 @@ def _print_presets(rows: dict) -> None:
         out.print(f"{name}: {row['description']}{idealised}", soft_wrap=True)
         if row["returning_throw"]:
             model = row.get("returning_throw_model") or {}
-            settings = [f"{key} = {str(value).lower()}" for key, value in model.items()]
+            settings = [
+                f'{key} = "{value}"' if isinstance(value, str) else f"{key} = {str(value).lower()}"
+                for key, value in model.items()
+            ]
             with_model = ""
             if settings:  # "a", "a and b", "a, b and c"
                 head = ", ".join(settings[:-1])

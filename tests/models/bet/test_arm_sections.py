@@ -107,7 +107,7 @@ def test_one_section_params_are_the_one_section_tables():
 def _with_section(params, geometry, config, section):
     """``params`` with the tables (and element table) that ``section`` gives (the element
     table's lifting-line columns as ``params`` has them)."""
-    options = BetOptions(finite_span=params.finite_span)
+    options = BetOptions(finite_span=params.finite_span, span_loading=config.model.span_loading)
     own = pack_params(geometry, _mass(config), section, options=options)
     return params._replace(elements=own.elements, polars=own.polars, log_re=own.log_re)
 
@@ -290,25 +290,31 @@ def test_the_paper_model_says_it_ignores_per_arm_sections():
     assert any("boomerang.arms[1].section" in w for w in flight.warnings)
 
 
+EXAMPLE_FILE = EXAMPLES / "classic-two-blader.toml"
+
+
 def _example(arm0_section):
-    data = tomllib.loads((EXAMPLES / "classic-two-blader.toml").read_text())
+    data = tomllib.loads(EXAMPLE_FILE.read_text())
     data["boomerang"]["arms"][0]["section"] = arm0_section
     return simulate(config_from_dict(data))
 
 
-def test_the_documented_example_returns():
-    """docs/planform.md: the classic two-blader with a symmetric NACA 0012 first arm turns back
-    (a regression pin of the documented numbers, 2.3 m, 7.1 s, 31.8 m, to their rounding: the
-    flight gives 2.292, 7.071, 31.821, and its launch speed moved by ±1 to ±16 units in the last
-    place moves them by at most 5.4e-12, so another machine's rounding stays far inside); and
-    thin-airfoil theory sees only the camber line, so a flat plate flies it to the last bit (an
-    oracle: the two symmetric sections have the same thin-airfoil polars)."""
+def test_the_documented_example_flies_wider():
+    """docs/planform.md: the classic two-blader with a symmetric NACA 0012 first arm lifts less
+    and flies wider than the example as shipped (43.0 m against 33.1 m) and does not turn back:
+    it lands 13.3 m away after 9.8 s (a regression pin of the documented numbers to their
+    rounding: the flight gives 13.292, 9.807, 43.023, and its launch speed moved by ±1 to ±16
+    units in the last place moves them by at most 3.7e-4, so another machine's rounding stays
+    inside); and thin-airfoil theory sees only the camber line, so a flat plate flies it to the
+    last bit (an oracle: the two symmetric sections have the same thin-airfoil polars)."""
     naca, plate = _example("naca0012"), _example("flat-plate")
+    shipped = simulate(config_from_dict(tomllib.loads(EXAMPLE_FILE.read_text()))).summary()
     s = naca.summary()
-    assert s["returned"] is True
-    assert s["miss_distance_m"] == pytest.approx(2.3, abs=0.05)
-    assert s["flight_time_s"] == pytest.approx(7.1, abs=0.05)
-    assert s["max_range_m"] == pytest.approx(31.8, abs=0.05)
+    assert s["returned"] is False and shipped["returned"] is True
+    assert s["max_range_m"] > shipped["max_range_m"] + 5.0
+    assert s["miss_distance_m"] == pytest.approx(13.3, abs=0.05)
+    assert s["flight_time_s"] == pytest.approx(9.8, abs=0.05)
+    assert s["max_range_m"] == pytest.approx(43.0, abs=0.05)
     assert np.array_equal(naca.state, plate.state)
 
 

@@ -1,5 +1,14 @@
 """Each arm's finite span as a lifting line (``model.finite_span``; docs/bet.md, "Finite span of
-the arms"): the element table's columns 18 and 19."""
+the arms"): the element table's columns 18 and 19.
+
+Two loadings (``model.span_loading``):
+
+* ``"elliptic"``: Prandtl's result for an elliptic loading, one factor for the whole arm;
+* ``"lifting-line"`` (the config's default): Prandtl's lifting-line equation solved once for
+  each arm, with its own chord distribution and both ends free, in the onset flow of the spin
+  (the chordwise component of ``ω × r``, the revolution mean of the arm's onset speed); each
+  element keeps the local ratio of the arm's circulation to the strip theory's.
+"""
 
 from __future__ import annotations
 
@@ -9,11 +18,25 @@ import numpy as np
 
 from boomsim.geometry.elements import ElementGeometry
 
-__all__ = ["TABLE_LIFT_SLOPE", "arm_aspect_ratios", "lifting_line_columns"]
+__all__ = [
+    "LIFTING_LINE_PANELS",
+    "SPAN_LOADINGS",
+    "TABLE_LIFT_SLOPE",
+    "arm_aspect_ratios",
+    "lifting_line_columns",
+    "lifting_line_ratio",
+]
 
 #: Lift slope a₀ [1/rad] of a tabulated section in the lifting-line factor (thin-airfoil 2π;
 #: a linear section uses its own Clα+).
 TABLE_LIFT_SLOPE = 2.0 * math.pi
+
+#: The loadings of ``model.span_loading`` (module docstring).
+SPAN_LOADINGS = ("lifting-line", "elliptic")
+
+#: Horseshoe vortices of the discrete lifting line along one arm (cosine spacing): a rectangular
+#: wing's lift is within 1e-4 of Glauert's series solution at 160 (tested).
+LIFTING_LINE_PANELS = 160
 
 
 def arm_aspect_ratios(geometry: ElementGeometry) -> np.ndarray:
@@ -29,16 +52,120 @@ def arm_aspect_ratios(geometry: ElementGeometry) -> np.ndarray:
     return span * span / area
 
 
-def lifting_line_columns(geometry: ElementGeometry, lift_slope: float, on: bool) -> np.ndarray:
-    """Columns 18, 19 of the element table (n, 2): ``k = 1/(πA)`` and ``f = 1/(1 + a₀·k)`` of
-    each element's arm (``A`` from :func:`arm_aspect_ratios`); ``(0, 1)`` when ``on`` is False.
+def lifting_line_ratio(
+    span: float,
+    chord,
+    onset,
+    lift_slope: float,
+    stations: np.ndarray,
+    n_panels: int = LIFTING_LINE_PANELS,
+) -> np.ndarray:
+    """``Γ/Γ_2D`` of a straight lifting line ``0 ≤ y ≤ span`` with both ends free, at ``stations``.
 
-    Prandtl's lifting line for an elliptic loading: an arm of aspect ratio ``A`` sees the induced
-    angle ``α_i = Cl/(πA)``, so the lift of a section of slope ``a₀`` falls to ``f`` of the
-    two-dimensional value and tilts back by ``α_i``, a drag ``Cl·α_i = k·Cl²`` (docs/bet.md).
+    Prandtl's equation ``Γ(y) = ½·a₀·c(y)·(U(y)·α − w(y))``, ``w`` the downwash of the trailing
+    vorticity ``−dΓ/dy``, at uniform incidence ``α`` (the ratio does not depend on it), against the
+    strip theory's ``Γ_2D = ½·a₀·c·U·α``. ``chord(y)``, ``onset(y)``: callables on arrays [m,
+    m/s]. Discrete: ``n_panels`` horseshoe vortices on the cosine grid ``y = ½b(1 − cos θ)``,
+    each with its bound segment on a panel and its trailing legs at the panel's ends, the
+    downwash taken at the panel's middle in ``θ`` (with this collocation an elliptic wing's
+    ratio is exact to 5e-6 at 160 panels, and a rectangular wing's lift converges as 1/n² to
+    Glauert's series solution; tested); the ratio is interpolated linearly to ``stations`` (the
+    end panels' collocation points hold it beyond).
+    """
+    theta = np.linspace(0.0, math.pi, n_panels + 1)
+    edges = 0.5 * span * (1.0 - np.cos(theta))
+    mid = 0.5 * span * (1.0 - np.cos(0.5 * (theta[:-1] + theta[1:])))
+    # downwash at mid[i] of a unit horseshoe on panel j: legs at edges[j] (+) and edges[j+1] (−)
+    influence = (1.0 / (4.0 * math.pi)) * (
+        1.0 / (mid[:, None] - edges[None, :-1]) - 1.0 / (mid[:, None] - edges[None, 1:])
+    )
+    half_slope_chord = 0.5 * lift_slope * np.asarray(chord(mid), dtype=float)
+    strip = half_slope_chord * np.asarray(onset(mid), dtype=float)
+    gamma = np.linalg.solve(np.eye(n_panels) + half_slope_chord[:, None] * influence, strip)
+    ratio = np.divide(gamma, strip, out=np.ones_like(gamma), where=strip != 0.0)
+    return np.interp(stations, mid, ratio)
+
+
+def lifting_line_columns(
+    geometry: ElementGeometry, lift_slope: float, on: bool, loading: str = "elliptic"
+) -> np.ndarray:
+    """Columns 18, 19 of the element table (n, 2): the induced-angle factor ``k`` and the lift
+    factor ``f`` of each element; ``(0, 1)`` when ``on`` is False.
+
+    ``loading = "elliptic"``: Prandtl's lifting line for an elliptic loading, an arm of aspect
+    ratio ``A`` (:func:`arm_aspect_ratios`) sees the induced angle ``α_i = Cl/(πA)``, so the
+    lift of a section of slope ``a₀`` falls to ``f = 1/(1 + a₀·k)`` of the two-dimensional value
+    and tilts back by ``α_i``, a drag ``Cl·α_i = k·Cl²``, ``k = 1/(πA)``.
+
+    ``loading = "lifting-line"``: each arm's lifting-line equation solved in the spin's onset
+    flow (:func:`lifting_line_ratio`, ``U`` the chordwise component of ``ẑ × r`` at each element,
+    interpolated linearly along the arm), ``f`` the local ratio ``Γ/Γ_2D`` and
+    ``k = (1 − f)/(f·a₀)``, so that the induced angle ``α_i = (1 − f)·α`` and the induced drag
+    ``Cl·α_i = k·Cl²`` hold locally; the elliptic values where the loading is elliptic (tested).
     """
     n = geometry.dr.size
     if not on:
         return np.column_stack([np.zeros(n), np.ones(n)])
-    k = 1.0 / (math.pi * arm_aspect_ratios(geometry))[geometry.arm]
-    return np.column_stack([k, 1.0 / (1.0 + lift_slope * k)])
+    if loading == "elliptic":
+        k = 1.0 / (math.pi * arm_aspect_ratios(geometry))[geometry.arm]
+        return np.column_stack([k, 1.0 / (1.0 + lift_slope * k)])
+    if loading != "lifting-line":
+        raise ValueError(f"span loading must be one of {SPAN_LOADINGS}, got {loading!r}")
+    f = np.ones(n)
+    for arm in range(int(geometry.arm.max()) + 1):
+        idx = np.flatnonzero(geometry.arm == arm)
+        f[idx] = _arm_ratio(geometry, idx, lift_slope)
+    f = np.clip(f, 1e-3, 1.0)
+    return np.column_stack([(1.0 - f) / (f * lift_slope), f])
+
+
+def _arm_ratio(geometry: ElementGeometry, idx: np.ndarray, lift_slope: float) -> np.ndarray:
+    """``Γ/Γ_2D`` of the lifting line at the elements ``idx`` of one arm, in the spin's onset flow.
+
+    Gauss stations take the ratio at each station (the quadrature integrates it); equal
+    intervals (the midpoint rule) take each interval's share of the arm's lift, the ratio
+    averaged over the interval with the weight ``Γ_2D ∝ c·U``.
+    """
+    dr = geometry.dr[idx]
+    stations = _span_stations(geometry.r_b[idx], dr)
+    t, r = geometry.t_b[idx], geometry.r_b[idx]
+    chord = _along(stations, geometry.chord[idx])
+    speed = _along(stations, np.abs(r[:, 0] * t[:, 1] - r[:, 1] * t[:, 0]))  # |(ẑ × r)·t|
+    span = float(np.sum(dr))
+    if np.allclose(stations - 0.5 * dr, np.concatenate([[0.0], np.cumsum(dr)[:-1]])):
+        x, wq = np.polynomial.legendre.leggauss(8)
+        y = stations[:, None] + 0.5 * dr[:, None] * x[None, :]
+        points = np.concatenate([y.ravel(), stations])
+        ratio = lifting_line_ratio(span, chord, speed, lift_slope, points)
+        inner, at = ratio[: y.size].reshape(y.shape), ratio[y.size :]
+        weight = wq[None, :] * chord(y) * speed(y)
+        total = np.sum(weight, axis=1)
+        return np.divide(np.sum(weight * inner, axis=1), total, out=at, where=total > 0.0)
+    return lifting_line_ratio(span, chord, speed, lift_slope, stations)
+
+
+def _along(stations: np.ndarray, values: np.ndarray):
+    """``values`` at the ``stations`` as a function of the span coordinate: linear between them,
+    extrapolated linearly to the arm's ends (exact for a tapered straight arm's chord and a
+    radial arm's onset speed), never below zero."""
+    if values.size == 1:
+        return lambda y: np.full_like(y, max(float(values[0]), 0.0))
+    start = (values[1] - values[0]) / (stations[1] - stations[0])
+    end = (values[-1] - values[-2]) / (stations[-1] - stations[-2])
+
+    def fn(y):
+        out = np.interp(y, stations, values)
+        out = np.where(y < stations[0], values[0] + start * (y - stations[0]), out)
+        out = np.where(y > stations[-1], values[-1] + end * (y - stations[-1]), out)
+        return np.maximum(out, 0.0)
+
+    return fn
+
+
+def _span_stations(r: np.ndarray, dr: np.ndarray) -> np.ndarray:
+    """Span coordinate of an arm's elements from its root end [m]: the distance along the chain
+    of element midpoints, centred in the arm's length ``Σ dr`` (midpoint and Gauss stations are
+    both symmetric about the arm's middle)."""
+    step = np.linalg.norm(np.diff(r, axis=0), axis=1)
+    chain = np.concatenate([[0.0], np.cumsum(step)])
+    return chain + 0.5 * (float(np.sum(dr)) - chain[-1])

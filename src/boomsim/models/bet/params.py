@@ -252,9 +252,14 @@ class BetOptions:
         secant through the loads at ``v_0 = 0`` and at the first iterate (two element sums;
         docs/bet.md, "Speed").
     finite_span : bool
-        Each arm's own trailing vortices as a lifting line of the arm's aspect ratio ``A``:
-        the section lift times ``f = 1/(1 + a₀/(πA))`` and the induced drag ``Cl²/(πA)``
-        (docs/bet.md, "Finite span of the arms"); off by default here, on in the config.
+        Each arm's own trailing vortices as a lifting line: each element's section lift times
+        a factor ``f`` and an induced drag ``k·Cl²`` (docs/bet.md, "Finite span of the arms");
+        off by default here, on in the config.
+    span_loading : {"elliptic", "lifting-line"}
+        With ``finite_span``: ``"elliptic"`` (default here), one factor per arm from its aspect
+        ratio ``A``, ``f = 1/(1 + a₀/(πA))``, ``k = 1/(πA)``; ``"lifting-line"`` (the config's
+        default), each arm's lifting-line equation solved in the spin's onset flow, ``f`` and
+        ``k`` per element (:func:`~boomsim.models.bet.lifting_line.lifting_line_columns`).
     separation_lag_chords : float
         Dynamic stall: each element's separation point lags its static value with
         ``τ = A·c/U`` for ``A`` > 0 (:mod:`boomsim.models.bet.separation`); 0 (default) flies
@@ -276,6 +281,7 @@ class BetOptions:
     inflow_solver: str = "fixed-point"
     separation_lag_chords: float = 0.0
     spanwise_couple: bool = False
+    span_loading: str = "elliptic"
 
 
 #: The linear constants packed with a tabulated section (which does not read them).
@@ -388,7 +394,7 @@ def pack_params(
     polars, log_re, ranges = _kernel_tables(section, geometry)
     inertia = np.ascontiguousarray(mass_props.inertia_b, dtype=float)
     slope = linear.cla_plus_per_rad if isinstance(section, LinearSection) else TABLE_LIFT_SLOPE
-    lifting_line = lifting_line_columns(geometry, slope, options.finite_span)
+    lifting_line = lifting_line_columns(geometry, slope, options.finite_span, options.span_loading)
     return Params(
         elements=_element_table(geometry, ranges, lifting_line),
         inertia_b=inertia,
