@@ -102,6 +102,9 @@ def lifting_line_columns(
     interpolated linearly along the arm), ``f`` the local ratio ``Γ/Γ_2D`` and
     ``k = (1 − f)/(f·a₀)``, so that the induced angle ``α_i = (1 − f)·α`` and the induced drag
     ``Cl·α_i = k·Cl²`` hold locally; the elliptic values where the loading is elliptic (tested).
+    ``f`` is held within [0.001, 1]: at the root of an arm that starts at the spin axis the strip
+    load vanishes and the lifting line gives an upwash there (``f`` = 1.6 at the first of six Gauss
+    stations of a radial arm from the centre), which is left out, as its load is nearly nil.
     """
     n = geometry.dr.size
     if not on:
