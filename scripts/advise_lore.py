@@ -37,9 +37,10 @@ def tip_weights(config, mass_kg):
 
 
 #: The throw the table is flown from: the example's throw before the arms' finite span became
-#: the default (docs/advise.md), a thrower's 14 rev/s. Under the default model it lands 21 m
-#: out, so the table shows what each change does to a flight that does not come back; the
-#: example file's own throw (24.8 rev/s) returns.
+#: the default (docs/advise.md), a thrower's 14 rev/s. Under the default model (each arm's
+#: lifting line along its span, since b3be14b) it lands 13.2 m from the thrower, so the table
+#: shows what each change does to a flight that does not come back; the example file's own
+#: throw (25.0 rev/s) returns.
 LORE_THROW = {
     "throw.speed_mps": 27.8,
     "throw.spin_hz": 14.0,
