@@ -17,6 +17,7 @@ import math
 import numpy as np
 
 from boomsim.geometry.elements import ElementGeometry
+from boomsim.numerics.jit import jit
 
 __all__ = [
     "LIFTING_LINE_PANELS",
@@ -75,15 +76,50 @@ def lifting_line_ratio(
     theta = np.linspace(0.0, math.pi, n_panels + 1)
     edges = 0.5 * span * (1.0 - np.cos(theta))
     mid = 0.5 * span * (1.0 - np.cos(0.5 * (theta[:-1] + theta[1:])))
-    # downwash at mid[i] of a unit horseshoe on panel j: legs at edges[j] (+) and edges[j+1] (−)
-    influence = (1.0 / (4.0 * math.pi)) * (
-        1.0 / (mid[:, None] - edges[None, :-1]) - 1.0 / (mid[:, None] - edges[None, 1:])
-    )
     half_slope_chord = 0.5 * lift_slope * np.asarray(chord(mid), dtype=float)
     strip = half_slope_chord * np.asarray(onset(mid), dtype=float)
-    gamma = np.linalg.solve(np.eye(n_panels) + half_slope_chord[:, None] * influence, strip)
+    gamma = _solve_lifting_line(edges, mid, half_slope_chord, strip)
     ratio = np.divide(gamma, strip, out=np.ones_like(gamma), where=strip != 0.0)
     return np.interp(stations, mid, ratio)
+
+
+@jit
+def _solve_lifting_line(edges, mid, half_slope_chord, strip):
+    """``Γ`` of ``(I + diag(½a₀c)·W)·Γ = Γ_2D``, ``W[i, j]`` the downwash at ``mid[i]`` of a unit
+    horseshoe on panel ``j`` (legs at ``edges[j]``, +, and ``edges[j + 1]``, −), by Gaussian
+    elimination with partial pivoting.
+
+    Compiled, not ``numpy.linalg.solve``: LAPACK's threads, called from the studies' pool of
+    threads on a busy machine, made one 160-panel solve take 0.2 s instead of 2 ms.
+    """
+    n = mid.size
+    a = np.empty((n, n + 1))
+    for i in range(n):
+        for j in range(n):
+            w = (1.0 / (mid[i] - edges[j]) - 1.0 / (mid[i] - edges[j + 1])) / (4.0 * math.pi)
+            a[i, j] = half_slope_chord[i] * w
+        a[i, i] += 1.0
+        a[i, n] = strip[i]
+    for k in range(n):
+        p = k
+        for i in range(k + 1, n):
+            if abs(a[i, k]) > abs(a[p, k]):
+                p = i
+        if p != k:
+            for j in range(k, n + 1):
+                a[k, j], a[p, j] = a[p, j], a[k, j]
+        for i in range(k + 1, n):
+            f = a[i, k] / a[k, k]
+            if f != 0.0:
+                for j in range(k + 1, n + 1):
+                    a[i, j] -= f * a[k, j]
+    gamma = np.empty(n)
+    for i in range(n - 1, -1, -1):
+        acc = a[i, n]
+        for j in range(i + 1, n):
+            acc -= a[i, j] * gamma[j]
+        gamma[i] = acc / a[i, i]
+    return gamma
 
 
 def lifting_line_columns(
