@@ -30,3 +30,15 @@ def test_a_file_name_is_that_file(tmp_path):
     result = _show(str(target))
     assert result.exit_code == 0, result.output
     assert target.is_file() and str(target) in result.stderr
+
+
+def test_a_new_name_without_a_suffix_is_made_a_folder(tmp_path):
+    """``--out show/`` where show/ does not exist yet: the folder is made and the drawing is
+    planform.png inside it (before, matplotlib wrote show.png and the message named "show")."""
+    for name in ("show/", "show2"):
+        result = _show(str(tmp_path / name))
+        folder = tmp_path / name.rstrip("/")
+        assert result.exit_code == 0, result.output
+        assert (folder / "planform.png").is_file()
+        assert not (tmp_path / f"{name.rstrip('/')}.png").exists()
+        assert str(folder / "planform.png") in result.stderr

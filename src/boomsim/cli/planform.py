@@ -182,7 +182,9 @@ def show_command(
     out_path: Annotated[
         Path | None,
         typer.Option(
-            "--out", help="Draw the planform into this PNG (SVG, PDF), or planform.png in a folder."
+            "--out",
+            help="Draw the planform into this PNG (SVG, PDF), or planform.png in a folder (a new "
+            "name without a suffix is made a folder).",
         ),
     ] = None,
     json_out: Annotated[
@@ -197,7 +199,12 @@ def show_command(
     if out_path is not None:
         from boomsim.plotting.planform import save_planform_plot
 
-        path = out_path / "planform.png" if out_path.is_dir() else out_path  # a folder: inside
+        # a folder gets planform.png inside; so does a new name without a suffix (`--out show/`:
+        # the shell's trailing slash does not survive as a Path), made as a folder
+        folder = out_path.is_dir() or (not out_path.exists() and not out_path.suffix)
+        path = out_path / "planform.png" if folder else out_path
+        if folder:
+            out_path.mkdir(parents=True, exist_ok=True)
         save_planform_plot(report, path)
         wrote([path])
     if json_out:
