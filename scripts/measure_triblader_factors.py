@@ -21,6 +21,12 @@ throws of the grid :data:`GRID` (20/24/28 m/s × 8/10.5/13 rev/s × layover 10/2
 ``--dynamic-stall`` flies instead the standard and ``vassberg-2012`` sections without and with
 dynamic stall's separation lag (``model.dynamic_stall``, A = 1.5 and 4; docs/bet.md).
 
+``--rotational-augmentation`` flies instead the ``vassberg-2012`` table with Snel's (1994) stall
+delay of rotating blades, ``Cl → Cl + F·(Cl_inv − Cl)`` with ``F = 3·(c/r)²`` and ``Cl_inv`` the
+fit's linear lift, applied over |α| ≤ 25° in both flows with one ``F`` for the whole boomerang,
+that of the 3/4 and of the 1/2 tip radius (a diagnostic of its size, not a model option: the
+correction belongs to each element's own c/r).
+
 It prints, per variant, how many throws turned back (the ``returned`` event), how many were
 caught (returned within 2 m after at least 3 s), the longest and the median flight, and the nearest
 miss (where a throw that did not turn back ended, or where one that did came nearest). About
@@ -90,6 +96,52 @@ def table(changes: dict[str, float], path: Path) -> Path:
         published.POLAR_PRESETS.update(saved)
     path.write_text(_drop_re_column(text))
     return path
+
+
+def snel_table(factor: float, path: Path) -> Path:
+    """The ``vassberg-2012`` table with ``Cl + factor·(Cl_inv − Cl)`` over |α| ≤ 25° (Snel's
+    rotational augmentation with one ``factor = 3·(c/r)²``), written to ``path``."""
+    import io
+
+    import pandas as pd
+
+    from boomsim.airfoil import published
+
+    fit = published.VASSBERG_2012
+    text = table({}, path).read_text().splitlines()
+    head = [line for line in text if line.startswith("#")]
+    df = pd.read_csv(io.StringIO("\n".join(line for line in text if not line.startswith("#"))))
+    a = np.radians(df["alpha_deg"].to_numpy())
+    forward = df["flow"].to_numpy() == "forward"
+    inv = np.where(
+        forward,
+        fit.cl0 + fit.cla_per_rad * a,
+        fit.k0 * fit.cl0 + fit.ka * fit.cla_per_rad * a,
+    )
+    on = np.abs(df["alpha_deg"].to_numpy()) <= 25.0
+    cl = df["cl"].to_numpy()
+    df["cl"] = np.where(on, cl + factor * (inv - cl), cl)
+    path.write_text("\n".join(head) + "\n" + df.to_csv(index=False))
+    return path
+
+
+def rotational_augmentation(preset: str) -> int:
+    """Snel's stall delay at two representative radii (docs/validation.md, "Rotational
+    augmentation")."""
+    from boomsim.presets import preset_boomerang
+
+    boomerang = preset_boomerang(preset)
+    radius, chord = boomerang["radius_m"], boomerang["chord_m"]
+    print(f"{preset}: {len(throws())} throws per row")
+    print("| F = 3·(c/r)² at | F | turned | caught | longest | median | nearest miss |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
+    with tempfile.TemporaryDirectory() as tmp:
+        for name, fraction in (("none", None), ("3/4 tip radius", 0.75), ("1/2 tip radius", 0.5)):
+            factor = 0.0 if fraction is None else 3.0 * (chord / (fraction * radius)) ** 2
+            csv = snel_table(factor, Path(tmp) / f"snel-{factor:.3f}.csv")
+            row = fly_grid(preset, {"section.name": "standard", "section.source": str(csv)})
+            print(f"| {name} | {factor:.3f} | {_row(row)}", flush=True)
+    return 0
 
 
 def throws() -> list[dict[str, float]]:
@@ -177,9 +229,16 @@ def main(argv: list[str]) -> int:
         help="instead: the standard and vassberg-2012 sections, static and with the separation "
         "lag (model.dynamic_stall) at A = 1.5 and 4",
     )
+    parser.add_argument(
+        "--rotational-augmentation",
+        action="store_true",
+        help="instead: the vassberg-2012 table with Snel's stall delay at 3/4 and 1/2 tip radius",
+    )
     args = parser.parse_args(argv)
     if args.dynamic_stall:
         return dynamic_stall(args.preset)
+    if args.rotational_augmentation:
+        return rotational_augmentation(args.preset)
     chosen = variants()
     if args.only:
         chosen = {k: v for k, v in chosen.items() if k in args.only.split(",")}
