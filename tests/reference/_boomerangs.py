@@ -54,6 +54,9 @@ BOOMERANGS = {
     "tri-blader": Boomerang("tri-blader", "triblader-98g", 3, 0.208, 0.04, 5.0, 0.02, 0.0978),
 }
 
+#: Each arm's finite span as its lifting line solved along its span (the model's default).
+_LIFTING_LINE = dict(finite_span=True, span_loading="lifting-line")
+
 #: The blade-element model's inflow options compared (name → BetOptions fields).
 INFLOW_OPTIONS = {
     "none": dict(induced_inflow=False, inflow_gradient=False),
@@ -72,25 +75,12 @@ INFLOW_OPTIONS = {
     ),
     # and each arm's lifting line solved along its span (docs/bet.md, "Finite span of the arms")
     "uniform, lifting line, couple": dict(
-        induced_inflow=True,
-        inflow_gradient=False,
-        finite_span=True,
-        spanwise_couple=True,
-        span_loading="lifting-line",
+        induced_inflow=True, inflow_gradient=False, spanwise_couple=True, **_LIFTING_LINE
     ),
     "pitt-peters, lifting line, couple": dict(
-        induced_inflow=True,
-        inflow_gradient=True,
-        finite_span=True,
-        spanwise_couple=True,
-        span_loading="lifting-line",
+        induced_inflow=True, inflow_gradient=True, spanwise_couple=True, **_LIFTING_LINE
     ),
-    "pitt-peters, lifting line": dict(
-        induced_inflow=True, inflow_gradient=True, finite_span=True, span_loading="lifting-line"
-    ),
-    "none, lifting line": dict(
-        induced_inflow=False, inflow_gradient=False, finite_span=True, span_loading="lifting-line"
-    ),
+    "pitt-peters, lifting line": dict(induced_inflow=True, inflow_gradient=True, **_LIFTING_LINE),
 }
 
 #: Loads compared: disc-frame force and moment components (X back, Y advancing, Z normal).
