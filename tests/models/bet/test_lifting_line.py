@@ -185,3 +185,19 @@ def test_unknown_loading_is_refused():
     geometry, _ = _rotor(4)
     with pytest.raises(ValueError, match="span loading"):
         lifting_line_columns(geometry, A0, True, "parabolic")
+
+
+def test_the_config_default_flies_the_lifting_line_and_elliptic_stays_an_option():
+    """``model.span_loading``: the default packs each arm's lifting line (columns that vary along
+    the arm), ``"elliptic"`` the one factor per arm; anything else is refused naming the key."""
+    from boomsim import ConfigError, default_config, override
+    from boomsim.models.bet.model import _params
+
+    base = {"boomerang.preset": "triblader-98g", "model.name": "bet"}
+    default, _, _ = _params(override(default_config(), base))
+    elliptic, _, _ = _params(override(default_config(), {**base, "model.span_loading": "elliptic"}))
+    assert default_config().model.span_loading == "lifting-line"
+    f_default, f_elliptic = default.elements[:, 19], elliptic.elements[:, 19]
+    assert np.ptp(f_elliptic) == 0.0 and np.ptp(f_default) > 0.3
+    with pytest.raises(ConfigError, match="span_loading"):
+        override(default_config(), {**base, "model.span_loading": "parabolic"})
