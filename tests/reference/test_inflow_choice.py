@@ -149,3 +149,36 @@ def test_with_the_couple_the_two_inflows_nearly_tie(table):
         uniform = table["uniform, finite span, couple"][bname]["error"]
         assert abs(pp["moment"] - uniform["moment"]) < 0.03, bname
         assert abs(pp["force"] - uniform["force"]) < 0.003, bname
+
+
+def test_lifting_line_along_the_span_brings_the_loads_closer(table):
+    """Each arm's lifting line solved along its span (docs/bet.md, "Finite span of the arms")
+    instead of one elliptic factor per arm: the rolling moment's error falls by 44–68 %
+    (0.139 → 0.045, 0.213 → 0.120), the lift's by half or more (0.046 → 0.016, 0.059 → 0.029),
+    the H force's by a third to two thirds (0.281 → 0.090, 0.183 → 0.126), the pitch's by 6–25 %
+    and the moment vector's by 33–40 % (0.171 → 0.115, 0.213 → 0.127); the spin torque's grows
+    (0.290 → 0.380, 0.202 → 0.270: the lifting line's induced drag takes more spin off at
+    μ = 0.6 and 10° than the lattice does)."""
+    for bname in B.BOOMERANGS:
+        before = table[ELLIPTIC][bname]["error"]
+        after = table[RECOMMENDED][bname]["error"]
+        assert after["roll"] < 0.6 * before["roll"], bname
+        assert after["lift"] < 0.55 * before["lift"], bname
+        assert after["h_force"] < 0.75 * before["h_force"], bname
+        assert after["pitch"] < 0.97 * before["pitch"], bname
+        assert after["moment"] < 0.7 * before["moment"], bname
+        assert after["force"] < 0.55 * before["force"], bname
+        assert before["spin_torque"] < after["spin_torque"] < before["spin_torque"] + 0.1, bname
+
+
+def test_with_the_lifting_line_uniform_inflow_is_closer_for_the_two_blader_only(table):
+    """With the lifting line along the span, uniform inflow is closer in the moment vector for
+    the two-blader (0.074 against 0.115) and the gradient for the tri-blader (0.127 against
+    0.143); the forces tie (within 0.003). The default keeps the gradient: the tri-blader is the
+    case the fidelity work is about (docs/validation-aero.md)."""
+    uniform = {b: table["uniform, lifting line, couple"][b]["error"] for b in B.BOOMERANGS}
+    pp = {b: table[RECOMMENDED][b]["error"] for b in B.BOOMERANGS}
+    assert uniform["two-blader"]["moment"] < 0.7 * pp["two-blader"]["moment"]
+    assert pp["tri-blader"]["moment"] < 0.95 * uniform["tri-blader"]["moment"]
+    for bname in B.BOOMERANGS:
+        assert abs(pp[bname]["force"] - uniform[bname]["force"]) < 0.003, bname

@@ -302,9 +302,9 @@ def _example(arm0_section):
 def test_the_documented_example_flies_wider():
     """docs/planform.md: the classic two-blader with a symmetric NACA 0012 first arm lifts less
     and flies wider than the example as shipped (43.0 m against 33.1 m) and does not turn back:
-    it lands 13.3 m away after 9.8 s (a regression pin of the documented numbers to their
-    rounding: the flight gives 13.292, 9.807, 43.023, and its launch speed moved by ±1 to ±16
-    units in the last place moves them by at most 3.7e-4, so another machine's rounding stays
+    it lands 13.2 m away after 9.8 s (a regression pin of the documented numbers to their
+    rounding: the flight gives 13.186, 9.799, 42.989, and its launch speed moved by ±1 to ±16
+    units in the last place moves them by at most 1.7e-9, so another machine's rounding stays
     inside); and thin-airfoil theory sees only the camber line, so a flat plate flies it to the
     last bit (an oracle: the two symmetric sections have the same thin-airfoil polars)."""
     naca, plate = _example("naca0012"), _example("flat-plate")
@@ -312,7 +312,7 @@ def test_the_documented_example_flies_wider():
     s = naca.summary()
     assert s["returned"] is False and shipped["returned"] is True
     assert s["max_range_m"] > shipped["max_range_m"] + 5.0
-    assert s["miss_distance_m"] == pytest.approx(13.3, abs=0.05)
+    assert s["miss_distance_m"] == pytest.approx(13.2, abs=0.05)
     assert s["flight_time_s"] == pytest.approx(9.8, abs=0.05)
     assert s["max_range_m"] == pytest.approx(43.0, abs=0.05)
     assert np.array_equal(naca.state, plate.state)

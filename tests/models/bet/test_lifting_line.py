@@ -201,3 +201,44 @@ def test_the_config_default_flies_the_lifting_line_and_elliptic_stays_an_option(
     assert np.ptp(f_elliptic) == 0.0 and np.ptp(f_default) > 0.3
     with pytest.raises(ConfigError, match="span_loading"):
         override(default_config(), {**base, "model.span_loading": "parabolic"})
+
+
+def test_the_ratio_is_held_at_one_where_a_root_on_the_spin_axis_has_an_upwash():
+    """A radial arm from the spin axis: the lifting line's ratio at the first of six Gauss
+    stations is 1.625 (an upwash where the strip load vanishes); the columns hold it at f = 1,
+    k = 0, and leave the other stations as they are."""
+    arms = tuple(Arm(length_m=0.15, root_chord_m=0.04, azimuth_deg=a) for a in (0.0, 180.0))
+    planform = Planform(arms=arms, thickness_m=0.002, mass_kg=0.05)
+    geometry = discretize(planform, 6, "gauss")
+    on = geometry.arm == 0
+    r = np.hypot(geometry.r_b[on, 0], geometry.r_b[on, 1])
+    raw = lifting_line_ratio(0.15, lambda s: np.full_like(s, 0.04), lambda s: s, A0, r)
+    cols = lifting_line_columns(geometry, A0, True, "lifting-line")[on]
+    assert raw[0] == pytest.approx(1.625, abs=0.005) and np.all(raw[1:] < 1.0)
+    assert cols[0, 1] == 1.0 and cols[0, 0] == 0.0
+    np.testing.assert_allclose(cols[1:, 1], raw[1:], rtol=1e-12)
+
+
+def test_the_compiled_elimination_solves_what_numpy_solves():
+    """Oracle: numpy.linalg.solve (LAPACK) on systems of the lifting line's form whose chords
+    (signed, 0.02–0.3 m) and stations make the elimination pivot: the same solution to 1e-11
+    (measured 3.5e-13 at condition numbers up to 1e8)."""
+    from boomsim.models.bet.lifting_line import _solve_lifting_line
+
+    rng = np.random.default_rng(7)
+    pivoted = 0
+    for _ in range(40):
+        n = int(rng.integers(5, 40))
+        edges = np.sort(rng.uniform(0.0, 1.0, n + 1))
+        mid = 0.5 * (edges[:-1] + edges[1:]) + rng.uniform(-0.2, 0.2, n) * np.diff(edges)
+        scale = rng.uniform(0.02, 0.3, n) * rng.choice([-1.0, 1.0], n)
+        rhs = rng.normal(size=n)
+        w = (1.0 / (mid[:, None] - edges[None, :-1]) - 1.0 / (mid[:, None] - edges[None, 1:])) / (
+            4.0 * np.pi
+        )
+        a = np.eye(n) + scale[:, None] * w
+        expected = np.linalg.solve(a, rhs)
+        got = _solve_lifting_line(edges, mid, scale, rhs)
+        assert np.max(np.abs(got - expected)) <= 1e-11 * np.max(np.abs(expected))
+        pivoted += int(np.any(np.abs(np.diag(a)) < np.max(np.abs(a), axis=0)))
+    assert pivoted > 0  # some systems needed a row swap

@@ -25,9 +25,10 @@ class Params(NamedTuple):
     ``3:6`` unit chordwise vector to the leading edge ``t``, ``6:9`` unit section normal
     ``nrm``, ``9`` chord [m], ``10`` span length ``dr`` [m], ``11`` pitch [rad]; derived once:
     ``12`` ``½·C·dr`` [m²], ``13:16`` ``t × nrm`` (the spanwise unit vector); ``16``, ``17``
-    the element's section (below); ``18`` the induced-drag factor ``k = 1/(π·A)`` of the
-    element's arm and ``19`` its lifting-line lift factor ``f = 1/(1 + a₀·k)`` (``finite_span``;
-    docs/bet.md, "Finite span of the arms").
+    the element's section (below); ``18`` the element's induced-angle factor ``k`` and ``19`` its
+    lifting-line lift factor ``f`` (``finite_span``: each arm's lifting line along its span, or
+    ``k = 1/(π·A)``, ``f = 1/(1 + a₀·k)`` of the arm with the elliptic loading; docs/bet.md,
+    "Finite span of the arms").
 
     ``polars`` (K, 4, m): the section tables, rows incidence [rad, ascending over −π…π, one grid
     for every table], cl, cd, cm (about the quarter chord of the edge that meets the flow, nose

@@ -20,6 +20,7 @@ from boomsim.geometry.elements import ElementGeometry
 from boomsim.numerics.jit import jit
 
 __all__ = [
+    "INTERVAL_POINTS",
     "LIFTING_LINE_PANELS",
     "SPAN_LOADINGS",
     "TABLE_LIFT_SLOPE",
@@ -36,8 +37,12 @@ TABLE_LIFT_SLOPE = 2.0 * math.pi
 SPAN_LOADINGS = ("lifting-line", "elliptic")
 
 #: Horseshoe vortices of the discrete lifting line along one arm (cosine spacing): a rectangular
-#: wing's lift is within 1e-4 of Glauert's series solution at 160 (tested).
+#: wing's lift is 8e-5 off Glauert's series solution at 160 (tested to 1.5e-4).
 LIFTING_LINE_PANELS = 160
+
+#: Gauss–Legendre points per element interval where the elements tile the arm (the midpoint
+#: rule): the interval means of the ratio are exact to rounding for its smooth part.
+INTERVAL_POINTS = 8
 
 
 def arm_aspect_ratios(geometry: ElementGeometry) -> np.ndarray:
@@ -139,17 +144,17 @@ def lifting_line_columns(
     ``k = (1 − f)/(f·a₀)``, so that the induced angle ``α_i = (1 − f)·α`` and the induced drag
     ``Cl·α_i = k·Cl²`` hold locally; the elliptic values where the loading is elliptic (tested).
     ``f`` is held within [0.001, 1]: at the root of an arm that starts at the spin axis the strip
-    load vanishes and the lifting line gives an upwash there (``f`` = 1.6 at the first of six Gauss
-    stations of a radial arm from the centre), which is left out, as its load is nearly nil.
+    load vanishes and the lifting line gives an upwash there (``f`` = 1.62 at the first of six
+    Gauss stations of a radial arm from the centre), which is left out, as its load is nearly nil.
     """
+    if loading not in SPAN_LOADINGS:
+        raise ValueError(f"span loading must be one of {SPAN_LOADINGS}, got {loading!r}")
     n = geometry.dr.size
     if not on:
         return np.column_stack([np.zeros(n), np.ones(n)])
     if loading == "elliptic":
         k = 1.0 / (math.pi * arm_aspect_ratios(geometry))[geometry.arm]
         return np.column_stack([k, 1.0 / (1.0 + lift_slope * k)])
-    if loading != "lifting-line":
-        raise ValueError(f"span loading must be one of {SPAN_LOADINGS}, got {loading!r}")
     f = np.ones(n)
     for arm in range(int(geometry.arm.max()) + 1):
         idx = np.flatnonzero(geometry.arm == arm)
@@ -162,17 +167,23 @@ def _arm_ratio(geometry: ElementGeometry, idx: np.ndarray, lift_slope: float) ->
     """``Γ/Γ_2D`` of the lifting line at the elements ``idx`` of one arm, in the spin's onset flow.
 
     Gauss stations take the ratio at each station (the quadrature integrates it); equal
-    intervals (the midpoint rule) take each interval's share of the arm's lift, the ratio
-    averaged over the interval with the weight ``Γ_2D ∝ c·U``.
+    intervals (the midpoint rule) take each interval's share of the arm's circulation, the ratio
+    averaged over the interval with the weight ``Γ_2D ∝ c·U``. The onset ``(ẑ × r)·t`` is
+    interpolated with its sign (linear along a straight arm, through zero where the arm passes
+    the foot of the perpendicular from the centre of mass) and its magnitude taken after.
     """
     dr = geometry.dr[idx]
     stations = _span_stations(geometry.r_b[idx], dr)
     t, r = geometry.t_b[idx], geometry.r_b[idx]
     chord = _along(stations, geometry.chord[idx])
-    speed = _along(stations, np.abs(r[:, 0] * t[:, 1] - r[:, 1] * t[:, 0]))  # |(ẑ × r)·t|
+    signed = _along(stations, r[:, 0] * t[:, 1] - r[:, 1] * t[:, 0], floor=None)  # (ẑ × r)·t
+
+    def speed(y):
+        return np.abs(signed(y))
+
     span = float(np.sum(dr))
     if np.allclose(stations - 0.5 * dr, np.concatenate([[0.0], np.cumsum(dr)[:-1]])):
-        x, wq = np.polynomial.legendre.leggauss(8)
+        x, wq = np.polynomial.legendre.leggauss(INTERVAL_POINTS)
         y = stations[:, None] + 0.5 * dr[:, None] * x[None, :]
         points = np.concatenate([y.ravel(), stations])
         ratio = lifting_line_ratio(span, chord, speed, lift_slope, points)
@@ -183,12 +194,13 @@ def _arm_ratio(geometry: ElementGeometry, idx: np.ndarray, lift_slope: float) ->
     return lifting_line_ratio(span, chord, speed, lift_slope, stations)
 
 
-def _along(stations: np.ndarray, values: np.ndarray):
+def _along(stations: np.ndarray, values: np.ndarray, floor: float | None = 0.0):
     """``values`` at the ``stations`` as a function of the span coordinate: linear between them,
     extrapolated linearly to the arm's ends (exact for a tapered straight arm's chord and a
-    radial arm's onset speed), never below zero."""
+    straight arm's signed onset speed), held at or above ``floor`` (None: not held)."""
+    low = -np.inf if floor is None else floor
     if values.size == 1:
-        return lambda y: np.full_like(y, max(float(values[0]), 0.0))
+        return lambda y: np.full_like(y, max(float(values[0]), low))
     start = (values[1] - values[0]) / (stations[1] - stations[0])
     end = (values[-1] - values[-2]) / (stations[-1] - stations[-2])
 
@@ -196,7 +208,7 @@ def _along(stations: np.ndarray, values: np.ndarray):
         out = np.interp(y, stations, values)
         out = np.where(y < stations[0], values[0] + start * (y - stations[0]), out)
         out = np.where(y > stations[-1], values[-1] + end * (y - stations[-1]), out)
-        return np.maximum(out, 0.0)
+        return np.maximum(out, low)
 
     return fn
 
