@@ -33,11 +33,12 @@ def test_a_file_name_is_that_file(tmp_path):
 
 
 def test_a_new_name_without_a_suffix_is_made_a_folder(tmp_path):
-    """``--out show/`` where show/ does not exist yet: the folder is made and the drawing is
+    """``--out show/`` (or ``run.v2/``, whose dot is no suffix once the slash says folder, or a
+    bare new name) where the folder does not exist yet: it is made and the drawing is
     planform.png inside it (before, matplotlib wrote show.png and the message named "show")."""
-    for name in ("show/", "show2"):
-        result = _show(str(tmp_path / name))
+    for name in ("show/", "show2", "run.v2/"):
         folder = tmp_path / name.rstrip("/")
+        result = _show(str(folder) + ("/" if name.endswith("/") else ""))
         assert result.exit_code == 0, result.output
         assert (folder / "planform.png").is_file()
         assert not (tmp_path / f"{name.rstrip('/')}.png").exists()

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Annotated
 
@@ -180,11 +181,11 @@ def show_command(
     sets: SetOpt = None,
     preset: PresetOpt = None,
     out_path: Annotated[
-        Path | None,
+        str | None,
         typer.Option(
             "--out",
-            help="Draw the planform into this PNG (SVG, PDF), or planform.png in a folder (a new "
-            "name without a suffix is made a folder).",
+            help="Draw the planform into this PNG (SVG, PDF), or planform.png in a folder (a name "
+            "ending in / or a new name without a suffix is made a folder).",
         ),
     ] = None,
     json_out: Annotated[
@@ -199,13 +200,25 @@ def show_command(
     if out_path is not None:
         from boomsim.plotting.planform import save_planform_plot
 
-        # a folder gets planform.png inside; so does a new name without a suffix (`--out show/`:
-        # the shell's trailing slash does not survive as a Path), made as a folder
-        folder = out_path.is_dir() or (not out_path.exists() and not out_path.suffix)
-        path = out_path / "planform.png" if folder else out_path
+        # a folder gets planform.png inside: an existing one, a name ending in a separator
+        # (`--out run.v2/`: read from the text, since a Path drops the slash) or a new name
+        # without a suffix; one this command makes is removed again if the drawing fails
+        target = Path(out_path)
+        folder = (
+            out_path.endswith(("/", os.sep))
+            or target.is_dir()
+            or (not target.exists() and not target.suffix)
+        )
+        path = target / "planform.png" if folder else target
+        made = folder and not target.exists()
         if folder:
-            out_path.mkdir(parents=True, exist_ok=True)
-        save_planform_plot(report, path)
+            target.mkdir(parents=True, exist_ok=True)
+        try:
+            save_planform_plot(report, path)
+        except BaseException:
+            if made and not any(target.iterdir()):
+                target.rmdir()
+            raise
         wrote([path])
     if json_out:
         print_json(report)
