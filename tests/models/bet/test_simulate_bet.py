@@ -43,6 +43,22 @@ def test_every_known_returning_throw_comes_back(name):
     assert summary["theta_return_deg"] < summary["theta_launch_deg"] - 5  # it lays over
 
 
+def test_a_known_returns_model_settings_are_needed():
+    """KNOWN_RETURN_MODEL's reason, checked: under the default aerodynamics the azuma-120 throw
+    does not come back (it flies 12.8 s and ends 48.6 m out, docs/model.md); its known return is
+    flown with one elliptic factor per arm."""
+    from boomsim.presets import KNOWN_RETURN_MODEL
+
+    changes = {
+        k: v
+        for k, v in returning_throw("azuma-120").items()
+        if k not in KNOWN_RETURN_MODEL["azuma-120"]
+    }
+    summary = boomsim.simulate(boomsim.override(boomsim.default_config(), changes)).summary()
+    assert KNOWN_RETURN_MODEL["azuma-120"] == {"model.span_loading": "elliptic"}
+    assert not summary["returned"] and summary["miss_distance_m"] > 40.0
+
+
 def test_returning_throw_of_an_unknown_preset_names_the_known_ones():
     with pytest.raises(ValueError, match="paper-v120"):
         returning_throw("triblader-52g")

@@ -13,6 +13,7 @@ Two loadings (``model.span_loading``):
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
 
@@ -60,8 +61,8 @@ def arm_aspect_ratios(geometry: ElementGeometry) -> np.ndarray:
 
 def lifting_line_ratio(
     span: float,
-    chord,
-    onset,
+    chord: Callable[[np.ndarray], np.ndarray],
+    onset: Callable[[np.ndarray], np.ndarray],
     lift_slope: float,
     stations: np.ndarray,
     n_panels: int = LIFTING_LINE_PANELS,
