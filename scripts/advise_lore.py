@@ -38,7 +38,7 @@ def tip_weights(config, mass_kg):
 
 #: The throw the table is flown from: the example's throw before the arms' finite span became
 #: the default (docs/advise.md), a thrower's 14 rev/s. Under the default model (each arm's
-#: lifting line along its span, since b3be14b) it lands 13.1 m from the thrower, so the table
+#: lifting line along its span, since b3be14b) it lands 13.4 m from the thrower, so the table
 #: shows what each change does to a flight that does not come back; the example file's own
 #: throw (25.0 rev/s) returns.
 LORE_THROW = {
