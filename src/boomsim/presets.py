@@ -49,7 +49,7 @@ RETURNING_THROWS: dict[str, dict[str, float]] = {
 #: (docs/validation.md); the spanwise couple, the default since, would make it miss by 3.1 m. It
 #: stays the regression fixture of a 6-DOF return, flown as it was found. ``azuma-120`` returns
 #: with one elliptic-loading factor per arm, the default before each arm's lifting line was
-#: solved along its span: with that default its throw flies 12.8 s and ends 48.6 m out, and
+#: solved along its span: with that default its throw flies 12.7 s and ends 48.3 m out, and
 #: ``tune`` found no return in 800 flights around it nor in 1,500 from 256 scattered throws
 #: (18–40 m/s, 8–20 rev/s, launch angle 55–88°, elevation 0–25°, incidence 0–10°; nearest
 #: 4.8 m; docs/model.md).

@@ -45,7 +45,7 @@ def test_every_known_returning_throw_comes_back(name):
 
 def test_a_known_returns_model_settings_are_needed():
     """KNOWN_RETURN_MODEL's reason, checked: under the default aerodynamics the azuma-120 throw
-    does not come back (it flies 12.8 s and ends 48.6 m out, docs/model.md); its known return is
+    does not come back (it flies 12.7 s and ends 48.3 m out, docs/model.md); its known return is
     flown with one elliptic factor per arm."""
     from boomsim.presets import KNOWN_RETURN_MODEL
 
