@@ -23,14 +23,14 @@ class Arm(_Node):
     """One arm of the planform: its mid-chord reference line, chord, pitch (docs/planform.md)."""
 
     length_m: float = Field(
-        gt=0.0, le=1.0, description="root to tip along the reference line [m]", allow_inf_nan=False
+        ge=1e-3, le=1.0, description="root to tip along the reference line [m]", allow_inf_nan=False
     )
     root_chord_m: float = Field(
-        gt=0.0, le=0.3, description="chord at the root [m]", allow_inf_nan=False
+        ge=1e-4, le=0.3, description="chord at the root [m]", allow_inf_nan=False
     )
     tip_chord_m: float | None = Field(
         None,
-        gt=0.0,
+        ge=1e-4,
         le=0.3,
         description="chord at the tip [m]; default the root chord",
         allow_inf_nan=False,
@@ -123,16 +123,19 @@ class Boomerang(_Node):
     """Geometry and mass of the boomerang: N identical radial blades, or arms, or a preset."""
 
     blades: int = Field(2, ge=1, le=8, description="number of blades N")
+    # Lower bounds far below any boomerang (Table 1: radius 5–30 cm, width 1–10 cm, thickness
+    # 0.5–10 mm, mass 3–150 g) but above the underflow of the inertias they make: a subnormal mass
+    # made the trim divide by an inertia of zero
     radius_m: float = Field(
-        0.15, gt=0.0, le=1.0, description="blade radius R [m]", allow_inf_nan=False
+        0.15, ge=1e-3, le=1.0, description="blade radius R [m]", allow_inf_nan=False
     )
     chord_m: float = Field(
-        0.04, gt=0.0, le=0.3, description="blade chord C [m]", allow_inf_nan=False
+        0.04, ge=1e-4, le=0.3, description="blade chord C [m]", allow_inf_nan=False
     )
     thickness_m: float = Field(
-        0.002, gt=0.0, le=0.03, description="blade thickness [m]", allow_inf_nan=False
+        0.002, ge=1e-5, le=0.03, description="blade thickness [m]", allow_inf_nan=False
     )
-    mass_kg: float = Field(0.05, gt=0.0, le=1.0, description="mass m [kg]", allow_inf_nan=False)
+    mass_kg: float = Field(0.05, ge=1e-5, le=1.0, description="mass m [kg]", allow_inf_nan=False)
     lift_offset_m: float | None = Field(
         None,
         ge=0.0,
@@ -141,10 +144,10 @@ class Boomerang(_Node):
         allow_inf_nan=False,
     )
     inertia_z_kgm2: float | None = Field(
-        None, gt=0.0, le=1.0, description="I_z about the disc normal [kg m²]", allow_inf_nan=False
+        None, ge=1e-12, le=1.0, description="I_z about the disc normal [kg m²]", allow_inf_nan=False
     )
     inertia_x_kgm2: float | None = Field(
-        None, gt=0.0, le=1.0, description="I_x = I_y in-plane [kg m²]", allow_inf_nan=False
+        None, ge=1e-12, le=1.0, description="I_x = I_y in-plane [kg m²]", allow_inf_nan=False
     )
     pitch_deg: float = Field(
         5.0,

@@ -92,7 +92,7 @@ def test_planform_errors_name_the_arm_key(client):
     assert response.status_code == 422
     # One message, for the arm's key (no echo "arms: at least 1 item ... not 0" after it).
     assert locs(response) == ["boomerang.arms[0].root_chord_m"]
-    assert "allowed range (0, 0.3]" in response.json()["detail"][0]["msg"]
+    assert "allowed range [0.0001, 0.3]" in response.json()["detail"][0]["msg"]
     empty = client.post("/api/planform", json={**_one_arm(), "arms": []})
     assert locs(empty) == ["boomerang.arms"] and "at least 1 item" in empty.text
     response = client.post("/api/planform", json=_one_arm(chord=1))

@@ -73,7 +73,7 @@ def test_a_preset_name_and_a_plate_density_are_taken(client):
         ("handedness=both", {"preset": "paper-v120"}, "handedness", "allowed right or left"),
         ("density_kgpm3=1e9", {"preset": "paper-v120"}, "density_kgpm3", "allowed range [50"),
         ("", {"blades": 2}, "boomerang.arms", "a planform needs arms"),
-        ("", {"preset": "paper-v120", "thickness_m": 1}, "boomerang.thickness_m", "(0, 0.03]"),
+        ("", {"preset": "paper-v120", "thickness_m": 1}, "boomerang.thickness_m", "[1e-05, 0.03]"),
         ("", {"preset": "nope"}, "boomerang.preset", "nope"),
     ],
 )
