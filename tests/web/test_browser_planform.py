@@ -67,7 +67,7 @@ def test_planform_editor_outline_and_6dof_animation(browser, live_server, tmp_pa
     # A bad value: the server's message beside the arms, the field marked.
     page.locator('[data-key="boomerang.arms[1].root_chord_m"]').fill("-1")
     page.locator('[data-error-for="boomerang.arms[1].root_chord_m"]').filter(
-        has_text="greater than 0"
+        has_text="greater than or equal to 0.0001"
     ).wait_for(timeout=30_000)
     page.locator('[data-key="boomerang.arms[1].root_chord_m"]').fill("0.04")
     page.locator('[data-error-for="boomerang.arms[1].root_chord_m"]:empty').wait_for(

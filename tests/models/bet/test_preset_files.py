@@ -96,7 +96,7 @@ def test_arms_with_preset_is_an_error():
 def test_bad_arm_value_names_the_arm_and_range():
     data = tomllib.loads(preset_text("paper-v120"))
     data["boomerang"]["arms"][1]["length_m"] = -0.1
-    with pytest.raises(ConfigError, match=r"boomerang\.arms\[1\]\.length_m = -0\.1.*\(0, 1\]"):
+    with pytest.raises(ConfigError, match=r"boomerang\.arms\[1\]\.length_m = -0\.1.*\[0\.001, 1\]"):
         config_from_dict(data)
     data["boomerang"]["arms"][1] = {"length_m": 0.1, "root_chord_m": 0.04, "chord": 1}
     with pytest.raises(ConfigError, match=r"boomerang\.arms\[1\]\.chord: unknown key"):
