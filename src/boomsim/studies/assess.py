@@ -6,8 +6,9 @@
    first three) for the throw that comes back closest to the thrower after a full flight. The
    search covers the whole envelope and never starts from the config's throw, so one design gets
    one verdict: :data:`GLOBAL_POINTS` throws of a Sobol sequence spread over the envelope, then
-   local searches from the best five (``tuning.nfev`` flights in all, at most ``max_flights``,
-   said in the message).
+   local searches from the best five, each until its best improves by less than 1 % over its
+   last :data:`STALL_FLIGHTS` flights (``tuning.nfev`` flights in all, at most
+   ``max_flights``, said in the message).
 2. **Throw it N times** (default 200) with a thrower's dispersion (:data:`DISPERSION`, 1σ:
    speed and spin 5 % of the throw's, launch angle, elevation and incidence 2°, all normal and
    independent; seed 0), as a Monte Carlo study on every core.
@@ -67,6 +68,10 @@ DISPERSION: dict[str, tuple[str, float]] = {
 GLOBAL_POINTS = {5: 256, 3: 64}
 #: Flights the search may fly by default (the CLI's and the page's).
 MAX_FLIGHTS = 1000
+#: A local search of the envelope search ends once its best improved by less than 1 % over its
+#: last this many flights (``tune(..., stall_flights=...)``; chosen by measurement:
+#: docs/planform.md, "How long the search searches").
+STALL_FLIGHTS = 30
 #: A throw is caught when it comes back within this distance of the thrower [m].
 CATCH_RADIUS_M = 2.0
 _PAPER_KEYS = ("throw.speed_mps", "throw.spin_hz", "throw.launch_angle_deg")
@@ -273,6 +278,7 @@ def assess(
         max_flights=int(max_flights),
         unreturned="turned_back",
         global_points=GLOBAL_POINTS[len(keys)],
+        stall_flights=STALL_FLIGHTS,
     )
     throw = {k: float(v) for k, v in tuning.values.items()}
     flight = tuning.flight

@@ -41,6 +41,10 @@ PAPER_MAX_LAUNCH_ANGLE_DEG = 89.5
 #: of its best points start a local search.
 GLOBAL_SEED = 20190
 GLOBAL_STARTS = 5
+#: A local search of the global mode stalls (``tune(..., stall_flights=K)``) when its best
+#: improved by less than this share over its last K flights: 1 % of the miss distance of a
+#: throw that comes back, else 1 point of the penalty scale (1 % of the way out, or 0.5 s up).
+STALL_FRACTION = 0.01
 DEFAULT_FREE = (
     "throw.speed_mps",
     "throw.spin_hz",
@@ -127,6 +131,7 @@ def tune(
     max_flights: int = 3000,
     unreturned: str = "distance",
     global_points: int = 0,
+    stall_flights: int = 0,
 ) -> TuneResult:
     """Find values of the ``free`` keys that make the throw come back to the thrower.
 
@@ -160,6 +165,11 @@ def tune(
         the bounds, flown as one batch (the first ``max_flights`` of them when the budget is
         smaller), then local searches from the best :data:`GLOBAL_STARTS` of them (the config's
         values are not used).
+    stall_flights : int
+        With ``global_points``: a local search ends once its best score improved by less than
+        :data:`STALL_FRACTION` over its last ``stall_flights`` flights (1 % of the miss of a
+        throw that comes back, else 1 point of the penalty); 0 (default): each runs until
+        Nelder–Mead converges, a throw is found or the budget is spent.
 
     Returns
     -------
@@ -179,6 +189,10 @@ def tune(
         raise ValueError(
             f"global_points = {global_points!r}: a whole number, allowed range [0, inf)"
         )
+    if isinstance(stall_flights, bool) or not isinstance(stall_flights, int) or stall_flights < 0:
+        raise ValueError(
+            f"stall_flights = {stall_flights!r}: a whole number, allowed range [0, inf)"
+        )
     if isinstance(free, str):
         raise TypeError(f"free must be a sequence of dotted keys, got the text {free!r}")
     free = list(dict.fromkeys(free))
@@ -192,8 +206,9 @@ def tune(
     start = {k: float(data[k.split(".")[0]][k.split(".")[1]]) for k in free}
     u0 = np.clip((np.array(list(start.values())) - lo) / (hi - lo), 0.0, 1.0)
     search = _Search(
-        config, free, lo, hi, tol, min_flight_s, max_flights, best_u=u0, unreturned=unreturned
-    )
+        config, free, lo, hi, tol, min_flight_s, max_flights, best_u=u0, unreturned=unreturned,
+        stall_flights=stall_flights,
+    )  # fmt: skip
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         if global_points:
@@ -295,6 +310,7 @@ class _Search:
     best_f: float = math.inf
     flights: int = 0
     unreturned: str = "distance"
+    stall_flights: int = 0
 
     @property
     def found(self) -> bool:
@@ -356,7 +372,8 @@ class _Search:
 
         The local searches run in lockstep (:func:`boomsim.studies._lockstep.run_lockstep`):
         each round flies the next throw of every search still running as one batch, on every
-        core, until a throw within ``tol`` is found or ``max_flights`` are spent.
+        core, until a throw within ``tol`` is found or ``max_flights`` are spent; with
+        ``stall_flights``, a search that stalls (:func:`_stalling`) ends on its own.
         """
         from scipy.stats import qmc
 
@@ -367,9 +384,12 @@ class _Search:
         ranked = np.argsort(self.scores(starts), kind="stable")
         if self.found or self.flights >= self.max_flights:
             return
+        stall = self.stall_flights
         run_lockstep(
             [starts[i] for i in ranked[:GLOBAL_STARTS]],
-            lambda objective, u: self._nelder_mead(objective, u, self.max_flights),
+            lambda objective, u: self._nelder_mead(
+                _stalling(objective, stall), u, self.max_flights
+            ),
             self.scores,
             lambda: 0 if self.found else self.max_flights - self.flights,
         )
@@ -387,3 +407,34 @@ class _Search:
             if self.found or self.flights >= self.max_flights:
                 break
             self.local(starts[i])
+
+
+def _improvement_needed(best: float) -> float:
+    """The least improvement of a best score ``best`` that is not a stall: 1 %
+    (:data:`STALL_FRACTION`) of a miss distance [m] (a valid return scores its miss, below 1e3),
+    else one point of the penalty scale of :func:`_score` (100·fraction)."""
+    return STALL_FRACTION * best if best < 1e3 else 100.0 * STALL_FRACTION
+
+
+def _stalling(objective, flights: int):
+    """``objective`` that raises :class:`~boomsim.studies._lockstep.Stop` once its best value
+    improved by less than :func:`_improvement_needed` over its last ``flights`` values (0: never).
+
+    The decision depends on this search's own values only, so the searches in lockstep stay
+    independent of the threads' timing."""
+    if flights <= 0:
+        return objective
+    from boomsim.studies._lockstep import Stop
+
+    best: list[float] = []  # best[i]: the best of the first i + 1 values
+
+    def stalling(u):
+        value = objective(u)
+        best.append(min(value, best[-1]) if best else value)
+        if len(best) > flights:
+            before = best[-1 - flights]
+            if before - best[-1] < _improvement_needed(before):
+                raise Stop
+        return value
+
+    return stalling

@@ -1,0 +1,146 @@
+"""A local search of the envelope search ends when it stalls (``tune(..., stall_flights=K)``,
+``assess``'s searches; docs/planform.md, "How long the search searches").
+
+Oracles: the rule written out again from its definition (the best of a search's values before its
+last K against the best of all of them: 1 % of a miss distance, one point of the penalty scale),
+applied to hand-made sequences and to the values each search of a real tune flew; truncation:
+a stalled search flies a subset of the throws the same searches fly without the rule, and so
+never finds a better throw than they do.
+"""
+
+from __future__ import annotations
+
+import importlib
+
+import pytest
+
+from boomsim.config import default_config
+from boomsim.studies._lockstep import Stop
+
+tune_module = importlib.import_module("boomsim.studies.tune")
+assess_module = importlib.import_module("boomsim.studies.assess")
+_STALLING = tune_module._stalling
+_CASE_ROWS = tune_module.case_rows
+
+KEYS = ("throw.speed_mps", "throw.spin_hz", "throw.launch_angle_deg")
+#: A corner of the paper model's envelope where the best throw comes back 47 m off: the searches
+#: crawl and stall.
+BOUNDS = {
+    "throw.speed_mps": (30.0, 35.0),
+    "throw.spin_hz": (20.0, 25.0),
+    "throw.launch_angle_deg": (45.0, 50.0),
+}
+
+
+def _calls_until_stop(values: list[float], flights: int) -> int:
+    """How many values a search's stalling objective takes before it raises Stop."""
+    feed = iter(values)
+    objective = tune_module._stalling(lambda u: next(feed), flights)
+    for n in range(1, len(values) + 1):
+        try:
+            objective(None)
+        except Stop:
+            return n
+    return 0  # never stopped
+
+
+def _need(before: float) -> float:
+    return 0.01 * before if before < 1e3 else 1.0
+
+
+def _first_stall(values: list[float], flights: int) -> int:
+    """The first number of values at which the rule fires (0: never), from its definition."""
+    for n in range(flights + 1, len(values) + 1):
+        before, best = min(values[: n - flights]), min(values[:n])
+        if before - best < _need(before):
+            return n
+    return 0
+
+
+def test_a_return_stalls_when_its_miss_improves_by_less_than_one_percent():
+    # best 10, 5, 4.99, 4.98: over the last 3 from 10 (fine); at the 5th, 5 → 4.97 (< 0.05)
+    assert _calls_until_stop([10.0, 5.0, 4.99, 4.98, 4.97, 1.0], 3) == 5
+    # exactly 1 % is progress, not a stall
+    assert _calls_until_stop([100.0, 99.0, 98.02, 97.0], 1) == 3  # 99 → 98.02 is 0.98 < 0.99
+
+
+def test_a_miss_stalls_on_one_point_of_the_penalty_scale():
+    assert _calls_until_stop([2050.0, 2049.5, 2049.2, 2000.0], 2) == 3  # 0.8 of a point
+    assert _calls_until_stop([2050.0, 2049.0, 2048.0, 2047.5], 1) == 4  # 1 point is progress
+    # from a miss to a return is progress, whatever the numbers
+    assert _calls_until_stop([2050.0, 2049.9, 30.0, 29.0], 2) == 0
+
+
+def test_zero_flights_is_no_rule():
+    objective = lambda u: 1.0  # noqa: E731
+    assert tune_module._stalling(objective, 0) is objective
+
+
+@pytest.mark.parametrize("bad", [-1, True, 2.5])
+def test_stall_flights_is_checked(bad):
+    with pytest.raises(ValueError, match=r"stall_flights = .*: a whole number, allowed range"):
+        tune_module.tune(default_config(), KEYS, bounds=BOUNDS, stall_flights=bad)
+
+
+def _searched(monkeypatch, stall: int, max_flights: int):
+    """The tune of the paper model in :data:`BOUNDS`, the values each local search got, and
+    every throw flown."""
+    searches: list[list[float]] = []
+    flown: set[tuple[float, ...]] = set()
+
+    def recording(objective, flights):
+        values: list[float] = []
+        searches.append(values)
+
+        def recorded(x):
+            value = objective(x)
+            values.append(value)
+            return value
+
+        return _STALLING(recorded, flights)
+
+    def rows(config, changes, parallel=False):
+        flown.update(tuple(sorted(c.items())) for c in changes)
+        return _CASE_ROWS(config, changes, parallel=parallel)
+
+    monkeypatch.setattr(tune_module, "_stalling", recording)
+    monkeypatch.setattr(tune_module, "case_rows", rows)
+    result = tune_module.tune(
+        default_config(),
+        KEYS,
+        bounds=BOUNDS,
+        global_points=16,
+        max_flights=max_flights,
+        unreturned="turned_back",
+        stall_flights=stall,
+    )
+    return result, searches, flown
+
+
+def test_stalled_searches_end_by_the_rule_and_fly_a_subset(monkeypatch):
+    stalled, searches, flown = _searched(monkeypatch, stall=10, max_flights=400)
+    full, _, flown_full = _searched(monkeypatch, stall=0, max_flights=3000)
+    assert len(searches) == 5
+    ends = [_first_stall(values, 10) for values in searches]
+    # each search ended where the rule first fires (or earlier, converged: then it never fires)
+    assert all(end in (0, len(values)) for end, values in zip(ends, searches, strict=True))
+    # measured: three stall (after 19, 22 and 32 flights), two converge first
+    assert sum(end > 0 for end in ends) >= 2, ends
+    assert stalled.nfev == 16 + sum(len(values) for values in searches) < 400
+    assert flown <= flown_full  # the same searches, cut short
+    assert full.nfev > stalled.nfev
+    best = lambda r: tune_module._score(r.flight.summary() | {"error": None}, 2.0, "turned_back")  # noqa: E731
+    assert best(full) <= best(stalled)
+
+
+def test_assess_searches_with_the_stall_rule(monkeypatch):
+    seen = {}
+    tune = assess_module.tune
+
+    def spy(*args, **kwargs):
+        seen.update(kwargs)
+        return tune(*args, **kwargs)
+
+    monkeypatch.setattr(assess_module, "tune", spy)
+    assess_module.assess(default_config(), n=2, max_flights=2)
+    assert seen["stall_flights"] == assess_module.STALL_FLIGHTS == 30
