@@ -31,7 +31,9 @@ RTOL, ATOL, T_END = 1e-6, 1e-8, 5.0
 def numpy_rhs(t, y, params):
     """The equations of ``boomsim.models.bet.kernel.rhs`` (linear section without its in-plane
     lift, no wind, no inflow)."""
-    elements, inertia, inertia_inv = params.elements, params.inertia_b, params.inertia_inv_b
+    elements = params.elements
+    inertia = np.reshape(params.inertia_b, (3, 3))  # the kernel's row-major 9 floats
+    inertia_inv = np.reshape(params.inertia_inv_b, (3, 3))
     c = params
     r_b, t_b, n_b = elements[:, 0:3], elements[:, 3:6], elements[:, 6:9]
     chord, dr = elements[:, 9], elements[:, 10]

@@ -12,6 +12,7 @@ import math
 
 import numpy as np
 
+from boomsim.models.bet.layout import SumParams
 from boomsim.numerics.jit import jit
 
 
@@ -125,14 +126,19 @@ def _element_sum_lag_or_phased(p, vx, vy, vz, wx, wy, wz, inflow, sep, rate):
     (tabulated sections without dynamic stall: ``rate`` None, pruned by numba at compile time)."""
     if rate is None:
         if p.tabulated:
-            return _element_sum_phased(p, vx, vy, vz, wx, wy, wz, inflow)
+            q = SumParams(
+                p.elements, p.polars, p.log_re, p.rho, p.viscosity, p.finite_span,
+                p.spanwise_couple, p.switch_band,
+            )  # fmt: skip
+            return _element_sum_phased(q, vx, vy, vz, wx, wy, wz, inflow)
     return _element_sum_lag(p, vx, vy, vz, wx, wy, wz, inflow, sep, rate)
 
 
 @jit
 def _element_sum_phased(p, vx, vy, vz, wx, wy, wz, inflow):
     """:func:`_element_sum_lag` of tabulated sections without dynamic stall, in three passes over
-    the elements, with the same arithmetic and so the same bits (tested):
+    the elements, with the same arithmetic and so the same bits (tested). ``p``: a
+    :class:`~boomsim.models.bet.layout.SumParams` (as the kernel passes it) or a ``Params``.
 
     1. kinematics: each element's ``V_c``, ``w``, ``U``, smoothed edge sign and the incidence of
        its first flow (forward unless the flow is wholly reversed) — a short loop without table

@@ -334,15 +334,15 @@ def _derivatives(y, params, sep, rate, dy):
     dy[7] = 0.5 * (q0 * wx + q2 * wz - q3 * wy) + k * q1
     dy[8] = 0.5 * (q0 * wy + q3 * wx - q1 * wz) + k * q2
     dy[9] = 0.5 * (q0 * wz + q1 * wy - q2 * wx) + k * q3
-    hx = inertia[0, 0] * wx + inertia[0, 1] * wy + inertia[0, 2] * wz
-    hy = inertia[1, 0] * wx + inertia[1, 1] * wy + inertia[1, 2] * wz
-    hz = inertia[2, 0] * wx + inertia[2, 1] * wy + inertia[2, 2] * wz
+    hx = inertia[0] * wx + inertia[1] * wy + inertia[2] * wz
+    hy = inertia[3] * wx + inertia[4] * wy + inertia[5] * wz
+    hz = inertia[6] * wx + inertia[7] * wy + inertia[8] * wz
     bx = mx - (wy * hz - wz * hy)
     by = my - (wz * hx - wx * hz)
     bz = mz - (wx * hy - wy * hx)
-    dy[10] = inertia_inv[0, 0] * bx + inertia_inv[0, 1] * by + inertia_inv[0, 2] * bz
-    dy[11] = inertia_inv[1, 0] * bx + inertia_inv[1, 1] * by + inertia_inv[1, 2] * bz
-    dy[12] = inertia_inv[2, 0] * bx + inertia_inv[2, 1] * by + inertia_inv[2, 2] * bz
+    dy[10] = inertia_inv[0] * bx + inertia_inv[1] * by + inertia_inv[2] * bz
+    dy[11] = inertia_inv[3] * bx + inertia_inv[4] * by + inertia_inv[5] * bz
+    dy[12] = inertia_inv[6] * bx + inertia_inv[7] * by + inertia_inv[8] * bz
     h2 = y[3] * y[3] + y[4] * y[4]
     dy[13] = (y[3] * dy[4] - y[4] * dy[3]) / (h2 + 1e-12)
 

@@ -7,7 +7,10 @@ the functions that take it; each field keeps one Python type (float, int, bool, 
 floats), so that one compiled signature serves every flight.
 
 Taking an array out of the tuple costs a reference count (an atomic increment and decrement):
-hot loops take their arrays out once, before the loop (docs/bet.md, "Kernel parameters").
+hot loops take their arrays out once, before the loop, and so does a call that passes the tuple
+to a function numba does not inline, for each array in it. So the inertia tensors are tuples of
+floats, and the element sum is called with :class:`SumParams`, the three arrays and five
+constants it reads (docs/bet.md, "Kernel parameters").
 """
 
 from __future__ import annotations
@@ -44,8 +47,8 @@ class Params(NamedTuple):
     """
 
     elements: np.ndarray  #: (n, 20) element table (columns above)
-    inertia_b: np.ndarray  #: (3, 3) inertia tensor about the centre of mass [kg·m²]
-    inertia_inv_b: np.ndarray  #: (3, 3) its inverse [1/(kg·m²)]
+    inertia_b: tuple  #: inertia tensor about the centre of mass, 9 floats, row-major [kg·m²]
+    inertia_inv_b: tuple  #: its inverse, 9 floats, row-major [1/(kg·m²)]
     polars: np.ndarray  #: (K, 4, m) section tables (tabulated sections)
     log_re: np.ndarray  #: (K,) log chord Reynolds number of each table
     mass: float  #: total mass [kg]
@@ -79,3 +82,18 @@ class Params(NamedTuple):
     return_turn: float  #: heading change that arms the "returned" event [rad] (π)
     separation_tables: np.ndarray  #: (K, 3, m) dynamic stall's split of the tables, or (0, 3, 0)
     separation_lag_chords: float  #: dynamic stall's τ = A·c/U: A; 0: the static tables
+
+
+class SumParams(NamedTuple):
+    """What :func:`boomsim.models.bet.aero._element_sum_phased` reads of :class:`Params` (the same
+    names and meanings), passed instead of the whole tuple: a call counts references to its three
+    arrays instead of Params' four (:func:`sum_params`)."""
+
+    elements: np.ndarray
+    polars: np.ndarray
+    log_re: np.ndarray
+    rho: float
+    viscosity: float
+    finite_span: bool
+    spanwise_couple: bool
+    switch_band: float

@@ -397,8 +397,8 @@ def pack_params(
     lifting_line = lifting_line_columns(geometry, slope, options.finite_span, options.span_loading)
     return Params(
         elements=_element_table(geometry, ranges, lifting_line),
-        inertia_b=inertia,
-        inertia_inv_b=inverse_3x3(inertia),
+        inertia_b=tuple(float(v) for v in inertia.ravel()),  # row-major: no array to count
+        inertia_inv_b=tuple(float(v) for v in inverse_3x3(inertia).ravel()),
         polars=polars,
         log_re=log_re,
         mass=float(mass_props.mass_kg),
