@@ -157,10 +157,12 @@ def with_separation(params: _k.Params, y0: np.ndarray) -> np.ndarray:
 def _check_separation(params: _k.Params) -> None:
     """Dynamic stall needs its tables: one split per section table (``pack_params``)."""
     tables, polars = params.separation_tables, params.polars
-    if params.separation_lag_chords > 0.0 and tables.shape != (polars.shape[0], 3, polars.shape[2]):
+    expected = (polars.shape[0], 3, polars.shape[2])
+    shape = None if tables is None else tables.shape
+    if params.separation_lag_chords > 0.0 and shape != expected:
         raise ValueError(
             f"params.separation_lag_chords = {params.separation_lag_chords:g} without its "
-            f"separation tables (shape {tables.shape}): build the params with pack_params"
+            f"separation tables (shape {shape}): build the params with pack_params"
         )
 
 

@@ -42,7 +42,7 @@ class Params(NamedTuple):
 
     ``separation_tables`` (K, 3, m): with dynamic stall (``separation_lag_chords > 0``),
     Kirchhoff's split of each lift table (attached lift, separated lift, static separation point;
-    :mod:`boomsim.models.bet.separation`); (0, 3, 0) without. The state then carries one
+    :mod:`boomsim.models.bet.separation`); None without. The state then carries one
     separation point per element after the 14 rigid-body floats.
     """
 
@@ -80,7 +80,7 @@ class Params(NamedTuple):
     v_min: float  #: minimum airspeed of the centre of mass [m/s] (event)
     nz_min: float  #: minimum earth-z component of the disc normal (upside-down event)
     return_turn: float  #: heading change that arms the "returned" event [rad] (π)
-    separation_tables: np.ndarray  #: (K, 3, m) dynamic stall's split of the tables, or (0, 3, 0)
+    separation_tables: np.ndarray | None  #: (K, 3, m) dynamic stall's split of the tables, or None
     separation_lag_chords: float  #: dynamic stall's τ = A·c/U: A; 0: the static tables
 
 

@@ -41,9 +41,10 @@ FIT_DEG = 4.0
 #: Within this angle [deg] of the zero-lift angle ``Cl/Cl_inv`` is 0/0: ``f_st`` is interpolated.
 ZERO_LIFT_GAP_DEG = 0.5
 
-#: The tables of a flight without the lag (an empty stack: one array type for every flight).
-NO_LAG_TABLES = np.zeros((0, 3, 0))
-NO_LAG_TABLES.flags.writeable = False
+#: The tables of a flight without the lag: none. Not an empty array: every array in the kernel's
+#: ``Params`` costs two atomic reference counts on each call that passes the tuple
+#: (docs/bet.md, "Kernel parameters"); the flights with the lag compile for their own type.
+NO_LAG_TABLES = None
 
 
 def separation_tables(polars: np.ndarray) -> np.ndarray:
@@ -87,10 +88,10 @@ def separation_tables(polars: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(out)
 
 
-def separation_tables_of(linear: bool, polars: np.ndarray, lag_chords: float) -> np.ndarray:
-    """``Params.separation_tables`` of a flight: :func:`separation_tables` of ``polars`` (read-only,
-    the same numba type as :data:`NO_LAG_TABLES`) when ``lag_chords`` > 0, a tabulated section
-    only (``linear`` False); else :data:`NO_LAG_TABLES`."""
+def separation_tables_of(linear: bool, polars: np.ndarray, lag_chords: float) -> np.ndarray | None:
+    """``Params.separation_tables`` of a flight: :func:`separation_tables` of ``polars``
+    (read-only) when ``lag_chords`` > 0, a tabulated section only (``linear`` False); else
+    :data:`NO_LAG_TABLES` (None)."""
     if not lag_chords > 0.0:
         if lag_chords != 0.0:
             raise ValueError(
