@@ -2,8 +2,9 @@
 
 A plain script (``python benchmarks/bench_assess.py``, or a section of ``make bench``): it prints,
 it asserts nothing about time. The case: ``paper-v120`` in the 6-DOF model, which cannot return
-inside the thrower's envelope, so the search spends its whole budget (``assess.MAX_FLIGHTS``,
-1,000 flights) before the 200 dispersed throws — the slowest answer assess gives. The baseline
+inside the thrower's envelope, so the search runs until its local searches stall (at most
+``assess.MAX_FLIGHTS``, 1,000 flights; 495 since the stall rule, issue 22) before the 200
+dispersed throws. The baseline
 is the same assessment with the dispersed throws flown on one thread (``backend="serial"``); the
 two are interleaved, best of 5.
 """
@@ -31,7 +32,8 @@ def run(repeat: int = 5) -> list[tuple[str, float, float]]:
     for _ in range(repeat):
         ours = min(ours, _timed("parallel"))
         base = min(base, _timed("serial"))
-    return [(f"assess paper-v120 (bet): {MAX_FLIGHTS}-flight search + 200 throws", ours, base)]
+    label = f"assess paper-v120 (bet): search (<= {MAX_FLIGHTS} flights) + 200 throws (<= 3 s)"
+    return [(label, ours, base)]
 
 
 if __name__ == "__main__":

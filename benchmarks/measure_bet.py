@@ -166,6 +166,33 @@ def measure_montecarlo(
     ]
 
 
+def measure_cli(n: int = 2000, repeat: int = 3) -> dict[str, object]:
+    """The issue's end-to-end measure: ``boomsim montecarlo --model bet --preset paper-v120
+    --known-throw`` with the issue's scatter (:data:`ISSUE_SPREAD`) as a new process, start-up,
+    table and plot included; the best of ``repeat`` runs of ``n`` throws, and the fixed cost (the
+    same command with 10 throws)."""
+    import shutil
+    import subprocess
+    import tempfile
+
+    exe = shutil.which("boomsim", path=str(Path(sys.executable).parent)) or "boomsim"
+    args = [exe, "montecarlo", "--model", "bet", "--preset", "paper-v120", "--known-throw"]
+    for key, spec in dispersion("paper-v120", ISSUE_SPREAD).items():
+        args += ["--disperse", f"{key}={spec.replace(' ', '')}"]
+
+    def once(throws: int) -> float:
+        with tempfile.TemporaryDirectory() as tmp:
+            out = ["--n", str(throws), "--out", str(Path(tmp) / "mc.parquet"), "--json"]
+            start = time.perf_counter()
+            subprocess.run([*args, *out, "--no-progress"], check=True, capture_output=True)
+            return time.perf_counter() - start
+
+    once(10)  # the numba cache warm
+    runs = [once(n) for _ in range(repeat)]
+    fixed = min(once(10) for _ in range(repeat))
+    return {"n": n, "flights_per_s": n / min(runs), "runs": [n / r for r in runs], "fixed_s": fixed}
+
+
 def run():
     """``make bench`` section (issue 22's targets): the known returns under the settings
     before (:data:`BEFORE`) and now, against the paper flight; the Monte Carlo of the
@@ -203,6 +230,15 @@ def run():
             1.0 / 150.0,
         )
     )
+    cli = measure_cli()
+    out.append(
+        (
+            f"the same as `boomsim montecarlo`, process start-up included, best of 3: "
+            f"{cli['flights_per_s']:.1f} flights/s (fixed cost {cli['fixed_s']:.1f} s)",
+            1.0 / cli["flights_per_s"],
+            1.0 / 150.0,
+        )
+    )
     return out
 
 
@@ -227,6 +263,12 @@ def main() -> None:
             f"montecarlo paper-v120 n={mc['n']}: best {mc['wall_s']:.2f} s, "
             f"{mc['flights_per_s']:.1f} flights/s (runs: {runs}), "
             f"returned {100 * mc['returned_fraction']:.0f} %"
+        )
+        cli = measure_cli(args.mc, args.repeat)
+        runs = ", ".join(f"{r:.1f}" for r in cli["runs"])
+        print(
+            f"boomsim montecarlo (a new process) n={cli['n']}: {cli['flights_per_s']:.1f} "
+            f"flights/s (runs: {runs}), fixed cost {cli['fixed_s']:.2f} s"
         )
 
 

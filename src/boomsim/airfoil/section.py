@@ -19,7 +19,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import PchipInterpolator
 
 from boomsim.airfoil._errors import AirfoilInputError
 
@@ -93,6 +92,8 @@ class Section:
 
     def _interp(self, x: ArrayLike, which: str, nu: int = 0) -> FloatArray:
         s = self.upper if which == "upper" else self.lower
+        from scipy.interpolate import PchipInterpolator  # here: 0.4 s of import otherwise
+
         f = PchipInterpolator(s[:, 0], s[:, 1], extrapolate=True)
         return np.asarray(f(np.clip(np.asarray(x, dtype=float), s[0, 0], s[-1, 0]), nu))
 

@@ -21,7 +21,6 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
 
 #: With given σ, the error bars grow with the misfit only when χ²/dof is this unlikely for σ
 #: that are right (a one-sided χ² test).
@@ -80,6 +79,8 @@ def covariance(
     chi2 = float(np.sum(weights * r**2)) / max(dof, 1)
     s2 = chi2
     if absolute:  # trust the given σ unless the residuals reject them at 1 %
+        from scipy import stats  # here: 0.45 s of import that the other commands need not wait for
+
         s2 = chi2 if chi2 > stats.chi2.ppf(1.0 - MISFIT_P, max(dof, 1)) / max(dof, 1) else 1.0
     norms = np.sqrt(np.sum(jw**2, axis=0))
     scale = norms.max() if norms.size and norms.max() > 0 else 1.0
@@ -124,6 +125,8 @@ def covariance(
 def noise_bound(dof: int) -> float:
     """The largest χ²/dof of a successful fit: ``max(NOISE_RATIO², χ²₁₋ₚ(dof)/dof)``."""
     dof = max(int(dof), 1)
+    from scipy import stats
+
     return max(NOISE_RATIO**2, float(stats.chi2.ppf(1.0 - VERDICT_P, dof)) / dof)
 
 

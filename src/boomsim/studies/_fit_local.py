@@ -9,7 +9,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from boomsim.studies import _fit_model as fm
 
@@ -63,6 +62,8 @@ def local_search(
     max_nfev: int,
 ) -> _Local:
     """One bounded local least-squares search from ``p0``, stopped once it has settled."""
+    from scipy.optimize import least_squares  # here: scipy.optimize is 0.4 s of import
+
     lo, hi = bounds
     p0 = np.clip(p0, lo, hi)
     scale = np.array([fm.typical(k, v) for k, v in zip(problem.all_keys, p0, strict=True)])

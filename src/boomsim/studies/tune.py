@@ -18,7 +18,6 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from scipy.optimize import minimize
 
 from boomsim.config import Config, ConfigError, override
 from boomsim.flight import Flight
@@ -345,6 +344,8 @@ class _Search:
     def _nelder_mead(self, objective, u_start: np.ndarray, budget: int) -> None:
         """A bounded Nelder-Mead search of ``objective`` from ``u_start`` (initial simplex steps
         of 0.15), at most ``budget`` evaluations."""
+        from scipy.optimize import minimize  # here: scipy.optimize is 0.4 s of import
+
         step = 0.15
         simplex = [u_start.copy()]
         for i in range(len(self.free)):
