@@ -86,8 +86,9 @@ class Params(NamedTuple):
 
 class SumParams(NamedTuple):
     """What :func:`boomsim.models.bet.aero._element_sum_phased` reads of :class:`Params` (the same
-    names and meanings), passed instead of the whole tuple: a call counts references to its three
-    arrays instead of Params' four (:func:`sum_params`)."""
+    names and meanings), passed instead of the whole tuple: 8 fields by value instead of 35
+    (measured: the right-hand side 3–5 % faster since the separation tables are None without
+    dynamic stall, when both carry the same three arrays; more before, docs/bet.md)."""
 
     elements: np.ndarray
     polars: np.ndarray
