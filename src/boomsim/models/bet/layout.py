@@ -3,8 +3,9 @@
 Shared by :mod:`boomsim.models.bet.kernel` (rigid body, events) and
 :mod:`boomsim.models.bet.aero` (element loads); packed in one place,
 :func:`boomsim.models.bet.params.pack_params`. numba passes the NamedTuple by value and caches
-the functions that take it; each field keeps one Python type (float, int, bool, a 3-tuple of
-floats), so that one compiled signature serves every flight.
+the functions that take it; each field keeps one Python type (float, int, bool, a tuple of
+floats), so that one compiled signature serves every flight — but ``separation_tables``, None
+without dynamic stall and an array with it, so that those flights compile for their own type.
 
 Taking an array out of the tuple costs a reference count (an atomic increment and decrement):
 hot loops take their arrays out once, before the loop, and so does a call that passes the tuple
