@@ -66,9 +66,10 @@ def main(argv: list[str]) -> int:
             result = assess_module.assess(config)
             seconds = time.perf_counter() - start
             miss = result.tuning.flight.summary()["miss_distance_m"]
+            miss_text = "—" if miss is None else f"{miss:.3f} m"
             print(
                 f"| {name} | {stall} | {'yes' if result.returned else 'no'} | "
-                f"{result.tuning.nfev} | {miss:.3f} m | {result.catch_rate:.1%} | "
+                f"{result.tuning.nfev} | {miss_text} | {result.catch_rate:.1%} | "
                 f"{seconds:.1f} s |",
                 flush=True,
             )

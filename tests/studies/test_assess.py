@@ -84,7 +84,7 @@ def test_a_design_that_cannot_return_says_so():
 
 @pytest.mark.slow
 def test_cli_assess_json():
-    # the paper model answers in a second (the example in 6-DOF searches 1000 throws: 25 s)
+    # the paper model answers in a second (the example in 6-DOF searches 797 throws: about 8 s)
     result = CliRunner().invoke(
         app, ["assess", "--preset", "paper-typical", "--model", "paper", "--n", "4", "--json"]
     )

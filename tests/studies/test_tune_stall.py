@@ -4,8 +4,8 @@
 Oracles: the rule written out again from its definition (the best of a search's values before its
 last K against the best of all of them: 1 % of a miss distance, one point of the penalty scale),
 applied to hand-made sequences and to the values each search of a real tune flew; truncation:
-a stalled search flies a subset of the throws the same searches fly without the rule, and so
-never finds a better throw than they do.
+with a budget that does not cut the searches short, each search flies the first values of its
+twin without the rule, cut where the rule fires (and just as long where it does not fire).
 """
 
 from __future__ import annotations
@@ -119,14 +119,21 @@ def _searched(monkeypatch, stall: int, max_flights: int):
 
 def test_stalled_searches_end_by_the_rule_and_fly_a_subset(monkeypatch):
     stalled, searches, flown = _searched(monkeypatch, stall=10, max_flights=400)
-    full, _, flown_full = _searched(monkeypatch, stall=0, max_flights=3000)
-    assert len(searches) == 5
+    full, twins, flown_full = _searched(monkeypatch, stall=0, max_flights=3000)
+    assert len(searches) == len(twins) == 5
     ends = [_first_stall(values, 10) for values in searches]
     # each search ended where the rule first fires (or earlier, converged: then it never fires)
     assert all(end in (0, len(values)) for end, values in zip(ends, searches, strict=True))
     # measured: three stall (after 19, 22 and 32 flights), two converge first
     assert sum(end > 0 for end in ends) >= 2, ends
     assert stalled.nfev == 16 + sum(len(values) for values in searches) < 400
+    assert full.nfev < 3000  # the twins end on their own: the budget cuts none of them
+    for end, values, twin in zip(ends, searches, twins, strict=True):
+        assert values == twin[: len(values)]  # the same search, cut short
+        if end == 0:  # not stalled: it ended as its twin did
+            assert len(values) == len(twin)
+        else:
+            assert len(values) < len(twin)
     assert flown <= flown_full  # the same searches, cut short
     assert full.nfev > stalled.nfev
     best = lambda r: tune_module._score(r.flight.summary() | {"error": None}, 2.0, "turned_back")  # noqa: E731

@@ -20,7 +20,8 @@ __all__ = ["Stop", "run_lockstep"]
 
 
 class Stop(Exception):
-    """Raised in a search's objective to end that search (the budget is spent, or it is found)."""
+    """Raised in a search's objective to end that search (the budget is spent, it is found, or it
+    stalled)."""
 
 
 _STOP = object()

@@ -42,7 +42,8 @@ GLOBAL_SEED = 20190
 GLOBAL_STARTS = 5
 #: A local search of the global mode stalls (``tune(..., stall_flights=K)``) when its best
 #: improved by less than this share over its last K flights: 1 % of the miss distance of a
-#: throw that comes back, else 1 point of the penalty scale (1 % of the way out, or 0.5 s up).
+#: throw that comes back, else 1 point of the penalty scale (1 % more of the way back, or 0.5 s
+#: longer in the air; 0.01 s longer for a flight too short to count).
 STALL_FRACTION = 0.01
 DEFAULT_FREE = (
     "throw.speed_mps",
@@ -168,7 +169,8 @@ def tune(
         With ``global_points``: a local search ends once its best score improved by less than
         :data:`STALL_FRACTION` over its last ``stall_flights`` flights (1 % of the miss of a
         throw that comes back, else 1 point of the penalty); 0 (default): each runs until
-        Nelder–Mead converges, a throw is found or the budget is spent.
+        Nelder–Mead converges, a throw is found or the budget is spent. Ignored without
+        ``global_points``.
 
     Returns
     -------
