@@ -45,6 +45,9 @@ GLOBAL_STARTS = 5
 #: throw that comes back, else 1 point of the penalty scale (1 % more of the way back, or 0.5 s
 #: longer in the air; 0.01 s longer for a flight too short to count).
 STALL_FRACTION = 0.01
+#: The lowest penalty of :func:`_score` (a return too short to count starts here): every valid
+#: return scores its miss distance [m], below it.
+_PENALTY_FLOOR = 1e3
 DEFAULT_FREE = (
     "throw.speed_mps",
     "throw.spin_hz",
@@ -287,7 +290,7 @@ def _score(row: dict[str, Any], min_flight_s: float, unreturned: str = "distance
         return 2e3 + miss
     t = row["flight_time_s"] or 0.0
     if t < min_flight_s:
-        return 1e3 + 100.0 * (min_flight_s - t) + miss
+        return _PENALTY_FLOOR + 100.0 * (min_flight_s - t) + miss
     return miss
 
 
@@ -414,9 +417,9 @@ class _Search:
 
 def _improvement_needed(best: float) -> float:
     """The least improvement of a best score ``best`` that is not a stall: 1 %
-    (:data:`STALL_FRACTION`) of a miss distance [m] (a valid return scores its miss, below 1e3),
+    (:data:`STALL_FRACTION`) of a miss distance [m] (a valid return, below :data:`_PENALTY_FLOOR`),
     else one point of the penalty scale of :func:`_score` (100·fraction)."""
-    return STALL_FRACTION * best if best < 1e3 else 100.0 * STALL_FRACTION
+    return STALL_FRACTION * best if best < _PENALTY_FLOOR else 100.0 * STALL_FRACTION
 
 
 def _stalling(objective, flights: int):
