@@ -122,3 +122,28 @@ def test_params_of_hands_out_copies_that_cannot_reach_the_cache():
     mine.elements[:, 9] *= 2.0  # doubled chords in the caller's copy only
     after = boomsim.simulate(config)
     np.testing.assert_array_equal(before.state, after.state)
+
+
+def test_threads_that_fly_one_shared_params_at_once_fly_the_serial_flights():
+    """The element sums write a scratch (``Params.work``): each call of ``integrate_bet`` gets
+    its own, so flights that share the cache's ``Params`` on several threads at once are the
+    flights flown one after the other, bit for bit, and the shared scratch is never written."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    from boomsim.models.bet.dynamics import integrate_bet
+
+    base = config_from_dict({"boomerang": {"preset": "triblader-98g"}, "model": {"name": "bet"}})
+    params = bm._params(base)[0]
+    starts = [
+        bm._initial_state(boomsim.override(base, {"throw.speed_mps": 20.0 + k})) for k in range(6)
+    ]
+
+    def fly(y0):
+        return integrate_bet(params, y0, 1.5, 1e-5, 1e-7).y
+
+    serial = [fly(y0) for y0 in starts]
+    with ThreadPoolExecutor(max_workers=3) as pool:
+        threaded = list(pool.map(fly, starts))
+    for a, b in zip(serial, threaded, strict=True):
+        np.testing.assert_array_equal(a, b)
+    assert not params.work.any()

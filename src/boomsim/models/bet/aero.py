@@ -10,8 +10,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from boomsim.models.bet.layout import SumParams
 from boomsim.numerics.jit import jit
 
@@ -128,7 +126,7 @@ def _element_sum_lag_or_phased(p, vx, vy, vz, wx, wy, wz, inflow, sep, rate):
         if p.tabulated:
             q = SumParams(
                 p.elements, p.polars, p.log_re, p.rho, p.viscosity, p.finite_span,
-                p.spanwise_couple, p.switch_band,
+                p.spanwise_couple, p.switch_band, p.work,
             )  # fmt: skip
             return _element_sum_phased(q, vx, vy, vz, wx, wy, wz, inflow)
     return _element_sum_lag(p, vx, vy, vz, wx, wy, wz, inflow, sep, rate)
@@ -173,8 +171,9 @@ def _element_sum_phased(p, vx, vy, vz, wx, wy, wz, inflow):
     couple = c.spanwise_couple
     band = c.switch_band
     smooth = band > 0.0
-    # rows: V_c, w, U, s, first incidence, F_t, F_n, section moment, ρG·dr, spanwise speed
-    work = np.empty((10, n))
+    # rows (WORK_ROWS): V_c, w, U, s, first incidence, F_t, F_n, section moment, ρG·dr, spanwise
+    # speed; the scratch comes with p (Params.work), so that no right-hand side allocates it
+    work = p.work
     for i in range(n):  # 1. kinematics
         rx, ry, rz = elements[i, 0], elements[i, 1], elements[i, 2]
         v_i = v0

@@ -14,6 +14,7 @@ import numpy as np
 
 from boomsim.models.bet import driver as _flight
 from boomsim.models.bet import kernel as _k
+from boomsim.models.bet.params import with_scratch
 from boomsim.numerics.dopri5 import (
     STATUS_EVENT,
     STATUS_FAILED,
@@ -151,7 +152,7 @@ def with_separation(params: _k.Params, y0: np.ndarray) -> np.ndarray:
         return y0
     _check_separation(params)
     y0 = np.ascontiguousarray(y0, dtype=float)
-    return np.concatenate([y0, _k.static_separation(y0, params)])
+    return np.concatenate([y0, _k.static_separation(y0, with_scratch(params))])
 
 
 def _check_separation(params: _k.Params) -> None:
@@ -284,6 +285,7 @@ def integrate_bet(
     if y0.shape != (n,):
         more = " (with dynamic stall: with_separation(params, y0))" if n > _k.N_STATE else ""
         raise ValueError(f"y0 must have shape ({n},), got {y0.shape}{more}")
+    params = with_scratch(params)  # threads may share one Params
     if not use_events:
         params = params._replace(events=False)
     args = (
@@ -349,7 +351,11 @@ def instantaneous_disc_loads(
     disk_aoa_rad : disc angle of attack α [rad]
     """
     lift, roll, pitch = _k.disc_loads(
-        params, float(speed_mps), float(spin_radps), float(azimuth_rad), float(disk_aoa_rad)
+        with_scratch(params),
+        float(speed_mps),
+        float(spin_radps),
+        float(azimuth_rad),
+        float(disk_aoa_rad),
     )
     return DiscLoads(float(lift), float(roll), float(pitch))
 
@@ -369,6 +375,10 @@ def revolution_average(
     if int(n_azimuth) != n_azimuth or n_azimuth < 1:
         raise ValueError(f"n_azimuth must be a positive integer, got {n_azimuth!r}")
     lift, roll, pitch = _k.revolution_mean(
-        params, float(speed_mps), float(spin_radps), float(disk_aoa_rad), int(n_azimuth)
+        with_scratch(params),
+        float(speed_mps),
+        float(spin_radps),
+        float(disk_aoa_rad),
+        int(n_azimuth),
     )
     return DiscLoads(float(lift), float(roll), float(pitch))

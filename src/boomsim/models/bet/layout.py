@@ -20,6 +20,9 @@ from typing import NamedTuple
 
 import numpy as np
 
+#: Rows of the element sum's scratch ``Params.work`` (one column per element).
+WORK_ROWS = 10
+
 
 class Params(NamedTuple):
     """Kernel parameters of one flight, SI units, radians, body frame with origin at the centre
@@ -45,6 +48,10 @@ class Params(NamedTuple):
     Kirchhoff's split of each lift table (attached lift, separated lift, static separation point;
     :mod:`boomsim.models.bet.separation`); None without. The state then carries one
     separation point per element after the 14 rigid-body floats.
+
+    ``work`` (10, n): scratch of the element sum's three passes, written by every element sum,
+    so that no right-hand side allocates it. A ``Params`` is therefore used by one thread at a
+    time; :func:`boomsim.models.bet.dynamics.integrate_bet` gives each flight its own.
     """
 
     elements: np.ndarray  #: (n, 20) element table (columns above)
@@ -83,13 +90,15 @@ class Params(NamedTuple):
     return_turn: float  #: heading change that arms the "returned" event [rad] (π)
     separation_tables: np.ndarray | None  #: (K, 3, m) dynamic stall's split of the tables, or None
     separation_lag_chords: float  #: dynamic stall's τ = A·c/U: A; 0: the static tables
+    work: np.ndarray  #: (10, n) the element sum's scratch (one thread at a time; see the class)
 
 
 class SumParams(NamedTuple):
     """What :func:`boomsim.models.bet.aero._element_sum_phased` reads of :class:`Params` (the same
     names and meanings), passed instead of the whole tuple: 8 fields by value instead of 35
     (measured: the right-hand side 3–5 % faster since the separation tables are None without
-    dynamic stall, when both carry the same three arrays; more before, docs/bet.md)."""
+    dynamic stall, when both carry the same three arrays; more before, docs/bet.md), and the
+    sum's scratch."""
 
     elements: np.ndarray
     polars: np.ndarray
@@ -99,3 +108,4 @@ class SumParams(NamedTuple):
     finite_span: bool
     spanwise_couple: bool
     switch_band: float
+    work: np.ndarray

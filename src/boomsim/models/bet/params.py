@@ -14,7 +14,7 @@ import numpy as np
 
 from boomsim import config
 from boomsim.geometry.elements import ElementGeometry, MassProperties
-from boomsim.models.bet.layout import Params
+from boomsim.models.bet.layout import WORK_ROWS, Params
 from boomsim.models.bet.lifting_line import (  # noqa: F401 (arm_aspect_ratios re-exported)
     TABLE_LIFT_SLOPE,
     arm_aspect_ratios,
@@ -395,8 +395,9 @@ def pack_params(
     inertia = np.ascontiguousarray(mass_props.inertia_b, dtype=float)
     slope = linear.cla_plus_per_rad if isinstance(section, LinearSection) else TABLE_LIFT_SLOPE
     lifting_line = lifting_line_columns(geometry, slope, options.finite_span, options.span_loading)
+    elements = _element_table(geometry, ranges, lifting_line)
     return Params(
-        elements=_element_table(geometry, ranges, lifting_line),
+        elements=elements,
         inertia_b=tuple(float(v) for v in inertia.ravel()),  # row-major: no array to count
         inertia_inv_b=tuple(float(v) for v in inverse_3x3(inertia).ravel()),
         polars=polars,
@@ -434,7 +435,17 @@ def pack_params(
             isinstance(section, LinearSection), polars, options.separation_lag_chords
         ),
         separation_lag_chords=float(options.separation_lag_chords),
+        work=np.zeros((WORK_ROWS, elements.shape[0])),
     )
+
+
+def with_scratch(params: Params) -> Params:
+    """``params`` with a scratch of its own for the element sums (``Params.work``).
+
+    Every call from Python into compiled code that sums the elements passes this, so that
+    threads sharing one ``Params`` (the flights' cache of packed parameters) never write the
+    same scratch, and the shared tuple is never written."""
+    return params._replace(work=np.zeros_like(params.work))
 
 
 #: The inflow solvers of ``BetOptions.inflow_solver`` (and ``model.inflow_solver``).
