@@ -7,7 +7,9 @@ states that change from call to call (no call can be hoisted); best of 5. Cases:
 boomerang with its second arm on a different section (two sections in one stack: the per-element
 table ranges of docs/bet.md); the one-section case is the baseline. The second section is the
 flat plate, one table: its arm skips the Reynolds interpolation, so the two-section case is the
-cheaper one; what it shows is that the table ranges add no cost of their own.
+cheaper one; what it shows is that the table ranges add no cost of their own. Since issue 22's
+per-flight scratch (docs/bet.md, "Kernel parameters") a sum no longer allocates its scratch, so
+the times are not comparable with those measured before.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from boomsim.config import config_from_dict, default_config, override
 from boomsim.geometry.planform import preset_table
 from boomsim.models.bet import aero
 from boomsim.models.bet.model import _params
+from boomsim.models.bet.params import with_scratch
 from boomsim.presets import returning_throw
 
 CALLS = 200_000
@@ -62,8 +65,8 @@ def _best(p, repeat: int = 5) -> float:
 def run(repeat: int = 5) -> list[tuple[str, float, float]]:
     """``(label, seconds two sections, seconds one section)`` of ``CALLS`` element sums, best of
     ``repeat``, the two cases interleaved."""
-    one = _params(_config(False))[0]
-    two = _params(_config(True))[0]
+    one = with_scratch(_params(_config(False))[0])  # not the cache's scratch
+    two = with_scratch(_params(_config(True))[0])
     t_one = t_two = float("inf")
     for _ in range(repeat):
         t_one = min(t_one, _best(one, 1))

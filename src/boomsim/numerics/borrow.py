@@ -5,7 +5,8 @@ not inline: an atomic increment and decrement of the array's memory record, abou
 each on a shared x86-64 core, several dozen per right-hand side of a 6-DOF flight. A
 *borrowed* view is the same array (data, shape, strides) without that record: numba's counting
 helpers skip a null record, so the counts cost a compare instead of an atomic operation, and
-the arithmetic — hence every bit of the results — is unchanged.
+the arithmetic — hence every bit of the results — is unchanged. Members that are not arrays
+(numbers, strings, tuples of floats) are passed through as they are.
 
 A borrowed view owns nothing, so it is valid only while something else holds the array. The one
 safe use is an array that the *caller* of a compiled function holds for the whole call: a
@@ -22,11 +23,15 @@ from numba.extending import intrinsic
 
 
 def _borrowed(context, builder, typ, value):
-    """LLVM value of ``value`` (numba type ``typ``) with each array's memory record nulled."""
+    """LLVM value of ``value`` (numba type ``typ``) with each array's memory record nulled.
+
+    The intrinsic's result is a new reference, as numba expects: a borrowed array needs none
+    (nothing counts it), any other counted member (a string, a list) is counted once more here
+    (no code for numbers, booleans and None). ``parent`` (the Python array, used only when an
+    array goes back to Python) is kept."""
     if isinstance(typ, types.Array):
         ary = context.make_array(typ)(context, builder, value=value)
         ary.meminfo = ir.Constant(ary.meminfo.type, None)
-        ary.parent = ir.Constant(ary.parent.type, None)
         return ary._getvalue()
     if isinstance(typ, types.BaseTuple):  # tuples and NamedTuples, members by position
         out = value
@@ -34,7 +39,8 @@ def _borrowed(context, builder, typ, value):
             item = builder.extract_value(value, i)
             out = builder.insert_value(out, _borrowed(context, builder, member, item), i)
         return out
-    return value  # numbers, booleans, None: nothing counted
+    context.nrt.incref(builder, typ, value)
+    return value
 
 
 @intrinsic

@@ -147,3 +147,23 @@ def test_threads_that_fly_one_shared_params_at_once_fly_the_serial_flights():
     for a, b in zip(serial, threaded, strict=True):
         np.testing.assert_array_equal(a, b)
     assert not params.work.any()
+
+
+def test_a_scratch_fits_the_element_table_it_is_made_for():
+    """``with_scratch`` sizes the scratch from the element table (a ``Params`` whose table was
+    replaced by a longer one gets one that fits), and an element sum handed a scratch too small
+    for its table makes its own: the loads equal those with a fitting scratch, bit for bit."""
+    from boomsim.models.bet import aero
+    from boomsim.models.bet.layout import WORK_ROWS
+    from boomsim.models.bet.params import with_scratch
+
+    config = config_from_dict({"boomerang": {"preset": "triblader-98g"}, "model": {"name": "bet"}})
+    params = bm.params_of(config)
+    n = params.elements.shape[0]
+    longer = params._replace(elements=np.vstack([params.elements, params.elements]))
+    assert with_scratch(longer).work.shape == (WORK_ROWS, 2 * n)
+    inflow = (0.4, 0.0, 0.0, (1.0, 0.0), (0.0, 1.0), 0.2)
+    state = (-20.0, 1.0, 2.0, 0.5, -0.3, 60.0)
+    fitting = aero._element_sum_phased(with_scratch(params), *state, inflow)
+    small = aero._element_sum_phased(params._replace(work=np.zeros((WORK_ROWS, 1))), *state, inflow)
+    assert fitting == small

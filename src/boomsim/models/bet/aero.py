@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import math
 
-from boomsim.models.bet.layout import SumParams
+import numpy as np
+
+from boomsim.models.bet.layout import WORK_ROWS, SumParams
 from boomsim.numerics.jit import jit
 
 
@@ -172,8 +174,11 @@ def _element_sum_phased(p, vx, vy, vz, wx, wy, wz, inflow):
     band = c.switch_band
     smooth = band > 0.0
     # rows (WORK_ROWS): V_c, w, U, s, first incidence, F_t, F_n, section moment, ρG·dr, spanwise
-    # speed; the scratch comes with p (Params.work), so that no right-hand side allocates it
+    # speed; the scratch comes with p (Params.work), so that no right-hand side allocates it,
+    # unless it does not fit (a Params whose element table was replaced without with_scratch)
     work = p.work
+    if work.shape[0] < WORK_ROWS or work.shape[1] < n:
+        work = np.empty((WORK_ROWS, n))
     for i in range(n):  # 1. kinematics
         rx, ry, rz = elements[i, 0], elements[i, 1], elements[i, 2]
         v_i = v0

@@ -10,8 +10,9 @@ without dynamic stall and an array with it, so that those flights compile for th
 Taking an array out of the tuple costs a reference count (an atomic increment and decrement):
 hot loops take their arrays out once, before the loop, and so does a call that passes the tuple
 to a function numba does not inline, for each array in it. So the inertia tensors are tuples of
-floats, and the element sum is called with :class:`SumParams`, the three arrays and five
-constants it reads (docs/bet.md, "Kernel parameters").
+floats, and the element sum is called with :class:`SumParams`, the three arrays, five
+constants and the scratch it reads (docs/bet.md, "Kernel parameters"). The 6-DOF drivers fly
+a borrowed view of the tuple (:mod:`boomsim.numerics.borrow`), whose arrays are not counted.
 """
 
 from __future__ import annotations
@@ -50,8 +51,11 @@ class Params(NamedTuple):
     separation point per element after the 14 rigid-body floats.
 
     ``work`` (10, n): scratch of the element sum's three passes, written by every element sum,
-    so that no right-hand side allocates it. A ``Params`` is therefore used by one thread at a
-    time; :func:`boomsim.models.bet.dynamics.integrate_bet` gives each flight its own.
+    so that no right-hand side allocates it. One ``Params`` must therefore never be flown by two
+    threads with the same scratch: every entry from Python that sums elements (for example
+    :func:`boomsim.models.bet.dynamics.integrate_bet`) passes
+    :func:`boomsim.models.bet.params.with_scratch`, a copy with a scratch of its own, so that the
+    flights of a study share the cache's ``Params`` on every thread.
     """
 
     elements: np.ndarray  #: (n, 20) element table (columns above)
@@ -90,15 +94,15 @@ class Params(NamedTuple):
     return_turn: float  #: heading change that arms the "returned" event [rad] (π)
     separation_tables: np.ndarray | None  #: (K, 3, m) dynamic stall's split of the tables, or None
     separation_lag_chords: float  #: dynamic stall's τ = A·c/U: A; 0: the static tables
-    work: np.ndarray  #: (10, n) the element sum's scratch (one thread at a time; see the class)
+    work: np.ndarray  #: (10, n) the element sum's scratch (each flight its own: see the class)
 
 
 class SumParams(NamedTuple):
     """What :func:`boomsim.models.bet.aero._element_sum_phased` reads of :class:`Params` (the same
-    names and meanings), passed instead of the whole tuple: 8 fields by value instead of 35
-    (measured: the right-hand side 3–5 % faster since the separation tables are None without
-    dynamic stall, when both carry the same three arrays; more before, docs/bet.md), and the
-    sum's scratch."""
+    names and meanings), passed instead of the whole tuple: 9 fields by value instead of 36
+    (measured, with 8 and 35 before the scratch: the right-hand side 3–5 % faster since the
+    separation tables are None without dynamic stall, when both carry the same three arrays;
+    more before, docs/bet.md)."""
 
     elements: np.ndarray
     polars: np.ndarray

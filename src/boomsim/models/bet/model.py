@@ -177,7 +177,8 @@ def _geometry(config: Config, n_elements: int | None):
 #: cached geometry and mass, the section objects) and the value of the rest (air, wind,
 #: options): a study of throws packs one set again and again, since the shipped standard
 #: section's tables over Reynolds number are one object (docs/bet.md, "The study fast path").
-#: The kernel only reads a ``Params``, so the flights of a study share one, on any thread.
+#: The kernel reads a ``Params`` and writes only its scratch, which every flight replaces with its
+#: own (``params.with_scratch``), so the flights of a study share one, on any thread.
 _PARAMS_CACHE_SIZE = 8
 _PARAMS_CACHE = _IdentityCache(_PARAMS_CACHE_SIZE)
 

@@ -444,8 +444,9 @@ def with_scratch(params: Params) -> Params:
 
     Every call from Python into compiled code that sums the elements passes this, so that
     threads sharing one ``Params`` (the flights' cache of packed parameters) never write the
-    same scratch, and the shared tuple is never written."""
-    return params._replace(work=np.zeros_like(params.work))
+    same scratch, and the shared tuple is never written. Sized from ``params.elements``, so a
+    ``Params`` whose element table was replaced gets a scratch that fits it."""
+    return params._replace(work=np.zeros((WORK_ROWS, params.elements.shape[0])))
 
 
 #: The inflow solvers of ``BetOptions.inflow_solver`` (and ``model.inflow_solver``).
