@@ -1,0 +1,69 @@
+"""Where a return's catch rate is lost: the thrower's scatter one key at a time (issue 20;
+docs/validation.md, "Where the catch rate is lost").
+
+The catch rate of ``assess`` (200 throws, seed 0, a catch within ``assess.CATCH_RADIUS_M``)
+with the whole thrower's scatter (``assess.DISPERSION``), with each key's scatter alone, and
+with every key's but one; printed as a Markdown table with the median miss. The default case is
+the first return of the 98 g tri-blader from a throw inside issue 20's envelope (the
+``vassberg-2012`` section with the separation lag at A = 4, found by ``tune``).
+
+    .venv/bin/python scripts/measure_scatter_split.py          # ~1 minute on 2 cores
+"""
+
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+
+import boomsim
+from boomsim.config import default_config, override
+from boomsim.studies import montecarlo
+from boomsim.studies.assess import CATCH_RADIUS_M, DISPERSION, _dispersion
+
+DESIGN: dict[str, object] = {
+    "boomerang.preset": "triblader-98g",
+    "model.name": "bet",
+    "section.name": "vassberg-2012",
+    "model.dynamic_stall": "separation-lag",
+    "model.separation_lag_chords": 4.0,
+}
+THROW = {
+    "throw.speed_mps": 27.7,
+    "throw.spin_hz": 9.3,
+    "throw.launch_angle_deg": 80.0,
+    "throw.elevation_deg": 13.9,
+    "throw.disc_aoa_deg": 2.2,
+}
+
+
+def caught(config, dists, n: int = 200) -> tuple[float, float]:
+    """Catch rate and median miss [m] of ``n`` throws of ``config`` scattered by ``dists``."""
+    table = montecarlo(config, dists, n=n, seed=0).table
+    miss = table["miss_distance_m"].astype("float64").to_numpy()
+    hit = table["returned"].fillna(False).astype(bool).to_numpy() & (miss <= CATCH_RADIUS_M)
+    return float(hit.mean()), float(np.nanmedian(miss))
+
+
+def main() -> int:
+    config = override(override(default_config(), DESIGN), THROW)
+    s = boomsim.simulate(config).summary()
+    print(
+        f"the throw itself: returned {s['returned']}, miss {s['miss_distance_m']:.2f} m, "
+        f"{s['flight_time_s']:.1f} s"
+    )
+    full = _dispersion(THROW)
+    rows = [("every key", full)]
+    rows += [(f"{k} alone", {k: full[k]}) for k in THROW]
+    rows += [(f"all but {k}", {j: d for j, d in full.items() if j != k}) for k in THROW]
+    print("| scatter (1σ: " + ", ".join(f"{k} {DISPERSION[k][1]:g}" for k in THROW) + ") "
+          "| caught | median miss |")  # fmt: skip
+    print("| --- | ---: | ---: |")
+    for name, dists in rows:
+        rate, miss = caught(config, dists)
+        print(f"| {name} | {100 * rate:.1f} % | {miss:.2f} m |", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
