@@ -5,7 +5,8 @@ The catch rate of ``assess`` (200 throws, seed 0, a catch within ``assess.CATCH_
 with the whole thrower's scatter (``assess.DISPERSION``), with each key's scatter alone, and
 with every key's but one; printed as a Markdown table with the median miss. The default case is
 the first return of the 98 g tri-blader from a throw inside issue 20's envelope (the
-``vassberg-2012`` section with the separation lag at A = 4, found by ``tune``).
+``vassberg-2012`` section with the separation lag at A = 4, found by ``tune``), its throw as
+rounded in docs/validation.md (it comes back to 0.01 m; ``tune``'s own throw to 0.06 m).
 
     .venv/bin/python scripts/measure_scatter_split.py          # ~1 minute on 2 cores
 """
@@ -19,7 +20,7 @@ import numpy as np
 import boomsim
 from boomsim.config import default_config, override
 from boomsim.studies import montecarlo
-from boomsim.studies.assess import CATCH_RADIUS_M, DISPERSION, _dispersion
+from boomsim.studies.assess import DISPERSION, catches, dispersion
 
 DESIGN: dict[str, object] = {
     "boomerang.preset": "triblader-98g",
@@ -38,11 +39,10 @@ THROW = {
 
 
 def caught(config, dists, n: int = 200) -> tuple[float, float]:
-    """Catch rate and median miss [m] of ``n`` throws of ``config`` scattered by ``dists``."""
-    table = montecarlo(config, dists, n=n, seed=0).table
-    miss = table["miss_distance_m"].astype("float64").to_numpy()
-    hit = table["returned"].fillna(False).astype(bool).to_numpy() & (miss <= CATCH_RADIUS_M)
-    return float(hit.mean()), float(np.nanmedian(miss))
+    """Catch rate and median miss [m] of ``n`` throws of ``config`` scattered by ``dists``
+    (``assess``'s rule: :func:`boomsim.studies.assess.catches`)."""
+    got = catches(montecarlo(config, dists, n=n, seed=0).table)
+    return got.caught / n, float(np.median(got.miss_m)) if got.miss_m.size else float("nan")
 
 
 def main() -> int:
@@ -52,12 +52,12 @@ def main() -> int:
         f"the throw itself: returned {s['returned']}, miss {s['miss_distance_m']:.2f} m, "
         f"{s['flight_time_s']:.1f} s"
     )
-    full = _dispersion(THROW)
+    full = dispersion(THROW)
     rows = [("every key", full)]
     rows += [(f"{k} alone", {k: full[k]}) for k in THROW]
     rows += [(f"all but {k}", {j: d for j, d in full.items() if j != k}) for k in THROW]
-    print("| scatter (1σ: " + ", ".join(f"{k} {DISPERSION[k][1]:g}" for k in THROW) + ") "
-          "| caught | median miss |")  # fmt: skip
+    sigma = ", ".join(f"{k} {DISPERSION[k][1]:g} {DISPERSION[k][0]}" for k in THROW)
+    print(f"| scatter (1σ: {sigma}) | caught | median miss |")
     print("| --- | ---: | ---: |")
     for name, dists in rows:
         rate, miss = caught(config, dists)

@@ -66,10 +66,10 @@ def _members(pair):
 
 
 @jit
-def _with_text(n):
+def _with_text(n, arr):
     total = 0
     for _ in range(n):
-        pair = (np.ones(3), "abc" + str(n))
+        pair = (arr, "abc" + str(n))  # the array held by the caller, as the rule asks
         b = borrow(pair)
         total += len(b[1]) + int(b[0].sum())
     return total
@@ -79,7 +79,7 @@ def test_counted_members_that_are_not_arrays_keep_their_count():
     """A string in the tuple is passed through with its own count (numba takes the
     intrinsic's result as a new reference): without it each round frees the string once too
     often, and the process aborts in the allocator (seen at the first round)."""
-    assert _with_text(500) == 500 * (6 + 3)
+    assert _with_text(500, np.ones(3)) == 500 * (6 + 3)
 
 
 def test_a_borrowed_view_reads_the_owner_without_its_record():

@@ -14,9 +14,9 @@ from boomsim.config import default_config, load_config, override
 from boomsim.studies.assess import (
     CATCH_RADIUS_M,
     ENVELOPE,
-    _dispersion,
     _pressed,
     assess,
+    dispersion,
     throwers_words,
 )
 
@@ -34,7 +34,7 @@ KEYS = (
 
 
 def test_dispersion_is_the_documented_one():
-    d = _dispersion({"throw.speed_mps": 20.0, "throw.spin_hz": 10.0, "throw.elevation_deg": 5.0})
+    d = dispersion({"throw.speed_mps": 20.0, "throw.spin_hz": 10.0, "throw.elevation_deg": 5.0})
     assert (d["throw.speed_mps"].mean, d["throw.speed_mps"].sd) == (20.0, pytest.approx(1.0))
     assert d["throw.spin_hz"].sd == pytest.approx(0.5)
     assert d["throw.elevation_deg"].sd == 2.0

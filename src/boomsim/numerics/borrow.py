@@ -17,8 +17,7 @@ the view's) and never return a borrowed view to Python.
 
 from __future__ import annotations
 
-from llvmlite import ir
-from numba.core import types
+from numba.core import cgutils, types
 from numba.extending import intrinsic
 
 
@@ -31,7 +30,7 @@ def _borrowed(context, builder, typ, value):
     array goes back to Python) is kept."""
     if isinstance(typ, types.Array):
         ary = context.make_array(typ)(context, builder, value=value)
-        ary.meminfo = ir.Constant(ary.meminfo.type, None)
+        ary.meminfo = cgutils.get_null_value(ary.meminfo.type)
         return ary._getvalue()
     if isinstance(typ, types.BaseTuple):  # tuples and NamedTuples, members by position
         out = value

@@ -22,8 +22,7 @@ from typing import Any
 import numpy as np
 
 from boomsim.config import Config
-from boomsim.models.common import GAVE_UP
-from boomsim.studies.assess import _PAPER_KEYS, CATCH_RADIUS_M, DISPERSION, _dispersion
+from boomsim.studies.assess import _PAPER_KEYS, CATCH_RADIUS_M, DISPERSION, catches, dispersion
 from boomsim.studies.montecarlo import montecarlo
 
 __all__ = [
@@ -117,17 +116,13 @@ def scatter(
     """
     data = config.to_dict()["throw"]
     throw = {key: float(data[key.split(".", 1)[1]]) for key in _keys(config)}
-    mc = montecarlo(config, _dispersion(throw), n=n, seed=seed, progress=progress)
-    flown = mc.table["error"].isna() & ~mc.table["end_reason"].isin(GAVE_UP)
-    table = mc.table[flown]
-    miss = table["miss_distance_m"].astype("float64").to_numpy()
-    caught = table["returned"].fillna(False).astype(bool).to_numpy() & (miss <= CATCH_RADIUS_M)
-    miss = miss[np.isfinite(miss)]
+    mc = montecarlo(config, dispersion(throw), n=n, seed=seed, progress=progress)
+    got = catches(mc.table)
     return Scatter(
         n=n,
-        caught=int(np.sum(caught)),
-        miss_p50_m=float(np.median(miss)) if miss.size else math.nan,
-        n_failed=int(len(mc.table) - int(flown.sum())),
+        caught=got.caught,
+        miss_p50_m=float(np.median(got.miss_m)) if got.miss_m.size else math.nan,
+        n_failed=got.n_failed,
         seed=seed,
     )
 

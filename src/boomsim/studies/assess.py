@@ -42,7 +42,16 @@ from boomsim.studies.distributions import Normal
 from boomsim.studies.montecarlo import MonteCarloResult, montecarlo
 from boomsim.studies.tune import TuneResult, tune
 
-__all__ = ["CATCH_RADIUS_M", "DISPERSION", "ENVELOPE", "AssessResult", "assess"]
+__all__ = [
+    "CATCH_RADIUS_M",
+    "DISPERSION",
+    "ENVELOPE",
+    "AssessResult",
+    "Catches",
+    "assess",
+    "catches",
+    "dispersion",
+]
 
 #: A human thrower's launch envelope [unit of each key].
 ENVELOPE: dict[str, tuple[float, float]] = {
@@ -192,12 +201,33 @@ def throwers_words(throw: dict[str, float]) -> str:
     return ", ".join(parts)
 
 
-def _dispersion(throw: dict[str, float]) -> dict[str, Normal]:
+def dispersion(throw: dict[str, float]) -> dict[str, Normal]:
+    """The thrower's scatter (:data:`DISPERSION`) around ``throw`` (dotted throw keys and their
+    values, in the keys' units): one normal distribution per key, as ``montecarlo`` takes it."""
     out = {}
     for key, value in throw.items():
         kind, sd = DISPERSION[key]
         out[key] = Normal(value, sd * abs(value) if kind == "relative" else sd)
     return out
+
+
+@dataclass(frozen=True)
+class Catches:
+    """What a thrower's scattered throws did (:func:`catches`)."""
+
+    caught: int  #: throws flown that came back within :data:`CATCH_RADIUS_M`
+    miss_m: np.ndarray  #: the finite miss distances of the throws flown [m]
+    n_failed: int  #: throws that failed or that the solver gave up on (not flown)
+
+
+def catches(table: Any) -> Catches:
+    """The :class:`Catches` of a Monte Carlo table of throws (``MonteCarloResult.table``): the
+    catch rule of ``assess``, ``advise`` and the scripts, written once."""
+    flown = table["error"].isna() & ~table["end_reason"].isin(GAVE_UP)
+    rows = table[flown]
+    miss = rows["miss_distance_m"].astype("float64").to_numpy()
+    caught = rows["returned"].fillna(False).astype(bool).to_numpy() & (miss <= CATCH_RADIUS_M)
+    return Catches(int(np.sum(caught)), miss[np.isfinite(miss)], int(len(table) - flown.sum()))
 
 
 def _message(returned, throw, flight, catch_rate, pressed, n, n_failed, searched) -> str:
@@ -284,16 +314,13 @@ def assess(
     flight = tuning.flight
     s = flight.summary()
     returned = bool(s["returned"]) and s["miss_distance_m"] <= CATCH_RADIUS_M
-    mc = montecarlo(tuning.config, _dispersion(throw), n=int(n), seed=int(seed), backend=backend)
-    flown = mc.table["error"].isna() & ~mc.table["end_reason"].isin(GAVE_UP)
-    table = mc.table[flown]
-    miss = table["miss_distance_m"].astype("float64").to_numpy()
-    caught = table["returned"].fillna(False).astype(bool).to_numpy() & (miss <= CATCH_RADIUS_M)
-    miss = miss[np.isfinite(miss)]
+    mc = montecarlo(tuning.config, dispersion(throw), n=int(n), seed=int(seed), backend=backend)
+    got = catches(mc.table)
+    miss = got.miss_m
     p50, p95 = np.percentile(miss, [50, 95]) if miss.size else (math.nan, math.nan)
     pressed = _pressed(throw, tuning.bounds)
-    catch_rate = float(np.sum(caught)) / int(n)
-    n_failed = int(len(mc.table) - int(flown.sum()))
+    catch_rate = float(got.caught) / int(n)
+    n_failed = got.n_failed
     return AssessResult(
         throw=throw,
         returned=returned,

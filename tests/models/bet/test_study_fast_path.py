@@ -126,14 +126,15 @@ def test_params_of_hands_out_copies_that_cannot_reach_the_cache():
 
 def test_threads_that_fly_one_shared_params_at_once_fly_the_serial_flights():
     """The element sums write a scratch (``Params.work``): each call of ``integrate_bet`` gets
-    its own, so flights that share the cache's ``Params`` on several threads at once are the
-    flights flown one after the other, bit for bit, and the shared scratch is never written."""
+    its own, so flights that share one ``Params`` on several threads at once (as a study's share
+    the cache's) are the flights flown one after the other, bit for bit, and the shared scratch
+    is never written (a ``params_of`` copy: no other test can have written its scratch)."""
     from concurrent.futures import ThreadPoolExecutor
 
     from boomsim.models.bet.dynamics import integrate_bet
 
     base = config_from_dict({"boomerang": {"preset": "triblader-98g"}, "model": {"name": "bet"}})
-    params = bm._params(base)[0]
+    params = bm.params_of(base)
     starts = [
         bm._initial_state(boomsim.override(base, {"throw.speed_mps": 20.0 + k})) for k in range(6)
     ]
@@ -165,5 +166,6 @@ def test_a_scratch_fits_the_element_table_it_is_made_for():
     inflow = (0.4, 0.0, 0.0, (1.0, 0.0), (0.0, 1.0), 0.2)
     state = (-20.0, 1.0, 2.0, 0.5, -0.3, 60.0)
     fitting = aero._element_sum_phased(with_scratch(params), *state, inflow)
-    small = aero._element_sum_phased(params._replace(work=np.zeros((WORK_ROWS, 1))), *state, inflow)
-    assert fitting == small
+    for shape in ((WORK_ROWS, 1), (1, n)):  # too few columns, too few rows
+        small = aero._element_sum_phased(params._replace(work=np.zeros(shape)), *state, inflow)
+        assert fitting == small, shape

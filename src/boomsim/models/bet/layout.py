@@ -50,12 +50,14 @@ class Params(NamedTuple):
     :mod:`boomsim.models.bet.separation`); None without. The state then carries one
     separation point per element after the 14 rigid-body floats.
 
-    ``work`` (10, n): scratch of the element sum's three passes, written by every element sum,
-    so that no right-hand side allocates it. One ``Params`` must therefore never be flown by two
-    threads with the same scratch: every entry from Python that sums elements (for example
+    ``work`` (10, n): scratch of the element sum's three passes (tabulated sections without
+    dynamic stall), written by each such sum, so that no right-hand side allocates it. One
+    ``Params`` must therefore never be flown by two threads with the same scratch: every entry
+    from Python that sums elements (for example
     :func:`boomsim.models.bet.dynamics.integrate_bet`) passes
-    :func:`boomsim.models.bet.params.with_scratch`, a copy with a scratch of its own, so that the
-    flights of a study share the cache's ``Params`` on every thread.
+    :func:`boomsim.models.bet.params.with_scratch`, a copy with a scratch of its own, or a
+    ``params_of`` copy (every array its own), so that the flights of a study share the cache's
+    ``Params`` on every thread.
     """
 
     elements: np.ndarray  #: (n, 20) element table (columns above)
@@ -99,8 +101,8 @@ class Params(NamedTuple):
 
 class SumParams(NamedTuple):
     """What :func:`boomsim.models.bet.aero._element_sum_phased` reads of :class:`Params` (the same
-    names and meanings), passed instead of the whole tuple: 9 fields by value instead of 36
-    (measured, with 8 and 35 before the scratch: the right-hand side 3–5 % faster since the
+    names and meanings), passed instead of the whole tuple: 9 fields by value instead of 37
+    (measured, with 8 and 36 before the scratch: the right-hand side 3–5 % faster since the
     separation tables are None without dynamic stall, when both carry the same three arrays;
     more before, docs/bet.md)."""
 
