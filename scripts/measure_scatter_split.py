@@ -9,6 +9,10 @@ the first return of the 98 g tri-blader from a throw inside issue 20's envelope 
 rounded in docs/validation.md (it comes back to 0.01 m; ``tune``'s own throw to 0.06 m).
 
     .venv/bin/python scripts/measure_scatter_split.py          # ~1 minute on 2 cores
+    .venv/bin/python scripts/measure_scatter_split.py default  # the default model's return
+
+``default``: the default model's return of the same boomerang that ``assess`` finds (standard
+section, no dynamic stall; at the spin and elevation corners of ``assess``'s envelope).
 """
 
 from __future__ import annotations
@@ -29,6 +33,14 @@ DESIGN: dict[str, object] = {
     "model.dynamic_stall": "separation-lag",
     "model.separation_lag_chords": 4.0,
 }
+DEFAULT_DESIGN: dict[str, object] = {"boomerang.preset": "triblader-98g", "model.name": "bet"}
+DEFAULT_THROW = {
+    "throw.speed_mps": 27.4,
+    "throw.spin_hz": 14.8,
+    "throw.launch_angle_deg": 75.3,
+    "throw.elevation_deg": 17.0,
+    "throw.disc_aoa_deg": 0.7,
+}
 THROW = {
     "throw.speed_mps": 27.7,
     "throw.spin_hz": 9.3,
@@ -45,18 +57,19 @@ def caught(config, dists, n: int = 200) -> tuple[float, float]:
     return got.caught / n, float(np.median(got.miss_m)) if got.miss_m.size else float("nan")
 
 
-def main() -> int:
-    config = override(override(default_config(), DESIGN), THROW)
+def main(argv: list[str]) -> int:
+    design, throw = (DEFAULT_DESIGN, DEFAULT_THROW) if argv[:1] == ["default"] else (DESIGN, THROW)
+    config = override(override(default_config(), design), throw)
     s = boomsim.simulate(config).summary()
     print(
         f"the throw itself: returned {s['returned']}, miss {s['miss_distance_m']:.2f} m, "
         f"{s['flight_time_s']:.1f} s"
     )
-    full = dispersion(THROW)
+    full = dispersion(throw)
     rows = [("every key", full)]
-    rows += [(f"{k} alone", {k: full[k]}) for k in THROW]
-    rows += [(f"all but {k}", {j: d for j, d in full.items() if j != k}) for k in THROW]
-    sigma = ", ".join(f"{k} {DISPERSION[k][1]:g} {DISPERSION[k][0]}" for k in THROW)
+    rows += [(f"{k} alone", {k: full[k]}) for k in throw]
+    rows += [(f"all but {k}", {j: d for j, d in full.items() if j != k}) for k in throw]
+    sigma = ", ".join(f"{k} {DISPERSION[k][1]:g} {DISPERSION[k][0]}" for k in throw)
     print(f"| scatter (1σ: {sigma}) | caught | median miss |")
     print("| --- | ---: | ---: |")
     for name, dists in rows:
@@ -66,4 +79,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))
