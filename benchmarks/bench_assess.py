@@ -6,7 +6,8 @@ inside the thrower's envelope, so the search runs until its local searches stall
 ``assess.MAX_FLIGHTS``, 1,000 flights; 495 since the stall rule, issue 22) before the 200
 dispersed throws. The baseline
 is the same assessment with the dispersed throws flown on one thread (``backend="serial"``); the
-two are interleaved, best of 5.
+two are interleaved, best of 5. Then every other preset once per round, best of 2 (issue 22's
+target is any preset's ``assess`` in 3 s; they have no baseline: ``nan``).
 """
 
 from __future__ import annotations
@@ -17,6 +18,8 @@ from boomsim.config import default_config, override
 from boomsim.studies.assess import MAX_FLIGHTS, assess
 
 CONFIG = override(default_config(), {"boomerang.preset": "paper-v120", "model.name": "bet"})
+#: The other presets, each assessed too (issue 22: "assess of a preset ... <= 3 s").
+OTHER_PRESETS = ("paper-typical", "azuma-120", "triblader-98g", "triblader-52g")
 
 
 def _timed(backend: str) -> float:
@@ -33,9 +36,20 @@ def run(repeat: int = 5) -> list[tuple[str, float, float]]:
         ours = min(ours, _timed("parallel"))
         base = min(base, _timed("serial"))
     label = f"assess paper-v120 (bet): search (<= {MAX_FLIGHTS} flights) + 200 throws (<= 3 s)"
-    return [(label, ours, base)]
+    rows = [(label, ours, base)]
+    others = {name: float("inf") for name in OTHER_PRESETS}
+    for _ in range(2):
+        for name in OTHER_PRESETS:
+            config = override(default_config(), {"boomerang.preset": name, "model.name": "bet"})
+            start = time.perf_counter()
+            assess(config)
+            others[name] = min(others[name], time.perf_counter() - start)
+    for name, seconds in others.items():
+        rows.append((f"assess {name} (bet), best of 2 (<= 3 s)", seconds, float("nan")))
+    return rows
 
 
 if __name__ == "__main__":
     for label, t_ours, t_base in run():
-        print(f"{label}: {t_ours:.1f} s on all cores, {t_base:.1f} s with serial throws")
+        serial = f", {t_base:.1f} s with serial throws" if t_base == t_base else ""
+        print(f"{label}: {t_ours:.1f} s on all cores{serial}")
