@@ -22,9 +22,9 @@ CONFIG = override(default_config(), {"boomerang.preset": "paper-v120", "model.na
 OTHER_PRESETS = ("paper-typical", "azuma-120", "triblader-98g", "triblader-52g")
 
 
-def _timed(backend: str) -> float:
+def _timed(backend: str, config=CONFIG) -> float:
     start = time.perf_counter()
-    assess(CONFIG, backend=backend)
+    assess(config, backend=backend)
     return time.perf_counter() - start
 
 
@@ -41,9 +41,7 @@ def run(repeat: int = 5) -> list[tuple[str, float, float]]:
     for _ in range(2):
         for name in OTHER_PRESETS:
             config = override(default_config(), {"boomerang.preset": name, "model.name": "bet"})
-            start = time.perf_counter()
-            assess(config)
-            others[name] = min(others[name], time.perf_counter() - start)
+            others[name] = min(others[name], _timed("parallel", config))
     for name, seconds in others.items():
         rows.append((f"assess {name} (bet), best of 2 (<= 3 s)", seconds, float("nan")))
     return rows

@@ -152,7 +152,8 @@ def with_separation(params: _k.Params, y0: np.ndarray) -> np.ndarray:
         return y0
     _check_separation(params)
     y0 = np.ascontiguousarray(y0, dtype=float)
-    return np.concatenate([y0, _k.static_separation(y0, with_scratch(params))])
+    # the separation-lag sum, which never writes Params.work: no scratch of its own needed
+    return np.concatenate([y0, _k.static_separation(y0, params)])
 
 
 def _check_separation(params: _k.Params) -> None:
