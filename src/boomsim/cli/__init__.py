@@ -6,6 +6,7 @@ line in :func:`_register_commands`.
 
 from __future__ import annotations
 
+import gc
 import importlib
 from typing import Annotated
 
@@ -62,8 +63,21 @@ COMMAND_MODULES = (
 )
 
 
-def main() -> None:  # pragma: no cover - entry point
-    app()
+def main() -> None:
+    """The console script ``boomsim``: :data:`app` with the cyclic collector kept off the imports.
+
+    Everything imported so far lives to the process's end, so it is frozen (``gc.freeze``): the
+    collections that the command's own imports (pandas, scipy through numba, matplotlib) set
+    off no longer trace it. Frozen again when the command ends, the objects are not traced
+    once more by the interpreter's last collection. Together about 0.8 s of a study command's
+    3.3 s fixed cost (docs/bet.md, "The command's fixed cost"). Embedded use (``app()``, the
+    tests' runner) is unchanged.
+    """
+    gc.freeze()
+    try:
+        app()
+    finally:
+        gc.freeze()
 
 
 def _register_commands() -> None:
