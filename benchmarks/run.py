@@ -20,6 +20,7 @@ SECTIONS = [
     "bench_dop853",
     "bench_bet",
     "bench_element_sum",
+    "bench_lanes",
     "measure_bet",
     "bench_studies",
     "bench_fit",
