@@ -5,7 +5,8 @@ Its own module so that :mod:`boomsim._config_boomerang` and :mod:`boomsim.config
 
 from __future__ import annotations
 
-from typing import Any
+import types
+from typing import Any, Literal, Union, get_args, get_origin
 
 from pydantic import BaseModel, ConfigDict, ValidationInfo, field_validator
 
@@ -25,6 +26,22 @@ class _Node(BaseModel):
             raise ValueError("expected true or false")
         items = value if isinstance(value, list | tuple) else (value,)
         if not is_switch and any(isinstance(v, bool) for v in items):
-            wanted = "text" if "str" in str(field.annotation) else "a number"
-            raise ValueError(f"expected {wanted}, not true/false")
+            raise ValueError(f"expected {_wanted(field.annotation)}, not true/false")
         return value
+
+
+def _wanted(annotation: Any) -> str:
+    """What a field that is not a switch takes, in words: its allowed texts (a ``Literal``, also
+    inside ``| None``), ``text`` or ``a number``."""
+    choices = _choices(annotation)
+    if choices:
+        return "one of " + ", ".join(repr(c) for c in choices)
+    return "text" if "str" in str(annotation) else "a number"
+
+
+def _choices(annotation: Any) -> list[Any]:
+    if get_origin(annotation) is Literal:
+        return list(get_args(annotation))
+    if get_origin(annotation) in (Union, types.UnionType):
+        return [c for arg in get_args(annotation) for c in _choices(arg)]
+    return []

@@ -25,6 +25,23 @@ def test_override_with_a_non_dict_is_a_type_error_naming_changes(changes):
         boomsim.override(boomsim.default_config(), changes)
 
 
+@pytest.mark.parametrize(
+    ("key", "wanted"),
+    [
+        ("model.dynamic_stall", "one of 'none', 'separation-lag'"),
+        ("throw.handedness", "one of 'right', 'left'"),
+        ("model.name", "one of 'paper', 'bet'"),
+        ("section.name", "text"),
+        ("throw.speed_mps", "a number"),
+    ],
+)
+def test_a_boolean_for_a_choice_names_the_choices(key, wanted):
+    """A text field of fixed choices (a Literal) lists them, not "a number" (the fresh-user
+    trial of 2026-12-24)."""
+    with pytest.raises(ConfigError, match=rf"^{key} = True: expected {wanted}, not true/false"):
+        boomsim.override(boomsim.default_config(), {key: True})
+
+
 def test_override_of_a_non_config_is_a_type_error():
     with pytest.raises(TypeError, match="override: config must be a boomsim Config"):
         boomsim.override({"throw": {}}, {"throw.speed_mps": 22.0})

@@ -192,18 +192,38 @@ def build_config(
         changes.update(returning_throw(preset))
     if model is not None:
         changes["model.name"] = model
+    entries: dict = {}  # boomerang.arms[I].key and the like, set after the rest
     for item in sets or []:
         if "=" not in item:
             raise ConfigError(f"--set {item!r}: expected dotted.key=value, e.g. model.drag=false")
         key, value = (part.strip() for part in item.split("=", 1))
         table, dot, name = key.partition(".")
+        if table == "boomerang" and "[" in name:
+            entries[key] = _entry_value(key, parse_value(value, f"--set {key}"))
+            continue
         if table not in Config.model_fields or not dot or not name or "." in name:
             raise ConfigError(
                 f"--set {item!r}: the key must be <table>.<key> with table one of "
-                f"{', '.join(Config.model_fields)}"
+                f"{', '.join(Config.model_fields)}, or an entry key such as "
+                "boomerang.arms[0].coning_deg"
             )
         changes[key] = parse_value(value, f"--set {key}")
-    return override(config, changes) if changes else config
+    config = override(config, changes) if changes else config
+    if entries:  # the keys sweep and optimize take (boomsim.studies._keys)
+        from boomsim.studies._keys import set_keys
+
+        config = set_keys(config, entries)
+    return config
+
+
+def _entry_value(key: str, value):
+    """``value`` of the entry key ``key`` (``boomerang.arms[1].coning_deg``): a number, or a
+    ConfigError naming the key (the entry keys that ``--set`` takes are numbers)."""
+    from boomsim.config import ConfigError
+
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ConfigError(f"--set {key} = {value!r}: expected a number (an entry key's value)")
+    return value
 
 
 ConfigArg = Annotated[

@@ -131,6 +131,8 @@ def check_averaging_command(
 
     from boomsim.models.bet.model import compare_averaging, planform_of
 
+    if not 0.0 < speed_mps <= 60.0:  # NaN too
+        raise ValueError(f"--speed {speed_mps:g}: allowed range (0, 60] m/s")
     config = build_config(config_path, None, sets, preset)
     radius = max(arm.length_m for arm in planform_of(config).arms)
     rows = []

@@ -179,3 +179,18 @@ def test_cli_presets_check_averaging_fly_and_compare(tmp_path):
     both = json.loads(result.stdout)
     assert both["paper"]["model"] == "paper" and both["bet"]["returned"] is True
     assert (tmp_path / "compare.png").stat().st_size > 10_000
+
+
+@pytest.mark.parametrize("speed", ["100", "1e6", "0", "-1", "nan"])
+def test_check_averaging_refuses_a_speed_outside_its_range(speed):
+    """Its help says (0, 60]: the upper bound was not enforced (fresh-user trial, 2026-12-24)."""
+    result = runner.invoke(app, ["check-averaging", "--speed", speed, "--json"])
+    assert result.exit_code == 2
+    assert result.stderr.startswith(f"error: --speed {float(speed):g}: allowed range (0, 60] m/s")
+
+
+@pytest.mark.parametrize(("speed", "spin"), [(60.5, 10.0), (20.0, -1.0), (20.0, math.inf)])
+def test_compare_averaging_names_the_speed_or_spin_out_of_range(speed, spin):
+    which = "speed_mps" if speed > 60 else "spin_hz"
+    with pytest.raises(ValueError, match=rf"^{which} = .*allowed range"):
+        boomsim.compare_averaging(boomsim.default_config(), speed, spin)

@@ -435,10 +435,12 @@ class AveragingComparison:
 
 
 def _check_speed_spin(speed_mps: float, spin_hz: float) -> None:
-    if not (math.isfinite(speed_mps) and speed_mps > 0):
-        raise ValueError(f"speed_mps = {speed_mps!r}: must be > 0 (allowed range (0, 60])")
+    """The speed inside the throw's range (0, 60] m/s; the spin finite and ≥ 0 (a revolution
+    average holds at any spin: check-averaging's χ = 3 at 60 m/s spins a 0.15 m arm 191 rev/s)."""
+    if not (math.isfinite(speed_mps) and 0 < speed_mps <= 60.0):
+        raise ValueError(f"speed_mps = {speed_mps!r}: allowed range (0, 60]")
     if not (math.isfinite(spin_hz) and spin_hz >= 0):
-        raise ValueError(f"spin_hz = {spin_hz!r}: must be >= 0 (allowed range [0, 60])")
+        raise ValueError(f"spin_hz = {spin_hz!r}: must be finite and >= 0 (allowed range [0, ∞))")
 
 
 def compare_averaging(

@@ -1,0 +1,63 @@
+"""``--set`` with the entry keys that ``sweep`` and ``optimize`` take (``boomerang.arms[1].
+coning_deg``; found by the fresh-user trial of 2026-12-24: ``--set`` refused them, naming the
+wrong cause).
+
+Oracle: the config that ``boomsim.studies._keys.set_keys`` builds from the same keys (the one
+way the studies set them), and the schema's own bounds.
+"""
+
+from __future__ import annotations
+
+import pytest
+from typer.testing import CliRunner
+
+from boomsim.cli import app
+from boomsim.cli._common import build_config
+from boomsim.config import ConfigError, default_config, override
+from boomsim.studies._keys import set_keys
+
+
+def _preset(name="paper-v120"):
+    return override(default_config(), {"boomerang.preset": name})
+
+
+def test_an_arm_key_sets_that_arm_only():
+    config = build_config(None, sets=["boomerang.arms[1].coning_deg=3"], preset="paper-v120")
+    assert config == set_keys(_preset(), {"boomerang.arms[1].coning_deg": 3.0})
+    arms = config.boomerang.arms
+    assert [arm.coning_deg for arm in arms] == [0.0, 3.0]
+
+
+def test_every_arm_and_a_plain_key_together():
+    config = build_config(
+        None,
+        sets=["boomerang.arms[*].tip_pitch_deg=2", "throw.spin_hz=12"],
+        preset="triblader-98g",
+    )
+    assert [arm.tip_pitch_deg for arm in config.boomerang.arms] == [2.0, 2.0, 2.0]
+    assert config.throw.spin_hz == 12.0
+
+
+@pytest.mark.parametrize(
+    ("item", "message"),
+    [
+        ("boomerang.arms[5].coning_deg=3", r"the config has 2 arms \(index 0 to 1"),
+        ("boomerang.arms[1].coning=3", r"unknown key of boomerang.arms \(allowed: length_m"),
+        ("boomerang.arms[1].coning_deg=abc", r"= 'abc': expected a number"),
+        ("boomerang.arms[1].coning_deg=true", r"= True: expected a number"),
+        ("boomerang.arms[1].coning_deg=89", r"allowed range \[-45, 45\]"),
+    ],
+)
+def test_a_bad_entry_key_or_value_is_named(item, message):
+    with pytest.raises(ConfigError, match=message):
+        build_config(None, sets=[item], preset="paper-v120")
+
+
+def test_the_command_line_flies_it_and_says_what_is_wrong(tmp_path):
+    good = ["fly", "--no-plots", "--preset", "paper-v120", "--out", str(tmp_path / "o")]
+    result = CliRunner().invoke(app, [*good, "--set", "boomerang.arms[1].coning_deg=3"])
+    assert result.exit_code == 0, result.output
+    bad = CliRunner().invoke(app, [*good, "--set", "boomerang.arms[9].coning_deg=3"])
+    assert bad.exit_code == 2
+    assert bad.stderr.startswith("error: boomerang.arms[9].coning_deg (arm 10): the config has 2")
+    assert "Traceback" not in bad.output
