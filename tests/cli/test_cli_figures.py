@@ -18,6 +18,9 @@ def test_figures_writes_png_and_csv(tmp_path):
     assert table.chi.max() >= 3.0  # the χ > 1 branch shows
     fig17 = pd.read_csv(tmp_path / "fig17.csv")
     assert "mean_abs_pct" in fig17.columns
+    # the files are named on stderr, as by every command (README: stdout is for results)
+    assert result.stdout == ""
+    assert f"wrote: {tmp_path / 'fig13.png'}, {tmp_path / 'fig13.csv'}" in result.stderr
 
 
 def test_unknown_figure_is_one_clear_error(tmp_path):

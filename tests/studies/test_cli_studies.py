@@ -26,6 +26,11 @@ def test_sweep_writes_the_grid_and_a_plot(tmp_path):
     assert (tmp_path / "r_miss_distance_m.png").stat().st_size > 5000
     again = runner.invoke(app, [*args, "--out", str(out), "--json"])
     assert json.loads(again.stdout)["resumed"] == 6
+    plain = runner.invoke(app, [*args, "--out", str(out)])  # files named on stderr only
+    assert plain.exit_code == 0 and str(out) not in plain.stdout
+    summary = f"6 cases (0 computed, 6 resumed): {info['returned']} returned, 0 failed"
+    assert plain.stdout.strip() == summary  # the --json run's own count
+    assert f"wrote: {out}" in plain.stderr
 
 
 def test_montecarlo_table_json_and_plot(tmp_path):

@@ -55,8 +55,7 @@ def figures(
     for number in numbers:
         note(f"drawing Fig. {number} …")
         png = registry[number](out_dir)
-        out.print(str(png))
-        wrote([png.with_suffix(".csv")])
+        wrote([png, png.with_suffix(".csv")])  # stderr: stdout stays for results
 
 
 def fly(

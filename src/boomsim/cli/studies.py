@@ -242,15 +242,14 @@ def sweep(
     }
     if json_out:
         print_json(info)
-    else:
-        note(
+    else:  # the result, on stdout: the table itself is the file
+        out.print(
             f"{info['cases']} cases ({info['computed']} computed, {info['resumed']} resumed): "
-            f"{info['returned']} returned, {info['errors']} failed"
+            f"{info['returned']} returned, {info['errors']} failed",
+            markup=False,
+            highlight=False,
         )
-        out.print(str(result.out))
-        if png is not None:
-            out.print(str(png))
-    wrote([p for p in (result.out, png, page) if p is not None])
+    wrote([p for p in (result.out, png, page) if p is not None])  # stderr, as every command
     _report_failures("sweep", result)
 
 
