@@ -203,6 +203,7 @@ def sweep(
     from boomsim.studies import parse_vary
     from boomsim.studies import sweep as run_sweep
     from boomsim.studies._study import check_case_count
+    from boomsim.studies.sweep import check_values
 
     if not vary:
         raise ValueError("--vary: give at least one key=start:stop:n or key=a,b,c")
@@ -213,6 +214,7 @@ def sweep(
     if plot is not None:
         _check_metric(plot)
     count = check_case_count("sweep", len(make_grid(grid)), max_cases)
+    check_values(config, grid)  # before the study says its size: nothing starts
     with _study_run("sweep", count, out_path, not no_progress) as progress:
         result = run_sweep(
             config,

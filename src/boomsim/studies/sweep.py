@@ -18,7 +18,7 @@ from boomsim.studies._engine import Progress
 from boomsim.studies._keys import changes_for, check_any_key, key_spec, set_keys
 from boomsim.studies._study import StudyTable, check_case_count, run_study
 
-__all__ = ["Grid", "Linspace", "SweepResult", "grid", "parse_vary", "sweep"]
+__all__ = ["Grid", "Linspace", "SweepResult", "check_values", "grid", "parse_vary", "sweep"]
 
 
 class Linspace(Sequence[float]):
@@ -142,6 +142,31 @@ def grid(vary: Mapping[str, Sequence[Any]]) -> Grid:
             raise ConfigError(f"{key}: no values to vary")
         values.append(items)
     return Grid(keys, values)
+
+
+def check_values(config: Config, vary: Mapping[str, Sequence[Any]]) -> None:
+    """A ConfigError before anything flies when a number to vary lies outside its key's own
+    schema range (``throw.speed_mps = -5``: every case with it would fail). Keys that are not
+    numbers (a section name, a switch) are left to each case's validation, and so are ranges
+    that depend on another key (a grid may pair them)."""
+    for key, items in vary.items():
+        values = list(items)
+        if not all(isinstance(v, int | float | np.number) and not isinstance(v, bool | np.bool_)
+                   for v in values):  # fmt: skip
+            continue
+        try:
+            spec = key_spec(key, config)
+        except ConfigError:  # not a number to vary (checked case by case)
+            continue
+        for value in values:
+            v = float(value)
+            below = v < spec.low or (spec.low_open and v == spec.low)
+            above = v > spec.high or (spec.high_open and v == spec.high)
+            if not math.isfinite(v) or below or above:
+                raise ConfigError(
+                    f"{spec.shown} = {v:g}: allowed range {spec.allowed()} (the sweep was not "
+                    "started: every case with this value would fail)"
+                )
 
 
 @dataclass(frozen=True)
@@ -291,6 +316,7 @@ def sweep(
         raise TypeError(f"sweep expects a boomsim Config, got {type(config).__name__}")
     cases = grid(vary)
     check_case_count("sweep", len(cases), max_cases)
+    check_values(config, vary)
     keys = list(vary)
     entry_keys = [k for k in keys if "[" in k]
     table, computed, resumed, written = run_study(

@@ -1,0 +1,55 @@
+"""A sweep whose grid holds a number outside its key's schema range is refused before anything
+flies (the fresh-user trial of 2026-12-24: ``--vary throw.speed_mps=-5:22:3`` ran, exit 0, "1
+failed"; ``optimize`` refused the same bounds up front).
+
+Oracle: the schema's own bounds (``Throw.speed_mps`` in [0.1, 60], ``Throw.spin_hz`` in (0, 60],
+an arm's coning in [-45, 45]) and the progress callback, which a refused sweep never calls.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from typer.testing import CliRunner
+
+from boomsim.cli import app
+from boomsim.config import ConfigError, config_from_dict, default_config
+from boomsim.studies import sweep
+
+ARMS = config_from_dict({"boomerang": {"preset": "paper-v120"}})
+
+
+DEFAULT = default_config()
+
+
+@pytest.mark.parametrize(
+    ("config", "key", "values", "words"),
+    [
+        (DEFAULT, "throw.speed_mps", [-5.0, 20.0], "throw.speed_mps = -5: allowed range [0.1, 60]"),
+        (DEFAULT, "throw.speed_mps", [20.0, 60.5], "throw.speed_mps = 60.5: allowed range"),
+        (DEFAULT, "throw.spin_hz", [0.0, 10.0], "throw.spin_hz = 0: allowed range (0, 60]"),
+        (DEFAULT, "throw.speed_mps", [20.0, math.nan], "throw.speed_mps = nan"),
+        (ARMS, "boomerang.arms[1].coning_deg", [0.0, 50.0], "(arm 2) = 50: allowed range"),
+    ],
+)
+def test_a_value_outside_the_schema_is_refused_before_anything_flies(config, key, values, words):
+    calls = []
+    with pytest.raises(ConfigError) as error:
+        sweep(config, {key: values}, backend="serial", progress=lambda *a: calls.append(a))
+    assert words in str(error.value)
+    assert calls == []  # nothing started
+
+
+def test_values_inside_the_range_and_switches_still_fly():
+    result = sweep(
+        default_config(), {"throw.speed_mps": [0.1 + 19.9, 60.0], "model.drag": [True, False]}
+    )
+    assert len(result.table) == 4 and result.table["error"].isna().all()
+
+
+def test_the_command_line_exits_2_with_one_line():
+    result = CliRunner().invoke(app, ["sweep", "--vary", "throw.speed_mps=-5:22:3", "--json"])
+    assert result.exit_code == 2
+    assert result.stderr.startswith("error: throw.speed_mps = -5: allowed range [0.1, 60]")
+    assert result.stdout == ""
