@@ -22,6 +22,7 @@ from typing import Any
 
 __all__ = [
     "NOISE",
+    "counted",
     "key_label",
     "launch_words",
     "layover_deg",
@@ -49,6 +50,12 @@ _UNITS = (
     ("_s", "s"),
     ("_n", "N"),
 )
+
+
+def counted(count: int, noun: str) -> str:
+    """``count`` and ``noun`` as a sentence writes them: ``1 case``, ``2 cases``, ``1,000
+    flights`` (``noun`` singular, its plural by ``s``)."""
+    return f"{count:,} {noun}" if count == 1 else f"{count:,} {noun}s"
 
 
 def number(value: Any, digits: int = 4, *, scale: float | None = None) -> str:

@@ -50,15 +50,16 @@ def test_vary_text_is_printed_verbatim():
 
 def test_a_sweep_where_every_case_failed_exits_1_with_the_reason(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    result = run("sweep", "--vary", "throw.speed_mps=100,200", "--no-progress", *SHORT)
+    # valid alone, not with solver.max_time_s = 0.3: 3e6 and 1.5e6 samples (at most 1e6)
+    result = run("sweep", "--vary", "solver.output_step_s=1e-7,2e-7", "--no-progress", *SHORT)
     assert result.exit_code == 1, result.output
     assert "every case failed (2)" in result.stderr
-    assert "commonest error (1 cases): throw.speed_mps = 100" in result.stderr
+    assert "commonest error (1 case): solver.output_step_s = 1e-07" in result.stderr
 
 
 def test_a_sweep_with_some_failures_warns_and_exits_0(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    result = run("sweep", "--vary", "throw.speed_mps=20,100", "--no-progress", *SHORT)
+    result = run("sweep", "--vary", "solver.output_step_s=0.01,1e-7", "--no-progress", *SHORT)
     assert result.exit_code == 0, result.output
     assert "sweep: 2 cases" in result.stderr  # sized before it starts
     assert "1 of 2 cases failed; commonest error" in result.stderr

@@ -102,7 +102,9 @@ def user_errors(func):
             raise fail("interrupted", EXIT_INTERRUPTED) from None
         except RecursionError:
             raise fail("the input is too deeply nested to read") from None
-        except (ValueError, TypeError, OSError, KeyError) as exc:
+        except OSError as exc:
+            raise fail(one_line(_os_message(exc))) from None
+        except (ValueError, TypeError, KeyError) as exc:
             raise fail(one_line(str(exc)) if str(exc).strip() else "bad input") from None
         except Exception as exc:
             if os.environ.get("BOOMSIM_DEBUG"):
@@ -112,6 +114,20 @@ def user_errors(func):
             warnings.showwarning = previous
 
     return wrapper
+
+
+def _os_message(exc: OSError) -> str:
+    """An operating-system error as the path and what is wrong with it (``README.md/x: not a
+    directory``), not Python's ``[Errno 20] Not a directory: 'README.md/x'``; boomsim's own
+    messages (no errno) as they are."""
+    if exc.errno is None or not exc.strerror:
+        return str(exc) if str(exc).strip() else "bad input"
+    reason = exc.strerror[0].lower() + exc.strerror[1:]
+    if exc.filename is None:
+        return reason
+    if exc.filename2 is not None:
+        return f"{exc.filename} → {exc.filename2}: {reason}"
+    return f"{exc.filename}: {reason}"
 
 
 def _internal(exc: BaseException) -> str:
@@ -268,6 +284,17 @@ ReportOpt = Annotated[
         metavar="FILE.html",
     ),
 ]
+
+
+def check_out_dir(path: Path, option: str = "--out") -> None:
+    """Refuse an output folder that cannot be one before anything is flown: the path, or a
+    folder above it, is a file."""
+    for place in (path, *path.parents):
+        if place.exists():
+            if not place.is_dir():
+                where = "is a file" if place == path else f"is inside {place}, a file"
+                raise ValueError(f"{option} {path}: {where}, not a folder")
+            return
 
 
 def check_report(path: Path | None) -> None:

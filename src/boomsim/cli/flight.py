@@ -18,6 +18,7 @@ from boomsim.cli._common import (
     ReportOpt,
     SetOpt,
     build_config,
+    check_out_dir,
     check_report,
     fail,
     note,
@@ -96,6 +97,7 @@ def fly(
     if animate is not None:
         _check_animate(animate)
     check_report(report)
+    check_out_dir(out_dir)
     config = build_config(config_path, model, sets, preset, known_throw)
     if not json_out:
         note(f"flying ({config.model.name} model) …")

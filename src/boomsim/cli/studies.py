@@ -92,6 +92,7 @@ def _study_run(kind: str, count: int, out_path: Path, show_progress: bool):
 def _report_failures(kind: str, result) -> None:
     """Warn how many cases failed (an error, or the solver gave up: max_steps, solver_failure)
     and why most did; exit 1 when every case failed."""
+    from boomsim._format import counted
     from boomsim.models.common import GAVE_UP
 
     table = result.table
@@ -103,7 +104,7 @@ def _report_failures(kind: str, result) -> None:
     why = []
     if result.n_failed:
         text, count = result.commonest_error()
-        why.append(f"commonest error ({count:,} cases): {text}")
+        why.append(f"commonest error ({counted(count, 'case')}): {text}")
     if gave_up:
         reasons = table.loc[table["error"].isna() & table["end_reason"].isin(GAVE_UP)]
         top = reasons["end_reason"].value_counts().index[0]

@@ -19,6 +19,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from boomsim._format import counted
 from boomsim.config import Config, ConfigError, override
 from boomsim.flight import Flight
 from boomsim.models.common import GAVE_UP
@@ -246,17 +247,18 @@ def _result(
     if success:
         message = (
             f"returned to {miss:.3f} m of the thrower after {s['flight_time_s']:.2f} s "
-            f"({flights} flights searched)"
+            f"({counted(flights, 'flight')} searched)"
         )
     elif not valid:
         message = (
             f"no throw within the bounds returned after ≥ {min_flight_s:g} s "
-            f"(best: {s['end_reason']} after {s['flight_time_s']:.2f} s, {flights} flights)"
+            f"(best: {s['end_reason']} after {s['flight_time_s']:.2f} s, "
+            f"{counted(flights, 'flight')})"
         )
     else:
         message = (
             f"best throw misses by {miss:.3f} m, not below the {target_m:g} m target "
-            f"({flights} flights searched)"
+            f"({counted(flights, 'flight')} searched)"
         )
     return TuneResult(
         config=tuned,

@@ -1,0 +1,50 @@
+"""An operating-system error is the path and what is wrong with it, never Python's
+``[Errno 20] Not a directory: '…'``; ``fly --out`` that cannot be a folder is refused before
+anything flies (the fresh-user trial of 2026-12-24).
+
+Oracle: the strerror that the operating system gives for each errno (``os.strerror``) and the
+files on disk (nothing written).
+"""
+
+from __future__ import annotations
+
+import errno
+import os
+
+import pytest
+from typer.testing import CliRunner
+
+from boomsim.cli import app
+from boomsim.cli._common import _os_message
+
+runner = CliRunner()
+
+
+@pytest.mark.parametrize(
+    ("exc", "message"),
+    [
+        (NotADirectoryError(errno.ENOTDIR, os.strerror(errno.ENOTDIR), "a.md/x"), "a.md/x: "),
+        (FileNotFoundError(errno.ENOENT, os.strerror(errno.ENOENT), "gone.toml"), "gone.toml: "),
+        (PermissionError(errno.EACCES, os.strerror(errno.EACCES), "/x", None, "/y"), "/x → /y: "),
+    ],
+)
+def test_an_os_error_names_the_path_and_the_reason(exc, message):
+    reason = exc.strerror[0].lower() + exc.strerror[1:]
+    assert _os_message(exc) == message + reason
+    assert "Errno" not in _os_message(exc)
+
+
+def test_boomsims_own_os_errors_keep_their_words():
+    assert _os_message(NotADirectoryError("out: is not a folder")) == "out: is not a folder"
+
+
+@pytest.mark.parametrize("inside", [False, True])
+def test_fly_refuses_an_out_that_is_a_file_before_it_flies(tmp_path, inside):
+    blocker = tmp_path / "notes.md"
+    blocker.write_text("x")
+    target = blocker / "o" if inside else blocker
+    result = runner.invoke(app, ["fly", "--no-plots", "--out", str(target)])
+    assert result.exit_code == 2
+    words = f"is inside {blocker}, a file" if inside else "is a file"
+    assert result.stderr == f"error: --out {target}: {words}, not a folder\n"  # nothing flown
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.md"]
