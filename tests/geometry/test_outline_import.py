@@ -90,6 +90,7 @@ def test_cli_from_outline_writes_a_valid_config(tmp_path):
     out = tmp_path / "mine.toml"
     result = runner.invoke(app, ["planform", "from-outline", str(EXAMPLE_SVG), "--out", str(out)])
     assert result.exit_code == 0, result.output
+    assert f"wrote: {out}" in result.stderr  # the file named, as by every command
     config = load_config(out)
     assert config.boomerang.arms is not None and len(config.boomerang.arms) == 2
     assert config.boomerang.blades == 2  # derived for the paper model

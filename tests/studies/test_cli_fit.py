@@ -65,6 +65,7 @@ def test_table_output_names_every_free_value(tmp_path):
         assert key in result.stdout
     assert "frame.heading_deg" not in result.stdout  # fixed by --frame
     assert "converged" in result.stderr
+    assert f"wrote: {tmp_path / 'fitted.toml'}" in result.stderr  # as every command names files
 
 
 @pytest.mark.parametrize(

@@ -32,6 +32,7 @@ from boomsim.cli._common import (
     user_errors,
     warn,
     write_report,
+    wrote,
 )
 
 
@@ -163,7 +164,7 @@ def fit_command(
         shown += [str(w.message) for w in caught if str(w.message) not in shown]
         for message in dict.fromkeys(shown):
             warn(message)
-        note(f"written: {', '.join(str(p) for p in written)}")
+        wrote(written)
         note(f"fly it: boomsim fly {out_dir / 'fitted.toml'}")
     if not result.success:  # no fit: not converged, or residuals far above the noise
         raise typer.Exit(code=1)

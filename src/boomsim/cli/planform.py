@@ -110,8 +110,9 @@ def from_outline_command(
     _write_atomic(out_path, text)
     if json_out:
         print_json(report)
-        return
-    _print_report(report, f"{file.name} → {out_path}")
+    else:
+        _print_report(report, f"{file.name} → {out_path}")
+    wrote([out_path])
 
 
 def _print_report(report: dict, title: str) -> None:
