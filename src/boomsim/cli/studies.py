@@ -161,6 +161,11 @@ def _progress_bar(label: str, enabled: bool = True):
 
     with bar:
         yield update
+        # the work ended without an error: a search that stopped before its budget (optimize,
+        # tune) is complete at what it did, not left at 180/200
+        done = bar.tasks[0].completed
+        if bar.tasks[0].total is not None and done < bar.tasks[0].total:
+            bar.update(task, total=done)
 
 
 def _check_out(path: Path) -> Path:
