@@ -116,3 +116,19 @@ def test_neuralfoil_warnings_go_to_stderr(app):
     assert r.exit_code == 0, r.output
     assert set(json.loads(r.stdout)) == KEYS  # stdout stays pure JSON
     assert "warning: NeuralFoil confidence" in r.stderr
+
+
+def test_a_misspelt_source_says_nothing_before_its_error(app):
+    """No "computing magic polars …" line ahead of the refusal (fresh-user trial, 2026-12-24)."""
+    r = run(app, "--source", "magic")  # without --json, where the note would print
+    assert r.exit_code == 2
+    assert r.stderr.startswith("error: source: 'magic'")
+
+
+def test_a_missing_xfoil_is_a_setup_to_change_exit_2(app, monkeypatch, tmp_path):
+    """XFOIL not installed is not a failed result (exit 1) but an input the user must change."""
+    monkeypatch.setenv("PATH", str(tmp_path))  # no xfoil on it
+    monkeypatch.delenv("BOOMSIM_XFOIL", raising=False)
+    r = run(app, "--source", "xfoil", "--json")
+    assert r.exit_code == 2
+    assert r.stderr.startswith("error: xfoil executable not found")

@@ -121,12 +121,15 @@ def airfoil_command(
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
-            if source not in ("thin",) and not json_out:
+            known = source in ("neuralfoil", "xfoil") or source.lower().endswith(".csv")
+            if known and not json_out:  # a misspelt source is refused below, without a note
                 note(f"computing {source} polars at Re = {re_used:.3g} …")
             c = section_constants(section, source, re=re_used, pitch_deg=pitch_deg)
         except AirfoilInputError as exc:
             raise fail(str(exc), 2) from None
-        except (PolarSourceUnavailable, XfoilError) as exc:
+        except PolarSourceUnavailable as exc:  # not installed: a set-up to change, exit 2
+            raise fail(str(exc), 2) from None
+        except XfoilError as exc:  # it ran and gave no answer: a failed result, exit 1
             raise fail(str(exc), 1) from None
     for w in caught:
         warn(str(w.message))
