@@ -150,9 +150,9 @@ def _bet_rows(client):
     serial = _timed(lambda: sweep(v120, speeds, backend="serial"), repeat=2)
     threads = _timed(lambda: sweep(v120, speeds, backend="parallel"), repeat=2)
     rows += [
-        (f"bet paper-v120 5.7 s return: {n} flights, 1 core ({_rate(n, serial)})", serial, base_s),
+        (f"bet paper-v120 known return: {n} flights, 1 core ({_rate(n, serial)})", serial, base_s),
         (
-            f"bet paper-v120 5.7 s return: {n} flights, {cores} threads ({_rate(n, threads)})",
+            f"bet paper-v120 known return: {n} flights, {cores} threads ({_rate(n, threads)})",
             threads,
             base_s,
         ),

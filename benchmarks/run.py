@@ -51,7 +51,10 @@ def main() -> None:
         if not hasattr(module, "run"):
             continue
         for label, ours, base in module.run():
-            ratio = base / ours if ours > 0 else float("inf")  # nan: no baseline
+            if base != base:  # nan: a target without a baseline
+                print(f"{label:58s} {ours * 1e3:10.3f}ms {'—':>12s} {'—':>9s}")
+                continue
+            ratio = base / ours if ours > 0 else float("inf")
             print(f"{label:58s} {ours * 1e3:10.3f}ms {base * 1e3:10.3f}ms {ratio:8.1f}x")
 
 

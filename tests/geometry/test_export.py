@@ -216,3 +216,19 @@ def test_a_bad_format_exits_2_naming_the_allowed_ones(tmp_path):
     )
     assert result.exit_code == 2 and "--format = 'png'" in result.output
     assert not out.exists()
+
+
+def test_a_format_that_contradicts_the_file_name_is_refused(tmp_path):
+    """``--out t.svg --format dxf`` wrote DXF into a .svg file (fresh-user trial, 2026-12-24);
+    a name without a format's suffix takes --format as given."""
+    out = tmp_path / "t.svg"
+    result = runner.invoke(
+        app, ["planform", "export", str(EXAMPLE), "--out", str(out), "--format", "dxf"]
+    )
+    assert result.exit_code == 2 and not out.exists()
+    assert "the file's name says svg, write it as t.dxf or drop --format" in result.stderr
+    plain = tmp_path / "t.cut"
+    result = runner.invoke(
+        app, ["planform", "export", str(EXAMPLE), "--out", str(plain), "--format", "dxf"]
+    )
+    assert result.exit_code == 0 and plain.read_bytes().lstrip().startswith(b"0")  # DXF groups

@@ -255,6 +255,12 @@ def export_command(
     if kind not in EXPORT_FORMATS:
         given = f"--format = {fmt!r}" if fmt is not None else f"--out {out_path.name}"
         raise ValueError(f"{given}: unknown format (allowed: {', '.join(EXPORT_FORMATS)})")
+    suffix = out_path.suffix.lstrip(".").lower()
+    if fmt is not None and suffix in EXPORT_FORMATS and suffix != kind:
+        raise ValueError(
+            f"--out {out_path.name} with --format {fmt}: the file's name says {suffix}, "
+            f"write it as {out_path.with_suffix('.' + kind).name} or drop --format"
+        )
     changes = ["throw.handedness=left"] if left else []
     config = build_config(config_path, None, [*(sets or []), *changes], preset)
     template = cutting_template(planform_report(config), config.boomerang.thickness_m)

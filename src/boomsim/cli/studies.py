@@ -367,7 +367,8 @@ def montecarlo(
             f"catch ellipse ({ellipse.coverage:.0%}, {ellipse.n_points} throws): centre "
             f"({ellipse.center_m[0]:.2f}, {ellipse.center_m[1]:.2f}) m, semi-axes "
             f"{ellipse.semi_axes_m[0]:.2f} × {ellipse.semi_axes_m[1]:.2f} m at "
-            f"{ellipse.angle_deg:.0f}°"
+            f"{ellipse.angle_deg:.0f}°",
+            soft_wrap=True,  # one line, however narrow the terminal (no lone "at 76°")
         )
     note(
         f"{result.n} throws ({result.computed} computed, {result.resumed} resumed): "
