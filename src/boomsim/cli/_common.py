@@ -252,6 +252,12 @@ SetOpt = Annotated[
     list[str] | None,
     typer.Option("--set", help="Override a config key: --set throw.speed_mps=22 (repeatable)."),
 ]
+#: ``--set`` of the commands about the boomerang itself (``planform show``, ``export``): a
+#: boomerang key as the example.
+BoomerangSetOpt = Annotated[
+    list[str] | None,
+    typer.Option("--set", help="Override a config key: --set boomerang.mass_kg=0.09 (repeatable)."),
+]
 PresetOpt = Annotated[
     str | None, typer.Option("--preset", help="Boomerang preset (see boomsim presets).")
 ]

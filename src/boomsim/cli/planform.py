@@ -11,9 +11,9 @@ import typer
 
 from boomsim._io import atomic_file
 from boomsim.cli._common import (
+    BoomerangSetOpt,
     ConfigArg,
     PresetOpt,
-    SetOpt,
     build_config,
     fail,
     out,
@@ -179,7 +179,7 @@ def _report_lines(report: dict) -> list[str]:
 
 def show_command(
     config_path: ConfigArg = None,
-    sets: SetOpt = None,
+    sets: BoomerangSetOpt = None,
     preset: PresetOpt = None,
     out_path: Annotated[
         str | None,
@@ -240,7 +240,7 @@ def export_command(
         bool,
         typer.Option("--left", help="Mirror it for a left-hander (as a left-hander holds it)."),
     ] = False,
-    sets: SetOpt = None,
+    sets: BoomerangSetOpt = None,
     preset: PresetOpt = None,
 ) -> None:
     """A 1:1 cutting template: SVG/PDF to print, DXF to cut, STL to print in 3D (nothing written
