@@ -70,8 +70,8 @@ def main() -> None:
     collections that the command's own imports (pandas, scipy through numba, matplotlib) set
     off no longer trace it. Frozen again when the command ends, the objects are not traced
     once more by the interpreter's last collection. Together about 0.8 s of a study command's
-    3.3 s fixed cost (docs/bet.md, "The command's fixed cost"). Embedded use (``app()``, the
-    tests' runner) is unchanged.
+    3.3 s fixed cost (docs/bet.md, "Issue 22, measured an eighth time"). Embedded use
+    (``app()``, the tests' runner) is unchanged.
     """
     gc.freeze()
     try:
