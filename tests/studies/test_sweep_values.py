@@ -1,9 +1,10 @@
-"""A sweep whose grid holds a number outside its key's schema range is refused before anything
-flies (the fresh-user trial of 2026-12-24: ``--vary throw.speed_mps=-5:22:3`` ran, exit 0, "1
-failed"; ``optimize`` refused the same bounds up front).
+"""``boomsim sweep`` refuses a grid that holds a number outside its key's schema range before
+anything flies (the fresh-user trial of 2026-12-24: ``--vary throw.speed_mps=-5:22:3`` ran, exit
+0, "1 failed"; ``optimize`` refused the same bounds up front). The Python ``sweep()`` keeps
+flying such a case as an error row (tests/studies/test_backends.py).
 
 Oracle: the schema's own bounds (``Throw.speed_mps`` in [0.1, 60], ``Throw.spin_hz`` in (0, 60],
-an arm's coning in [-45, 45]) and the progress callback, which a refused sweep never calls.
+an arm's coning in [-45, 45]) and the files on disk (nothing written).
 """
 
 from __future__ import annotations
@@ -16,10 +17,9 @@ from typer.testing import CliRunner
 from boomsim.cli import app
 from boomsim.config import ConfigError, config_from_dict, default_config
 from boomsim.studies import sweep
+from boomsim.studies.sweep import check_values
 
 ARMS = config_from_dict({"boomerang": {"preset": "paper-v120"}})
-
-
 DEFAULT = default_config()
 
 
@@ -33,23 +33,25 @@ DEFAULT = default_config()
         (ARMS, "boomerang.arms[1].coning_deg", [0.0, 50.0], "(arm 2) = 50: allowed range"),
     ],
 )
-def test_a_value_outside_the_schema_is_refused_before_anything_flies(config, key, values, words):
-    calls = []
+def test_a_value_outside_the_schema_is_named(config, key, values, words):
     with pytest.raises(ConfigError) as error:
-        sweep(config, {key: values}, backend="serial", progress=lambda *a: calls.append(a))
+        check_values(config, {key: values})
     assert words in str(error.value)
-    assert calls == []  # nothing started
 
 
-def test_values_inside_the_range_and_switches_still_fly():
-    result = sweep(
-        default_config(), {"throw.speed_mps": [0.1 + 19.9, 60.0], "model.drag": [True, False]}
-    )
-    assert len(result.table) == 4 and result.table["error"].isna().all()
+def test_values_inside_the_range_and_switches_pass():
+    check_values(DEFAULT, {"throw.speed_mps": [0.1, 60.0], "model.drag": [True, False]})
+    check_values(DEFAULT, {"section.name": ["standard", "flat-plate"]})  # not numbers: per case
 
 
-def test_the_command_line_exits_2_with_one_line():
+def test_the_library_still_flies_a_bad_value_as_an_error_row():
+    table = sweep(DEFAULT, {"throw.speed_mps": [20.0, -5.0]}, backend="serial").table
+    assert table["error"].isna().tolist() == [True, False]
+
+
+def test_the_command_line_exits_2_with_one_line_and_writes_nothing(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
     result = CliRunner().invoke(app, ["sweep", "--vary", "throw.speed_mps=-5:22:3", "--json"])
     assert result.exit_code == 2
     assert result.stderr.startswith("error: throw.speed_mps = -5: allowed range [0.1, 60]")
-    assert result.stdout == ""
+    assert result.stdout == "" and list(tmp_path.iterdir()) == []

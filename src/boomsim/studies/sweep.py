@@ -145,10 +145,12 @@ def grid(vary: Mapping[str, Sequence[Any]]) -> Grid:
 
 
 def check_values(config: Config, vary: Mapping[str, Sequence[Any]]) -> None:
-    """A ConfigError before anything flies when a number to vary lies outside its key's own
-    schema range (``throw.speed_mps = -5``: every case with it would fail). Keys that are not
-    numbers (a section name, a switch) are left to each case's validation, and so are ranges
-    that depend on another key (a grid may pair them)."""
+    """A ConfigError when a number to vary lies outside its key's own schema range
+    (``throw.speed_mps = -5``: every case with it would fail), for a caller that wants the grid
+    refused before it starts (``boomsim sweep``: bad input, exit 2). :func:`sweep` itself flies
+    such a case as an error row, as it does any case that fails. Keys that are not numbers (a
+    section name, a switch) are left to each case's validation, and so are ranges that depend on
+    another key (a grid may pair them)."""
     for key, items in vary.items():
         values = list(items)
         if not all(isinstance(v, int | float | np.number) and not isinstance(v, bool | np.bool_)
@@ -316,7 +318,6 @@ def sweep(
         raise TypeError(f"sweep expects a boomsim Config, got {type(config).__name__}")
     cases = grid(vary)
     check_case_count("sweep", len(cases), max_cases)
-    check_values(config, vary)
     keys = list(vary)
     entry_keys = [k for k in keys if "[" in k]
     table, computed, resumed, written = run_study(
