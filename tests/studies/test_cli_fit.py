@@ -97,3 +97,13 @@ def test_bad_options_are_one_line(tmp_path):
         result = runner.invoke(app, ["fit", str(EXAMPLE), *extra, "--out", str(tmp_path)])
         assert result.exit_code == 2, result.output
         assert match in result.stderr.replace("\n", "") and "Traceback" not in result.output
+
+
+def test_markup_in_the_keys_is_text_not_a_crash(tmp_path):
+    """The status line repeats the user's --free keys: rich's spinner parsed them as markup and
+    a closing tag crashed the command (exit 70; the review of 2026-12-24)."""
+    result = runner.invoke(
+        app, ["fit", str(EXAMPLE), "--free", "[/x]", "--no-plots", "--out", str(tmp_path)]
+    )
+    assert result.exit_code == 2, result.output
+    assert result.stderr.startswith("error: [/x]: keys are <table>.<key>")

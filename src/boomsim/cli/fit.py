@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Annotated, Any, cast
 
 import typer
+from rich.text import Text
 
 from boomsim.cli._common import (
     ConfigArg,
@@ -140,7 +141,10 @@ def fit_command(
         warnings.simplefilter("always")
         config = build_config(config_path, model, sets, preset)
         track = load_track(track_path)
-        with err.status(f"fitting {free} to {track_path.name} ({config.model.name} model) …"):
+        # a Text, not a str: rich's status spinner parses markup in a str, and the keys and the
+        # file name are the user's
+        status = Text(f"fitting {free} to {track_path.name} ({config.model.name} model) …")
+        with err.status(status):
             result = fit(
                 track,
                 config,
