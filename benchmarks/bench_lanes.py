@@ -9,9 +9,11 @@ a gather, every branch a select; the index fix-ups of the scalar code's ``while`
 step each (the incidence grid is uniform, so the computed index is off by at most one; checked
 against the scalar code below). What it leaves out: the rotational-stall option and the states
 inside the edge switch's band (the scalar code's second flow), which a lockstep integrator would
-hand to the scalar sum; lanes in the band are counted and compared with the scalar sum there.
+hand to the scalar sum; lanes with an element in the band are counted and left out of the
+comparison.
 
-It checks each lane's six loads against ``_element_sum_phased`` at the same state (printed: the
+It checks each lane's six loads against the scalar sum (``aero._element_sum``, which runs
+``_element_sum_phased`` for these tabulated sections) at the same state (printed: the
 largest difference in units of the last place), then times, in one process, interleaved, best
 of 7: the scalar sum called once per state and :func:`sum_lanes` for 8, 16 and 32 lanes, in ns
 per state. States are drawn around two known returns (``paper-v120``'s kernel, the issue's Monte
@@ -327,7 +329,7 @@ def run():
     rows = []
     for name, config, graded in _cases():
         per = case(name, config, graded)
-        label = f"1000 element sums, 32 SIMD lanes vs scalar: {name[:12]}"
+        label = f"1000 element sums, 32 SIMD lanes vs scalar: {name.split()[0]}"
         rows.append((label, per[32], per["scalar"]))
     return [(label, 1e-6 * ours, 1e-6 * base) for label, ours, base in rows]
 

@@ -23,19 +23,39 @@ runner = CliRunner()
 @pytest.mark.parametrize(
     ("exc", "message"),
     [
-        (NotADirectoryError(errno.ENOTDIR, os.strerror(errno.ENOTDIR), "a.md/x"), "a.md/x: "),
-        (FileNotFoundError(errno.ENOENT, os.strerror(errno.ENOENT), "gone.toml"), "gone.toml: "),
-        (PermissionError(errno.EACCES, os.strerror(errno.EACCES), "/x", None, "/y"), "/x → /y: "),
+        (NotADirectoryError(errno.ENOTDIR, "Not a directory", "a.md/x"), "a.md/x: not a directory"),
+        (FileNotFoundError(errno.ENOENT, "No such file", "g"), "g: no such file"),
+        (PermissionError(errno.EACCES, "Denied", "/x", None, "/y"), "/x → /y: denied"),
+        (OSError(errno.EIO, "EOF on the device"), "EOF on the device"),  # no path; an acronym kept
     ],
-)
+)  # fmt: skip
 def test_an_os_error_names_the_path_and_the_reason(exc, message):
-    reason = exc.strerror[0].lower() + exc.strerror[1:]
-    assert _os_message(exc) == message + reason
-    assert "Errno" not in _os_message(exc)
+    assert _os_message(exc) == message
+
+
+def test_the_command_line_says_it_in_one_line(tmp_path, monkeypatch):
+    """Through the commands' error handler: an OSError raised inside a command."""
+    import boomsim.cli.flight as flight
+
+    def broken(*args, **kwargs):
+        raise PermissionError(errno.EACCES, os.strerror(errno.EACCES), str(tmp_path / "o"))
+
+    monkeypatch.setattr(flight, "StagedOutputs", broken)
+    result = runner.invoke(app, ["fly", "--no-plots", "--out", str(tmp_path / "o")])
+    assert result.exit_code == 2
+    assert result.stderr.endswith(f"error: {tmp_path / 'o'}: permission denied\n")
 
 
 def test_boomsims_own_os_errors_keep_their_words():
     assert _os_message(NotADirectoryError("out: is not a folder")) == "out: is not a folder"
+
+
+def test_fly_refuses_a_broken_link_as_its_out(tmp_path):
+    link = tmp_path / "o"
+    link.symlink_to(tmp_path / "gone")
+    result = runner.invoke(app, ["fly", "--no-plots", "--out", str(link)])
+    assert result.exit_code == 2
+    assert result.stderr == f"error: --out {link}: is a broken link, not a folder\n"
 
 
 @pytest.mark.parametrize("inside", [False, True])

@@ -8,6 +8,8 @@ way the studies set them), and the schema's own bounds.
 
 from __future__ import annotations
 
+import json
+
 import pytest
 from typer.testing import CliRunner
 
@@ -61,3 +63,36 @@ def test_the_command_line_flies_it_and_says_what_is_wrong(tmp_path):
     assert bad.exit_code == 2
     assert bad.stderr.startswith("error: boomerang.arms[9].coning_deg (arm 10): the config has 2")
     assert "Traceback" not in bad.output
+
+
+def test_the_keys_apply_in_the_order_given_and_the_last_wins():
+    """The review of 2026-12-24: entry keys were applied after every plain key, and a repeated
+    entry key kept its first place."""
+    config = build_config(
+        None,
+        sets=[
+            "boomerang.arms[0].coning_deg=2",
+            "boomerang.arms[*].coning_deg=1",
+            "boomerang.arms[0].coning_deg=3",
+        ],
+        preset="paper-v120",
+    )
+    assert [arm.coning_deg for arm in config.boomerang.arms] == [3.0, 1.0]
+    # a later preset replaces the arms bent before it: it is the boomerang flown
+    later = build_config(
+        None,
+        sets=["boomerang.arms[0].coning_deg=3", "boomerang.preset=triblader-98g"],
+        preset="paper-v120",
+    )
+    assert later.boomerang.preset == "triblader-98g" and later.boomerang.arms is None
+
+
+def test_the_bent_arm_reaches_the_command(tmp_path):
+    """Not only exit 0: the planform the command reports has arm 2 coned 3° (its own table)."""
+    args = ["planform", "show", "--preset", "paper-v120", "--json"]
+    flat = json.loads(CliRunner().invoke(app, args).stdout)
+    bent = json.loads(
+        CliRunner().invoke(app, [*args, "--set", "boomerang.arms[1].coning_deg=3"]).stdout
+    )
+    assert flat != bent
+    assert flat["mass_kg"] == bent["mass_kg"]  # the same boomerang, one arm bent

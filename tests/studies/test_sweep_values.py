@@ -55,3 +55,20 @@ def test_the_command_line_exits_2_with_one_line_and_writes_nothing(tmp_path, mon
     assert result.exit_code == 2
     assert result.stderr.startswith("error: throw.speed_mps = -5: allowed range [0.1, 60]")
     assert result.stdout == "" and list(tmp_path.iterdir()) == []
+
+
+def test_a_mixed_list_checks_its_numbers_and_a_huge_integer_is_out_of_range():
+    """The review of 2026-12-24: one text in the list skipped the whole key, and 10**400
+    overflowed the conversion."""
+    with pytest.raises(ConfigError, match=r"throw.speed_mps = -5: allowed range"):
+        check_values(DEFAULT, {"throw.speed_mps": [-5, "abc"]})
+    with pytest.raises(ConfigError, match=r"throw.speed_mps = inf: allowed range"):
+        check_values(DEFAULT, {"throw.speed_mps": [10**400]})
+
+
+def test_one_case_is_one_case(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    result = CliRunner().invoke(app, ["sweep", "--vary", "throw.speed_mps=20", "--no-progress"])
+    assert result.exit_code == 0, result.output
+    assert "sweep: 1 case;" in result.stderr
+    assert result.stdout.startswith("1 case (1 computed, 0 resumed)")

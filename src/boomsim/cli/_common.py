@@ -120,9 +120,11 @@ def _os_message(exc: OSError) -> str:
     """An operating-system error as the path and what is wrong with it (``README.md/x: not a
     directory``), not Python's ``[Errno 20] Not a directory: 'README.md/x'``; boomsim's own
     messages (no errno) as they are."""
-    if exc.errno is None or not exc.strerror:
+    if exc.errno is None or not isinstance(exc.strerror, str) or not exc.strerror:
         return str(exc) if str(exc).strip() else "bad input"
-    reason = exc.strerror[0].lower() + exc.strerror[1:]
+    first = exc.strerror.split(" ", 1)[0]
+    lower = first.lower() if first[1:].islower() else first  # "Not" → "not", "EOF" stays
+    reason = lower + exc.strerror[len(first) :]
     if exc.filename is None:
         return reason
     if exc.filename2 is not None:
@@ -182,7 +184,9 @@ def build_config(
     known_throw: bool = False,
 ):
     """Config from an optional TOML file, ``--preset``, ``--known-throw``, ``--model`` and
-    ``--set key=value``, applied in that order (a later one wins)."""
+    ``--set key=value``, applied in that order (a later one wins). An entry key
+    (``--set boomerang.arms[1].coning_deg=3``) writes the boomerang's arms out in full, so the
+    config has them instead of its ``boomerang.preset``."""
     from boomsim.config import (
         Config,
         ConfigError,
@@ -208,14 +212,16 @@ def build_config(
         changes.update(returning_throw(preset))
     if model is not None:
         changes["model.name"] = model
-    entries: dict = {}  # boomerang.arms[I].key and the like, set after the rest
+    # in the order given: a run of plain keys is one override, an entry key
+    # (boomerang.arms[I].key, the keys sweep and optimize take) is set on what came before it
+    steps: list[tuple[str, dict]] = [("plain", changes)]
     for item in sets or []:
         if "=" not in item:
             raise ConfigError(f"--set {item!r}: expected dotted.key=value, e.g. model.drag=false")
         key, value = (part.strip() for part in item.split("=", 1))
         table, dot, name = key.partition(".")
         if table == "boomerang" and "[" in name:
-            entries[key] = _entry_value(key, parse_value(value, f"--set {key}"))
+            steps.append(("entry", {key: _entry_value(key, parse_value(value, f"--set {key}"))}))
             continue
         if table not in Config.model_fields or not dot or not name or "." in name:
             raise ConfigError(
@@ -223,12 +229,17 @@ def build_config(
                 f"{', '.join(Config.model_fields)}, or an entry key such as "
                 "boomerang.arms[0].coning_deg"
             )
-        changes[key] = parse_value(value, f"--set {key}")
-    config = override(config, changes) if changes else config
-    if entries:  # the keys sweep and optimize take (boomsim.studies._keys)
-        from boomsim.studies._keys import set_keys
+        if steps[-1][0] != "plain":
+            steps.append(("plain", {}))
+        steps[-1][1].pop(key, None)  # a repeated key: the later one wins, in its place
+        steps[-1][1][key] = parse_value(value, f"--set {key}")
+    for kind, step in steps:
+        if kind == "plain" and step:
+            config = override(config, step)
+        elif kind == "entry":
+            from boomsim.studies._keys import set_keys
 
-        config = set_keys(config, entries)
+            config = set_keys(config, step)
     return config
 
 
@@ -296,9 +307,10 @@ def check_out_dir(path: Path, option: str = "--out") -> None:
     """Refuse an output folder that cannot be one before anything is flown: the path, or a
     folder above it, is a file."""
     for place in (path, *path.parents):
-        if place.exists():
+        if os.path.lexists(place):  # a broken link too: it is in the way
             if not place.is_dir():
-                where = "is a file" if place == path else f"is inside {place}, a file"
+                what = "a broken link" if not place.exists() else "a file"
+                where = f"is {what}" if place == path else f"is inside {place}, {what}"
                 raise ValueError(f"{option} {path}: {where}, not a folder")
             return
 

@@ -75,7 +75,11 @@ class _Counter:
 @contextmanager
 def _study_run(kind: str, count: int, out_path: Path, show_progress: bool):
     """Say the study's size, show its progress; on Ctrl-C say how to resume (exit 130)."""
-    note(f"{kind}: {count:,} cases; finished chunks go to {out_path}.parts/ (rerun resumes)")
+    from boomsim._format import counted
+
+    note(
+        f"{kind}: {counted(count, 'case')}; finished chunks go to {out_path}.parts/ (rerun resumes)"
+    )
     with _progress_bar(kind, show_progress) as progress:
         counter = _Counter(progress)
         try:
@@ -161,8 +165,8 @@ def _progress_bar(label: str, enabled: bool = True):
 
     with bar:
         yield update
-        # the work ended without an error: a search that stopped before its budget (optimize,
-        # tune) is complete at what it did, not left at 180/200
+        # the work ended without an error: a search that stopped before its budget (optimize's)
+        # is complete at what it did, not left at 180/200
         done = bar.tasks[0].completed
         if bar.tasks[0].total is not None and done < bar.tasks[0].total:
             bar.update(task, total=done)
@@ -205,6 +209,7 @@ def sweep(
     report: ReportOpt = None,
 ) -> None:
     """Fly the full grid of the --vary values: one row per case in --out."""
+    from boomsim._format import counted
     from boomsim.studies import grid as make_grid
     from boomsim.studies import parse_vary
     from boomsim.studies import sweep as run_sweep
@@ -252,7 +257,8 @@ def sweep(
         print_json(info)
     else:  # the result, on stdout: the table itself is the file
         out.print(
-            f"{info['cases']} cases ({info['computed']} computed, {info['resumed']} resumed): "
+            f"{counted(info['cases'], 'case')} ({info['computed']} computed, "
+            f"{info['resumed']} resumed): "
             f"{info['returned']} returned, {info['errors']} failed",
             markup=False,
             highlight=False,

@@ -152,16 +152,18 @@ def check_values(config: Config, vary: Mapping[str, Sequence[Any]]) -> None:
     section name, a switch) are left to each case's validation, and so are ranges that depend on
     another key (a grid may pair them)."""
     for key, items in vary.items():
-        values = list(items)
-        if not all(isinstance(v, int | float | np.number) and not isinstance(v, bool | np.bool_)
-                   for v in values):  # fmt: skip
+        numbers = [v for v in items if _real(v)]  # the texts of a mixed list: case by case
+        if not numbers:
             continue
         try:
             spec = key_spec(key, config)
         except ConfigError:  # not a number to vary (checked case by case)
             continue
-        for value in values:
-            v = float(value)
+        for value in numbers:
+            try:
+                v = float(value)
+            except OverflowError:  # an integer past the double's range
+                v = math.inf if value > 0 else -math.inf
             below = v < spec.low or (spec.low_open and v == spec.low)
             above = v > spec.high or (spec.high_open and v == spec.high)
             if not math.isfinite(v) or below or above:
@@ -169,6 +171,12 @@ def check_values(config: Config, vary: Mapping[str, Sequence[Any]]) -> None:
                     f"{spec.shown} = {v:g}: allowed range {spec.allowed()} (the sweep was not "
                     "started: every case with this value would fail)"
                 )
+
+
+def _real(value: Any) -> bool:
+    return isinstance(value, int | float | np.integer | np.floating) and not isinstance(
+        value, bool | np.bool_
+    )
 
 
 @dataclass(frozen=True)
