@@ -132,3 +132,9 @@ def test_a_missing_xfoil_is_a_setup_to_change_exit_2(app, monkeypatch, tmp_path)
     r = run(app, "--source", "xfoil", "--json")
     assert r.exit_code == 2
     assert r.stderr.startswith("error: xfoil executable not found")
+
+
+def test_a_missing_polar_table_says_nothing_before_its_error(app, tmp_path):
+    r = run(app, "--source", str(tmp_path / "nothere.csv"))
+    assert r.exit_code == 2
+    assert r.stderr.startswith("error: polar table not found")

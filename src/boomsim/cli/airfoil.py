@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import math
 import warnings
+from pathlib import Path
 from typing import Annotated
 
 import typer
@@ -121,7 +122,8 @@ def airfoil_command(
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         try:
-            known = source in ("neuralfoil", "xfoil") or source.lower().endswith(".csv")
+            table = source.lower().endswith(".csv") and Path(source).is_file()
+            known = source in ("neuralfoil", "xfoil") or table
             if known and not json_out:  # a misspelt source is refused below, without a note
                 note(f"computing {source} polars at Re = {re_used:.3g} …")
             c = section_constants(section, source, re=re_used, pitch_deg=pitch_deg)
