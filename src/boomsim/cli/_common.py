@@ -221,7 +221,7 @@ def build_config(
         key, value = (part.strip() for part in item.split("=", 1))
         table, dot, name = key.partition(".")
         if table == "boomerang" and "[" in name:
-            steps.append(("entry", {key: _entry_value(key, parse_value(value, f"--set {key}"))}))
+            steps.append(("entry", {key: parse_value(value, f"--set {key}")}))
             continue
         if table not in Config.model_fields or not dot or not name or "." in name:
             raise ConfigError(
@@ -241,16 +241,6 @@ def build_config(
 
             config = set_keys(config, step)
     return config
-
-
-def _entry_value(key: str, value):
-    """``value`` of the entry key ``key`` (``boomerang.arms[1].coning_deg``): a number, or a
-    ConfigError naming the key (the entry keys that ``--set`` takes are numbers)."""
-    from boomsim.config import ConfigError
-
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise ConfigError(f"--set {key} = {value!r}: expected a number (an entry key's value)")
-    return value
 
 
 ConfigArg = Annotated[

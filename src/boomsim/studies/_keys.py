@@ -22,12 +22,13 @@ from dataclasses import dataclass
 from typing import Any
 
 import annotated_types
+import numpy as np
 
 from boomsim._config_boomerang import AddedMass, Arm
 from boomsim.config import Config, ConfigError, override
 from boomsim.studies._study import check_key
 
-__all__ = ["KeySpec", "changes_for", "check_any_key", "key_spec", "set_keys"]
+__all__ = ["KeySpec", "changes_for", "check_any_key", "is_real", "key_spec", "set_keys"]
 
 #: The list tables of ``boomerang`` whose entries' keys may be set, and their entry's schema.
 _LISTS: dict[str, Any] = {"arms": Arm, "masses": AddedMass}
@@ -88,14 +89,25 @@ class KeySpec:
         hi = ")" if self.high_open or math.isinf(self.high) else "]"
         return f"{lo}{self.low:g}, {self.high:g}{hi}"
 
+    def outside(self, value: float) -> bool:
+        """Whether ``value`` lies outside the schema's range (NaN does)."""
+        below = value < self.low or (self.low_open and value == self.low)
+        above = value > self.high or (self.high_open and value == self.high)
+        return below or above or math.isnan(value)
+
     def check_range(self, low: float, high: float, shown: str) -> None:
         """A ConfigError naming the key unless ``low < high`` lies within the schema's range."""
         if not (math.isfinite(low) and math.isfinite(high) and low < high):
             raise ConfigError(f"{shown}: need finite LO < HI (got {low:g}:{high:g})")
-        below = low < self.low or (self.low_open and low == self.low)
-        above = high > self.high or (self.high_open and high == self.high)
-        if below or above:
+        if self.outside(low) or self.outside(high):
             raise ConfigError(f"{shown}: {self.shown} allows {self.allowed()}")
+
+
+def is_real(value: Any) -> bool:
+    """A real number (Python's or numpy's), not a bool: what a key to vary or set takes."""
+    return isinstance(value, int | float | np.integer | np.floating) and not isinstance(
+        value, bool | np.bool_
+    )
 
 
 def _numeric(annotation: Any) -> str | None:
@@ -236,6 +248,8 @@ def changes_for(config: Config, values: Mapping[str, Any], specs: Mapping[str, K
     listed: list[tuple[KeySpec, Any]] = []
     for key, value in values.items():
         spec = specs[key]
+        if not is_real(value):
+            raise ConfigError(f"{spec.shown} = {value!r}: expected a number")
         value = round(value) if spec.integer else float(value)
         if spec.entries is None:
             plain[key] = value

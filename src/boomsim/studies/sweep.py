@@ -15,7 +15,7 @@ import pandas as pd
 from boomsim._config_text import short_repr
 from boomsim.config import Config, ConfigError, override, parse_value
 from boomsim.studies._engine import Progress
-from boomsim.studies._keys import changes_for, check_any_key, key_spec, set_keys
+from boomsim.studies._keys import changes_for, check_any_key, is_real, key_spec, set_keys
 from boomsim.studies._study import StudyTable, check_case_count, run_study
 
 __all__ = ["Grid", "Linspace", "SweepResult", "check_values", "grid", "parse_vary", "sweep"]
@@ -152,7 +152,7 @@ def check_values(config: Config, vary: Mapping[str, Sequence[Any]]) -> None:
     section name, a switch) are left to each case's validation, and so are ranges that depend on
     another key (a grid may pair them)."""
     for key, items in vary.items():
-        numbers = [v for v in items if _real(v)]  # the texts of a mixed list: case by case
+        numbers = [v for v in items if is_real(v)]  # the texts of a mixed list: case by case
         if not numbers:
             continue
         try:
@@ -164,19 +164,11 @@ def check_values(config: Config, vary: Mapping[str, Sequence[Any]]) -> None:
                 v = float(value)
             except OverflowError:  # an integer past the double's range
                 v = math.inf if value > 0 else -math.inf
-            below = v < spec.low or (spec.low_open and v == spec.low)
-            above = v > spec.high or (spec.high_open and v == spec.high)
-            if not math.isfinite(v) or below or above:
+            if not math.isfinite(v) or spec.outside(v):
                 raise ConfigError(
                     f"{spec.shown} = {v:g}: allowed range {spec.allowed()} (the sweep was not "
                     "started: every case with this value would fail)"
                 )
-
-
-def _real(value: Any) -> bool:
-    return isinstance(value, int | float | np.integer | np.floating) and not isinstance(
-        value, bool | np.bool_
-    )
 
 
 @dataclass(frozen=True)
