@@ -16,7 +16,12 @@ from pydantic import Field, model_validator
 from boomsim._config_node import _Node
 from boomsim.catalog import preset_names
 
-__all__ = ["DERIVED_KEYS", "MAX_MASSES", "AddedMass", "Arm", "Boomerang"]
+__all__ = ["DERIVED_KEYS", "MAX_MASSES", "TIP_DEFAULTS", "AddedMass", "Arm", "Boomerang"]
+
+
+#: The arm keys whose default (None) is another key of the same arm: a straight taper and no
+#: twist unless the tip's own value is given.
+TIP_DEFAULTS = {"tip_chord_m": "root_chord_m", "tip_pitch_deg": "root_pitch_deg"}
 
 
 class Arm(_Node):

@@ -14,7 +14,7 @@ from boomsim.config import Arm, ConfigError
 from boomsim.studies import _engine
 from boomsim.studies._engine import case_rows
 from boomsim.studies._keys import expanded_boomerang, key_spec, set_keys
-from boomsim.studies.optimize import optimize, parse_bounds
+from boomsim.studies.optimize import optimize, parse_bounds, start_of
 
 BASE = boomsim.default_config()
 ANGLE = "throw.launch_angle_deg"
@@ -142,6 +142,32 @@ def test_an_arm_key_changes_exactly_that_arm():
     same = set_keys(base, {"boomerang.arms[*].coning_deg": 0.0})
     assert same.boomerang.iz_kgm2 == pytest.approx(base.boomerang.iz_kgm2, rel=1e-12)
     assert same.boomerang.radius_m == pytest.approx(base.boomerang.radius_m, rel=1e-12)
+
+
+def test_the_first_design_flown_is_the_one_it_starts_from():
+    # scipy's x0: the config's own values of the varied keys come first (an arm's tip pitch left
+    # out is its root's, 0°), so the search flies its start and never answers worse than it
+    base = boomsim.override(_triblader(), {ANGLE: 74.0})
+    twist, cone = "boomerang.arms[*].tip_pitch_deg", "boomerang.arms[1].coning_deg"
+    vary = {ANGLE: (60.0, 85.0), twist: (-3.0, 3.0), cone: (0.0, 5.0)}
+    result = optimize(base, vary, "accuracy", budget=15, popsize=5)
+    first = result.table.iloc[0]
+    assert (first[ANGLE], first[twist], first[cone]) == (74.0, 0.0, 0.0)
+    start = boomsim.simulate(base).summary()
+    assert start["returned"] and result.value <= start["miss_distance_m"]
+
+
+def test_no_start_where_the_config_gives_a_key_no_value_inside_its_bounds():
+    base = set_keys(_triblader(), {"boomerang.arms[1].coning_deg": 2.0})
+    cone = "boomerang.arms[*].coning_deg"
+    specs = {k: key_spec(k, base) for k in (ANGLE, cone)}
+    start = start_of(base, specs, {ANGLE: (60.0, 85.0), cone: (0.0, 5.0)})
+    assert start is None  # the arms' coning differs: no one value for [*]
+    specs = {ANGLE: key_spec(ANGLE, base), "boomerang.arms[1].coning_deg": key_spec(
+        "boomerang.arms[1].coning_deg", base)}  # fmt: skip
+    box = {ANGLE: (60.0, 85.0), "boomerang.arms[1].coning_deg": (0.0, 5.0)}
+    assert start_of(base, specs, box).tolist() == [base.throw.launch_angle_deg, 2.0]
+    assert start_of(base, specs, {**box, ANGLE: (30.0, 40.0)}) is None  # outside its bounds
 
 
 def test_added_masses_are_kept_when_an_arm_is_set():

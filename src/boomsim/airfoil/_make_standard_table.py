@@ -19,7 +19,7 @@ import numpy as np
 from boomsim.airfoil._errors import LowConfidenceWarning
 from boomsim.airfoil.extend import DEFAULT_CD_MAX, POST_STALL, extend_360
 from boomsim.airfoil.polar import Polar
-from boomsim.airfoil.section import standard_section
+from boomsim.airfoil.section import Section, standard_section
 from boomsim.airfoil.sources import compute_polar
 from boomsim.airfoil.table import write_polar_csv
 
@@ -29,11 +29,14 @@ WINDOW_DEG = np.arange(-15.0, 15.5, 1.0)
 
 
 def standard_polars_360(
-    re: float, cd_max: float = DEFAULT_CD_MAX, post_stall: str = POST_STALL[0]
+    re: float,
+    cd_max: float = DEFAULT_CD_MAX,
+    post_stall: str = POST_STALL[0],
+    section: Section | None = None,
 ) -> tuple[Polar, Polar]:
-    """Forward and reversed 360° NeuralFoil polars of the standard section at ``re``
-    (``post_stall``: :func:`~boomsim.airfoil.extend_360`'s form past the window)."""
-    sec = standard_section()
+    """Forward and reversed 360° NeuralFoil polars of the standard section (or ``section``) at
+    ``re`` (``post_stall``: :func:`~boomsim.airfoil.extend_360`'s form past the window)."""
+    sec = standard_section() if section is None else section
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", LowConfidenceWarning)
         fwd = compute_polar(sec, "neuralfoil", re, WINDOW_DEG, "forward", cache=False)

@@ -24,11 +24,19 @@ from typing import Any
 import annotated_types
 import numpy as np
 
-from boomsim._config_boomerang import AddedMass, Arm
+from boomsim._config_boomerang import TIP_DEFAULTS, AddedMass, Arm
 from boomsim.config import Config, ConfigError, override
 from boomsim.studies._study import check_key
 
-__all__ = ["KeySpec", "changes_for", "check_any_key", "is_real", "key_spec", "set_keys"]
+__all__ = [
+    "KeySpec",
+    "changes_for",
+    "check_any_key",
+    "is_real",
+    "key_spec",
+    "set_keys",
+    "value_of",
+]
 
 #: The list tables of ``boomerang`` whose entries' keys may be set, and their entry's schema.
 _LISTS: dict[str, Any] = {"arms": Arm, "masses": AddedMass}
@@ -262,6 +270,26 @@ def expanded_boomerang(config: Config) -> dict[str, Any]:
     table = {k: v for k, v in preset_table(config.boomerang.preset).items() if k != "outline_m"}
     table.update({k: v for k, v in data.items() if k != "preset"})
     return table
+
+
+def value_of(config: Config, spec: KeySpec) -> float | None:
+    """The value ``config`` gives the key of ``spec`` (each key's unit), or None where it gives
+    none: a key left unset, or ``[*]`` over entries whose values differ. An entry's key left out
+    takes its schema default, and an arm's tip chord or tip pitch left out is its root's."""
+    if spec.entries is None:
+        value = getattr(getattr(config, spec.table), spec.name)
+        return float(value) if is_real(value) else None
+    schema = _LISTS[spec.entries]
+    rows = _entries(config, spec.entries)
+    values = set()
+    for row in rows if spec.index is None else [rows[spec.index]]:
+        entry = schema.model_validate(row)
+        value = getattr(entry, spec.name)
+        if value is None and spec.name in TIP_DEFAULTS:
+            value = getattr(entry, TIP_DEFAULTS[spec.name])
+        values.add(value)
+    value = values.pop() if len(values) == 1 else None
+    return float(value) if is_real(value) else None
 
 
 def changes_for(config: Config, values: Mapping[str, Any], specs: Mapping[str, KeySpec]) -> dict:

@@ -29,7 +29,7 @@ import pandas as pd
 from boomsim._config_text import short_repr
 from boomsim.config import Config, ConfigError, dump_toml, override
 from boomsim.studies._engine import default_chunk_size
-from boomsim.studies._keys import KeySpec, changes_for, key_spec, set_keys
+from boomsim.studies._keys import KeySpec, changes_for, key_spec, set_keys, value_of
 from boomsim.studies._objectives import (
     OBJECTIVES,
     PENALTY,
@@ -230,6 +230,9 @@ class _Plan:
     throw_keys: tuple[str, ...]
     definition: dict[str, Any]
     catch_radius_m: float = CATCH_RADIUS_M
+    #: The design it starts from, in the first population (:func:`start_of`); None when the
+    #: config gives a varied key no value inside its bounds.
+    start: np.ndarray | None = None
 
     def store(self, out: str | Path) -> Store:
         from boomsim.studies._store import fingerprint
@@ -249,6 +252,19 @@ def _converged(intermediate_result: Any) -> bool:
     if not np.all(energies < PENALTY):
         return False
     return bool(np.ptp(energies) <= CONVERGED * max(float(np.mean(np.abs(energies))), 1e-9))
+
+
+def start_of(
+    config: Config, specs: Mapping[str, KeySpec], box: Mapping[str, tuple[float, float]]
+) -> np.ndarray | None:
+    """The config's own values of the varied keys, as ``differential_evolution``'s ``x0`` (it
+    takes the first place of the first population, so the design the search starts from is
+    flown and the answer is never worse than it); None when a key has no value in ``config``
+    (``[*]`` over arms that differ) or one lies outside its bounds."""
+    values = [value_of(config, spec) for spec in specs.values()]
+    pairs = zip(specs, values, strict=True)
+    inside = all(v is not None and box[k][0] <= v <= box[k][1] for k, v in pairs)
+    return np.array(values, dtype=float) if inside else None
 
 
 def check_inputs(
@@ -301,7 +317,10 @@ def check_inputs(
     }
     if radius != CATCH_RADIUS_M:  # so that a store written before the option stays resumable
         definition["catch_radius_m"] = radius
-    plan = _Plan(goal, rules, specs, box, popsize, maxiter, throws, throw_keys, definition, radius)
+    plan = _Plan(
+        goal, rules, specs, box, popsize, maxiter, throws, throw_keys, definition, radius,
+        start_of(config, specs, box),
+    )  # fmt: skip
     if out is not None:
         plan.store(out).check(resume)
     return plan
@@ -418,6 +437,7 @@ def optimize(
             updating="deferred",
             workers=evaluator,
             init="latinhypercube",
+            x0=plan.start,
             integrality=[s.integer for s in specs.values()],
             tol=0.0,  # scipy's relative test would stop at once among penalised designs
             callback=_converged,
