@@ -24,7 +24,14 @@ _SEARCH = importlib.import_module("boomsim.studies.tune")._Search
 
 CONFIG = override(default_config(), {"boomerang.preset": "paper-v120", "model.name": "bet"})
 #: The other presets, each assessed too (issue 22: "assess of a preset ... <= 3 s").
-OTHER_PRESETS = ("paper-typical", "azuma-120", "triblader-98g", "triblader-52g")
+OTHER_PRESETS = (
+    "paper-typical",
+    "azuma-120",
+    "triblader-98g",
+    "triblader-52g",
+    "sport-triblader",
+    "sport-twoblader",
+)
 
 
 def _timed(backend: str, config=CONFIG, overlap: bool = True) -> float:

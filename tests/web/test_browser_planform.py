@@ -188,3 +188,51 @@ def test_planform_editor_outline_and_6dof_animation(browser, live_server, tmp_pa
         shutil.copyfile(shot, target)
     assert not problems, problems
     page.close()
+
+
+def test_an_arm_edit_drops_the_imported_outline(browser, live_server, watch_page):
+    """An imported outline is the drawing of the arms it was fitted to; once an arm changes, the
+    drawing and the plate's area follow the arms' strips (the review of 2026-12-25: the mass from
+    a density kept the old outline's area).
+
+    Oracle: with a density the plate's mass is density × area × thickness, the product of the
+    numbers the page shows (700 kg/m³, the area row, the example's 5 mm), before the edit with
+    the outline's area and after it with the strips'.
+    """
+    page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    problems = watch_page(page)
+    page.goto(live_server + "/")
+    page.wait_for_selector("body[data-ready='1']", timeout=30_000)
+    page.locator("#pf-outline summary").click()
+    example = Path(__file__).parents[2] / "examples" / "classic-two-blader.svg"
+    page.set_input_files("#pf-file", str(example))
+    page.click("#pf-import")
+    mass = page.locator("#pf-props tr[data-key='mass_kg'] td").nth(1)
+    mass.filter(has_text="79.8 g").wait_for(timeout=60_000)
+    page.check("#pf-density-on")
+    page.locator("#pf-props tr[data-key='mass_kg'] td").nth(2).filter(
+        has_text="plate at 700"
+    ).wait_for(timeout=30_000)
+
+    def shown() -> tuple[float, float, str]:
+        area_cm2 = float(_prop(page, "area_m2").split()[0])
+        source = page.locator("#pf-props tr[data-key='area_m2'] td").nth(2).inner_text()
+        return area_cm2, float(mass.inner_text().split()[0]), source
+
+    area, grams, source = shown()
+    assert source == "outline"
+    assert grams == pytest.approx(700 * area * 1e-4 * 0.005 * 1e3, abs=0.06)  # one decimal shown
+    names = page.evaluate("() => document.getElementById('plot-planform').data.map((t) => t.name)")
+    assert "outline" in names
+
+    page.locator('[data-key="boomerang.arms[0].length_m"]').fill("0.2")
+    page.locator("#pf-props tr[data-key='area_m2'] td").nth(2).filter(has_text="strips").wait_for(
+        timeout=30_000
+    )
+    area_after, grams_after, _ = shown()
+    assert area_after < area  # a 200 mm arm instead of a 260 mm one
+    assert grams_after == pytest.approx(700 * area_after * 1e-4 * 0.005 * 1e3, abs=0.06)
+    names = page.evaluate("() => document.getElementById('plot-planform').data.map((t) => t.name)")
+    assert "outline" not in names
+    assert "imported outline is dropped" in page.inner_text("#status")
+    assert not problems, problems

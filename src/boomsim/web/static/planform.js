@@ -76,7 +76,7 @@
         dataset: { arm: String(i), name, key: `boomerang.arms[${i}].${name}`, part: String(k) },
       });
       input.inputMode = name === "section" ? "text" : "decimal";
-      input.addEventListener("input", () => { setActive(true); schedule(); });
+      input.addEventListener("input", () => { armsEdited(); setActive(true); schedule(); });
       td.append(input);
     }
     return td;
@@ -133,6 +133,15 @@
     return arms;
   }
 
+  // An imported outline is the drawing of the arms it was fitted to: once they change, it no
+  // longer matches them, and the drawing and the plate's area (its mass from a density) follow
+  // the arms' strips instead.
+  function armsEdited() {
+    if (!("outline_m" in pf.kept)) return;
+    delete pf.kept.outline_m;
+    page.setStatus("the arms changed: the imported outline is dropped, and the drawing and the plate's area now follow the arms");
+  }
+
   function addArm() {
     const arms = readArms();
     const last = arms[arms.length - 1] || { length_m: 0.15, root_chord_m: 0.04, azimuth_deg: -120 };
@@ -140,6 +149,7 @@
     const next = { ...last, azimuth_deg: ((azimuth + 120 + 180) % 360) - 180 };
     delete next.root_offset_m;
     pf.arms = [...arms, next];
+    armsEdited();
     if (!$("#pf-mass").value) $("#pf-mass").value = "0.05";
     if (!$("#pf-thickness").value) $("#pf-thickness").value = "0.003";
     renderArms();
@@ -149,6 +159,7 @@
 
   function removeArm(i) {
     pf.arms = readArms().filter((_, k) => k !== i);
+    armsEdited();
     renderArms();
     if (!pf.arms.length) setActive(false); // nothing left to fly: the boomerang box again
     schedule();
