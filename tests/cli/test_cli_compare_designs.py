@@ -123,3 +123,31 @@ def test_the_model_comparison_shows_the_layover_of_each_theta(tmp_path):
     assert result.exit_code == 0, result.output
     (line,) = [row for row in result.stdout.splitlines() if "theta_launch_deg" in row]
     assert line.count("(layover 15°)") == 2  # the paper column and the 6-DOF one
+
+
+def test_each_design_shows_its_section_and_bends(tmp_path):
+    # Oracle: the configs' own keys (the arms' mean; a tip pitch left out is the root's; the
+    # paper model's radial blades: no coning, their pitch, the linear constants).
+    bent = tmp_path / "bent.toml"
+    bent.write_text(
+        "[boomerang]\nmass_kg = 0.05\nthickness_m = 0.003\n"
+        + "".join(
+            f"[[boomerang.arms]]\nlength_m = 0.15\nroot_chord_m = 0.04\nazimuth_deg = {az}\n"
+            f"coning_deg = {cone}\nroot_pitch_deg = 2.0\n{tip}\n"
+            for az, cone, tip in ((0, 1.0, "tip_pitch_deg = 4.0"), (180, 3.0, ""))
+        )
+        + '[section]\nname = "vassberg-2012"\n'
+    )
+    flat = tmp_path / "flat.toml"
+    flat.write_text(LIGHT)
+    rows = {row["design"]: row for row in _json(bent, flat)["designs"]}
+    assert (rows["bent"]["coning_deg"], rows["bent"]["root_pitch_deg"]) == (2.0, 2.0)
+    assert rows["bent"]["tip_pitch_deg"] == 3.0  # (4 + 2) / 2
+    assert rows["bent"]["section"] == "vassberg-2012"
+    assert rows["flat"]["section"] == "standard"  # flown in 6-DOF beside the arms: its polars
+    assert rows["flat"]["coning_deg"] == 0.0
+    assert rows["flat"]["root_pitch_deg"] == rows["flat"]["tip_pitch_deg"] == 5.0  # the default
+    heavy = tmp_path / "heavy.toml"
+    heavy.write_text(HEAVY)
+    rows = {row["design"]: row for row in _json(flat, heavy)["designs"]}  # the paper model
+    assert rows["heavy"]["section"] == "constants"

@@ -69,10 +69,10 @@ def compare(
     """Compare designs side by side (2+ configs/presets), or one throw in both models.
 
     Designs: each flown with its own throw and one model; a table of mass [g], span [mm],
-    inertia [kg m²], the throw (with its layover, 90° − launch angle), returned, miss [m],
-    flight time [s], greatest height [m] and loop size (farthest distance) [m]; --out DIR adds
-    the overlaid top and side views (compare.png) and the table (compare.csv). Models: the
-    paper and 6-DOF models fly the same throw (out/compare.png)."""
+    inertia [kg m²], section, coning and pitch [°], the throw (with its layover, 90° − launch
+    angle), returned, miss [m], flight time [s], greatest height [m] and loop size (farthest
+    distance) [m]; --out DIR adds the overlaid top and side views (compare.png) and the table
+    (compare.csv). Models: the paper and 6-DOF models fly the same throw (out/compare.png)."""
     files, names = list(configs or []), list(presets or [])
     if len(files) + len(names) >= 2:
         _designs(files, names, sets, known_throw, model, out_dir, json_out, report)
@@ -155,6 +155,10 @@ _ROWS = (
     ("span [mm]", "span_mm", "{:.0f}"),
     ("I_z [kg m²]", "inertia_z_kgm2", "{:.3g}"),
     ("I_x [kg m²]", "inertia_x_kgm2", "{:.3g}"),
+    ("section", "section", None),
+    ("coning [°]", "coning_deg", "{:.1f}"),
+    ("root pitch [°]", "root_pitch_deg", "{:.1f}"),
+    ("tip pitch [°]", "tip_pitch_deg", "{:.1f}"),
     ("speed [m/s]", "speed_mps", "{:.1f}"),
     ("spin [rev/s]", "spin_hz", "{:.1f}"),
     ("launch angle [°]", "launch_angle_deg", "{:.1f}"),

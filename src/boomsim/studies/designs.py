@@ -2,8 +2,9 @@
 
 :func:`compare_designs` flies every config with the same model — the 6-DOF ``bet`` model when
 any config has a planform (``boomerang.arms`` or a preset) or names ``bet``, else the paper model
-— each with its own throw, and gives one row per design: its mass, span, inertia, throw, whether
-it came back, its miss distance, flight time, greatest height and loop size.
+— each with its own throw, and gives one row per design: its mass, span, inertia, section and
+bends, throw, whether it came back, its miss distance, flight time, greatest height and loop
+size.
 """
 
 from __future__ import annotations
@@ -30,6 +31,10 @@ DESIGN_COLUMNS = (
     "span_mm",
     "inertia_z_kgm2",
     "inertia_x_kgm2",
+    "section",
+    "coning_deg",
+    "root_pitch_deg",
+    "tip_pitch_deg",
     "speed_mps",
     "spin_hz",
     "launch_angle_deg",
@@ -55,7 +60,10 @@ class DesignComparison:
         One row per design, in the given order: ``design`` (its name) and
         :data:`DESIGN_COLUMNS` — ``mass_g`` the mass that flies [g], ``span_mm`` the largest
         tip-to-tip extent of the planform [mm], ``inertia_z_kgm2``/``inertia_x_kgm2`` the
-        spin-averaged moments about the centre of mass (3 significant figures) [kg m²], the
+        spin-averaged moments about the centre of mass (3 significant figures) [kg m²],
+        ``section`` the section flown (``constants`` for the paper model's linear constants),
+        ``coning_deg``, ``root_pitch_deg`` and ``tip_pitch_deg`` the bends, the arms' mean (a
+        tip pitch left out is the root's; radial blades: no coning, the blades' pitch), the
         throw, ``loop_size_m`` the farthest distance out [m], ``max_height_m`` [m].
     flights : list of Flight
     model : str
@@ -113,9 +121,33 @@ def _span_m(config: Config) -> float:
     return float(planform_report(config)["span_m"])
 
 
+def _bends(config: Config) -> tuple[float, float, float]:
+    """``(coning, root pitch, tip pitch)`` [deg]: the arms' mean, or the radial blades'."""
+    from boomsim._config_boomerang import Arm
+    from boomsim.studies._keys import expanded_boomerang
+
+    arms = [Arm.model_validate(a) for a in expanded_boomerang(config).get("arms") or []]
+    if not arms:
+        pitch = float(config.boomerang.pitch_deg)
+        return 0.0, pitch, pitch
+    tips = [a.root_pitch_deg if a.tip_pitch_deg is None else a.tip_pitch_deg for a in arms]
+    columns = ([a.coning_deg for a in arms], [a.root_pitch_deg for a in arms], tips)
+    coning, root, tip = (round(sum(c) / len(c), 3) for c in columns)
+    return coning, root, tip
+
+
+def _section(config: Config) -> str:
+    """The section a design flies: its name (and polar source), or the paper model's constants."""
+    if config.model.name == "paper" or config.section.mode == "constants":
+        return "constants"
+    name, source = config.section.of_arm(None)
+    return name if source is None else f"{name} ({source})"
+
+
 def _row(name: str, config: Config, flight: Flight) -> dict[str, Any]:
     s = flight.summary()
     b, t = config.boomerang, config.throw
+    coning, root_pitch, tip_pitch = _bends(config)
     return {
         "design": name,
         "model": config.model.name,
@@ -124,6 +156,10 @@ def _row(name: str, config: Config, flight: Flight) -> dict[str, Any]:
         "span_mm": round(_span_m(config) * 1000.0),
         "inertia_z_kgm2": float(f"{b.iz_kgm2:.3g}"),
         "inertia_x_kgm2": float(f"{b.ix_kgm2:.3g}"),
+        "section": _section(config),
+        "coning_deg": coning,
+        "root_pitch_deg": root_pitch,
+        "tip_pitch_deg": tip_pitch,
         "speed_mps": t.speed_mps,
         "spin_hz": t.spin_hz,
         "launch_angle_deg": t.launch_angle_deg,
