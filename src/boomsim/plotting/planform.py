@@ -13,12 +13,15 @@ from typing import Any
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import FancyArrowPatch, Polygon
+from matplotlib.transforms import offset_copy
 
 from boomsim._format import number
 
 __all__ = ["plot_planform", "save_planform_plot"]
 
 _MM = 1000.0
+#: Where along a dimension line its text sits, from the root (0) to the tip (1).
+_LABEL_AT = 0.62
 _LEAD = "#c0392b"
 _ARM = "#1f4e79"
 
@@ -57,11 +60,16 @@ def _dimension(ax, p: np.ndarray, q: np.ndarray, text: str, offset: float) -> No
     )
     for end, base in ((a, p), (b, q)):
         ax.plot([base[0], end[0]], [base[1], end[1]], color="0.6", lw=0.5)
-    mid = 0.5 * (a + b)
+    mid = a + _LABEL_AT * (b - a)  # toward the tip, away from the hub where the arms crowd
     angle = math.degrees(math.atan2(d[1], d[0]))
-    if angle > 90 or angle < -90:
+    flipped = angle > 90 or angle < -90  # read left to right: the text runs along −d
+    if flipped:
         angle += 180
-    ax.text(*mid, text, rotation=angle, ha="center", va="bottom", fontsize=8, color="0.3")
+    # the text's up is the line's left normal n (−n when flipped); put it on the side the line
+    # was shifted to, away from the arm
+    away = (offset > 0) != flipped
+    ax.text(*mid, text, rotation=angle, rotation_mode="anchor", ha="center",
+            va="bottom" if away else "top", fontsize=8, color="0.3")  # fmt: skip
 
 
 def _draw_arm(ax, arm: dict[str, Any], index: int, com: np.ndarray) -> None:
@@ -142,6 +150,7 @@ def plot_planform(report: dict[str, Any], ax=None):
     ax.set_xlim(lo[0] - margin, hi[0] + margin)
     ax.set_ylim(lo[1] - margin, hi[1] + margin)
     ax.set_aspect("equal")
+    _fit_texts(ax)
     ax.set_xlabel("body x [mm], seen from the top")
     ax.set_ylabel("body y [mm]")
     i = np.array(report["inertia_kgm2"])
@@ -155,9 +164,33 @@ def plot_planform(report: dict[str, Any], ax=None):
         f"I_xy {number(i[0, 1], 3, scale=scale)} kg·m²",
         fontsize=9,
     )
-    ax.legend(loc="best", fontsize=8, framealpha=0.85)
+    # below the axes and their x label, where no arm's label can be
+    below = offset_copy(ax.transAxes, fig=ax.figure, y=-38, units="points")
+    handles = ax.get_legend_handles_labels()[0]
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, 0.0), bbox_transform=below,
+              ncol=min(len(handles), 3), fontsize=8, frameon=False)  # fmt: skip
     ax.grid(True, lw=0.3, alpha=0.5)
     return ax
+
+
+def _fit_texts(ax, passes: int = 3) -> None:
+    """Widen the axes' limits (keeping their centre and equal aspect) until every text (the
+    arms' labels beyond their tips, the dimensions) lies inside them with a small pad."""
+    for _ in range(passes):
+        ax.apply_aspect()  # the box and scale that the equal aspect gives these limits
+        to_data = ax.transData.inverted()
+        boxes = [t.get_window_extent() for t in ax.texts]  # the figure's own renderer
+        if not boxes:
+            return
+        corners = np.concatenate([to_data.transform([[b.x0, b.y0], [b.x1, b.y1]]) for b in boxes])
+        (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+        pad = 0.02 * max(x1 - x0, y1 - y0)
+        nx0, ny0 = np.minimum([x0, y0], corners.min(axis=0) - pad)
+        nx1, ny1 = np.maximum([x1, y1], corners.max(axis=0) + pad)
+        if (nx0, nx1, ny0, ny1) == (x0, x1, y0, y1):
+            return
+        ax.set_xlim(nx0, nx1)
+        ax.set_ylim(ny0, ny1)
 
 
 def save_planform_plot(report: dict[str, Any], path: str | Path, dpi: int = 130) -> Path:

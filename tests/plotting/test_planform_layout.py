@@ -1,0 +1,62 @@
+"""The planform drawing's labels: every text (the arms' labels beyond their tips, the dimension
+lines) inside the axes, the legend below them overlapping none, each dimension's text on the
+side its line was shifted to (away from its arm). Oracle: the drawn artists' own window extents
+(geometry of the figure), for a radial two-blader and both sport presets."""
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pytest
+
+import boomsim
+from boomsim.models.bet.report import planform_report
+from boomsim.plotting.planform import plot_planform
+
+CASES = [None, "sport-triblader", "sport-twoblader", "triblader-98g"]
+
+
+@pytest.mark.parametrize("preset", CASES)
+def test_texts_lie_inside_the_axes_and_clear_of_the_legend(preset):
+    changes = {} if preset is None else {"boomerang.preset": preset}
+    report = planform_report(boomsim.override(boomsim.default_config(), changes))
+    fig, ax = plt.subplots(figsize=(7.0, 6.5))
+    try:
+        plot_planform(report, ax=ax)
+        fig.canvas.draw()
+        frame = ax.get_window_extent()
+        legend = ax.get_legend().get_window_extent()
+        for text in ax.texts:
+            box = text.get_window_extent()
+            inside = (
+                box.x0 >= frame.x0 - 0.5 and box.x1 <= frame.x1 + 0.5
+                and box.y0 >= frame.y0 - 0.5 and box.y1 <= frame.y1 + 0.5
+            )  # fmt: skip
+            assert inside, (text.get_text(), box, frame)
+            assert not box.overlaps(legend), text.get_text()
+        assert legend.y1 <= frame.y0  # below the axes
+    finally:
+        plt.close(fig)
+
+
+def test_a_dimension_text_sits_on_the_far_side_of_its_line_from_the_arm():
+    report = planform_report(
+        boomsim.override(boomsim.default_config(), {"boomerang.preset": "sport-triblader"})
+    )
+    fig, ax = plt.subplots(figsize=(7.0, 6.5))
+    try:
+        plot_planform(report, ax=ax)
+        fig.canvas.draw()
+        to_data = ax.transData.inverted()
+        dims = [t for t in ax.texts if t.get_text().endswith(" mm") and "chord" in t.get_text()]
+        assert len(dims) == 3
+        for arm, text in zip(report["arms"], dims, strict=True):
+            root, tip = (np.array(arm[k]) * 1000 for k in ("root_m", "tip_m"))
+            box = text.get_window_extent()
+            centre = to_data.transform([[0.5 * (box.x0 + box.x1), 0.5 * (box.y0 + box.y1)]])[0]
+            d = (tip - root) / np.hypot(*(tip - root))
+            n = np.array([-d[1], d[0]])
+            anchor = np.array(text.get_position())  # on the dimension line
+            # the line lies on the −n side of the arm (offset −0.9 chord); the text beyond it
+            assert np.dot(anchor - root, n) < 0
+            assert np.dot(centre - anchor, n) < 0, text.get_text()
+    finally:
+        plt.close(fig)
