@@ -48,3 +48,22 @@ def test_fly_output_folder_that_is_a_file_is_one_clear_error(tmp_path):
     result = runner.invoke(app, ["fly", "--json", "--no-plots", "--out", str(blocker)])
     assert result.exit_code == 2
     assert "error:" in result.output
+
+
+def test_a_throw_beyond_a_human_thrower_is_noted(tmp_path):
+    # Oracle: assess's envelope (15–30 m/s, 5–15 rev/s); the edges themselves are inside it.
+    def noted(*sets):
+        args = ["fly", "--no-plots", "--out", str(tmp_path)]
+        for s in sets:
+            args += ["--set", s]
+        result = runner.invoke(app, args)
+        assert result.exit_code == 0, result.output
+        return [line for line in result.stderr.splitlines() if "beyond a human" in line]
+
+    assert noted() == []  # the paper's 20 m/s, 10 rev/s
+    assert noted("throw.speed_mps=30", "throw.spin_hz=15") == []
+    (line,) = noted("throw.speed_mps=31.5", "throw.spin_hz=19.7")
+    assert "speed 31.5 m/s (a thrower's 15–30)" in line
+    assert "spin 19.7 rev/s (a thrower's 5–15)" in line
+    (line,) = noted("throw.spin_hz=4")
+    assert "spin 4 rev/s" in line and "speed" not in line

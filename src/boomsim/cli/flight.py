@@ -101,6 +101,7 @@ def fly(
     config = build_config(config_path, model, sets, preset, known_throw)
     if not json_out:
         note(f"flying ({config.model.name} model) …")
+        _note_beyond_thrower(config)
     flight = simulate(config)
     summary = flight.summary()
     outside: list[Path] = []
@@ -161,6 +162,27 @@ def _write_animation(
 
 #: A flight that ends sooner than this without returning gets a hint beside its summary [s].
 SHORT_FLIGHT_S = 1.0
+
+
+def _note_beyond_thrower(config) -> None:
+    """Say so when the throw's speed or spin lies beyond a human thrower's (``assess``'s
+    envelope): the model flies it, but no hand throws it."""
+    from boomsim.studies.assess import ENVELOPE
+
+    beyond = []
+    for key, name, unit in (
+        ("throw.speed_mps", "speed", "m/s"),
+        ("throw.spin_hz", "spin", "rev/s"),
+    ):
+        low, high = ENVELOPE[key]
+        value = getattr(config.throw, key.split(".")[1])
+        if not low <= value <= high:
+            beyond.append(f"{name} {value:g} {unit} (a thrower's {low:g}–{high:g})")
+    if beyond:
+        note(
+            f"beyond a human thrower (boomsim assess's envelope): {'; '.join(beyond)}. The "
+            "model flies it; no hand throws it"
+        )
 
 
 def _hint_short_flight(flight, preset: str | None, known_throw: bool) -> None:
