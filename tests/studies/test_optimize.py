@@ -8,9 +8,11 @@ config schema. The paper model is used where the point is the machinery (~1 ms a
 
 import numpy as np
 import pytest
+from typer.testing import CliRunner
 
 import boomsim
-from boomsim.config import Arm, ConfigError
+from boomsim.cli import app
+from boomsim.config import Arm, ConfigError, dump_toml
 from boomsim.studies import _engine
 from boomsim.studies._engine import case_rows
 from boomsim.studies._keys import expanded_boomerang, key_spec, set_keys
@@ -72,6 +74,21 @@ def test_resume_reuses_every_stored_design_and_flies_none(tmp_path, monkeypatch)
     assert again.table["objective"].tolist() == first.table["objective"].tolist()
     with pytest.raises(ConfigError, match="different optimisation"):
         optimize(BASE, {ANGLE: (65.0, 80.0)}, "loop-size", resume=True, **kwargs)
+
+
+def test_a_larger_budget_resumed_goes_on_along_the_same_path(tmp_path):
+    # the default population follows the budget (5 per key at 60 designs, 7 at 90 with two keys);
+    # resumed, the stored run's population is kept, so its designs are all asked for again and
+    # read back, and only the further generations are flown. Oracle: the same search run whole.
+    vary = {ANGLE: (65.0, 80.0), "throw.spin_hz": (8.0, 12.0)}
+    kwargs = dict(seed=1, backend="serial", out=tmp_path / "run")
+    first = optimize(BASE, vary, "accuracy", budget=60, **kwargs)
+    more = optimize(BASE, vary, "accuracy", budget=90, resume=True, **kwargs)
+    assert first.nfev == 60  # 6 generations of 10
+    assert more.nfev == 90 and more.resumed == first.computed
+    whole = optimize(BASE, vary, "accuracy", budget=90, popsize=5, seed=1, backend="serial")
+    assert more.table["objective"].tolist() == whole.table["objective"].tolist()
+    assert more.computed == whole.computed - first.computed  # only the 3 new generations flown
 
 
 def test_the_search_does_not_depend_on_the_backend():
@@ -155,19 +172,32 @@ def test_the_first_design_flown_is_the_one_it_starts_from():
     assert (first[ANGLE], first[twist], first[cone]) == (74.0, 0.0, 0.0)
     start = boomsim.simulate(base).summary()
     assert start["returned"] and result.value <= start["miss_distance_m"]
+    assert result.start == {ANGLE: 74.0, twist: 0.0, cone: 0.0} and result.start_missing == ""
 
 
-def test_no_start_where_the_config_gives_a_key_no_value_inside_its_bounds():
+def test_no_start_where_the_config_gives_a_key_no_value_inside_its_bounds(tmp_path):
     base = set_keys(_triblader(), {"boomerang.arms[1].coning_deg": 2.0})
     cone = "boomerang.arms[*].coning_deg"
     specs = {k: key_spec(k, base) for k in (ANGLE, cone)}
-    start = start_of(base, specs, {ANGLE: (60.0, 85.0), cone: (0.0, 5.0)})
+    start, why = start_of(base, specs, {ANGLE: (60.0, 85.0), cone: (0.0, 5.0)})
     assert start is None  # the arms' coning differs: no one value for [*]
-    specs = {ANGLE: key_spec(ANGLE, base), "boomerang.arms[1].coning_deg": key_spec(
-        "boomerang.arms[1].coning_deg", base)}  # fmt: skip
-    box = {ANGLE: (60.0, 85.0), "boomerang.arms[1].coning_deg": (0.0, 5.0)}
-    assert start_of(base, specs, box).tolist() == [base.throw.launch_angle_deg, 2.0]
-    assert start_of(base, specs, {**box, ANGLE: (30.0, 40.0)}) is None  # outside its bounds
+    assert why == f"{cone} has no one value in the config (its entries differ)"
+    one = "boomerang.arms[1].coning_deg"
+    specs = {ANGLE: key_spec(ANGLE, base), one: key_spec(one, base)}
+    box = {ANGLE: (60.0, 85.0), one: (0.0, 5.0)}
+    start, why = start_of(base, specs, box)
+    assert start.tolist() == [base.throw.launch_angle_deg, 2.0] and why == ""
+    start, why = start_of(base, specs, {**box, ANGLE: (30.0, 40.0)})
+    assert start is None and why == f"{ANGLE} = 75 lies outside 30:40"
+    # the result and the command say so
+    result = optimize(base, {ANGLE: (30.0, 40.0)}, "accuracy", budget=5, popsize=5)
+    assert result.start is None and result.to_dict()["start_missing"] == why
+    path = tmp_path / "bent.toml"
+    path.write_text(dump_toml(base))
+    cli = CliRunner().invoke(app, ["optimize", str(path), "--vary", f"{ANGLE}=30:40",
+        "--objective", "accuracy", "--budget", "5", "--popsize", "5", "--no-progress",
+        "--out", str(tmp_path / "opt")])  # fmt: skip
+    assert f"not flown first: {why}" in cli.stderr
 
 
 def test_added_masses_are_kept_when_an_arm_is_set():

@@ -126,12 +126,19 @@ def optimize_command(
     options: dict[str, Any] = dict(
         budget=budget, popsize=popsize, seed=seed, n_throws=throws, catch_radius_m=catch_radius
     )
-    check_inputs(config, box, objective, constraint or (), out=out_dir, resume=resume, **options)
+    plan = check_inputs(
+        config, box, objective, constraint or (), out=out_dir, resume=resume, **options
+    )
     if not json_out:
         note(
             f"optimize: {objective} over {', '.join(box)} ({config.model.name} model), "
             f"at most {budget} designs; evaluated designs go to {out_dir}/points/"
         )
+        if plan.start_missing:
+            note(
+                f"the design in the file is not flown first: {plan.start_missing}; the first "
+                "designs are all drawn, so the answer may be worse than the file's own"
+            )
     with _progress_bar("optimize", not no_progress, "designs") as progress:
         try:
             result = optimize(

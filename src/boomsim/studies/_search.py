@@ -47,9 +47,28 @@ def py(value: Any) -> Any:
 class Store:
     """The evaluated designs of one optimisation in ``out`` (module docstring)."""
 
-    def __init__(self, out: Path, print_: str, definition: dict[str, Any]) -> None:
+    def __init__(
+        self,
+        out: Path,
+        print_: str,
+        definition: dict[str, Any],
+        settings: dict[str, Any] | None = None,
+    ) -> None:
         self.out, self.fingerprint, self.definition = Path(out), print_, definition
+        #: How the search ran (its ``popsize``): written beside the definition, not part of the
+        #: fingerprint, so that a resumed run can search the same way (:meth:`stored`).
+        self.settings = dict(settings or {})
         self.points = self.out / "points"
+
+    def stored(self, key: str) -> Any:
+        """A setting of the run stored in ``out`` (None when there is none, or it has none)."""
+        meta = self.out / "study.json"
+        if not meta.exists():
+            return None
+        from boomsim._io import read_bounded_text
+
+        old = json.loads(read_bounded_text(meta, limit=1_000_000, what="study metadata"))
+        return old.get("settings", {}).get(key)
 
     def check(self, resume: bool) -> bool:
         """Whether an earlier run of this optimisation is stored (refused without ``resume``,
@@ -78,7 +97,8 @@ class Store:
             parts = sorted(self.points.glob("part-*.parquet"))
             return pd.concat([pd.read_parquet(p) for p in parts]) if parts else None
         self.points.mkdir(parents=True, exist_ok=True)
-        text = json.dumps({"fingerprint": self.fingerprint, **self.definition}, indent=2)
+        record = {"fingerprint": self.fingerprint, **self.definition, "settings": self.settings}
+        text = json.dumps(record, indent=2)
         atomic(meta, lambda tmp: tmp.write_text(text))
         return None
 

@@ -109,6 +109,10 @@ class OptimizeResult:
         Distinct warnings raised while the designs were built and flown.
     catch_radius_m : float
         The catch radius of ``caught`` and of the catch rate [m].
+    start : dict of str to float or None
+        The design it started from (the config's values of the varied keys), flown first; None
+        when it was left out, and then ``start_missing`` says why.
+    start_missing : str
     """
 
     config: Config
@@ -128,12 +132,14 @@ class OptimizeResult:
     files: dict[str, Path] = field(default_factory=dict)
     warnings: list[str] = field(default_factory=list)
     catch_radius_m: float = CATCH_RADIUS_M
+    start: dict[str, float] | None = None
+    start_missing: str = ""
 
     def to_dict(self) -> dict[str, Any]:
         """The answer as JSON-ready numbers (``boomsim optimize --json``, the page's panel):
         ``objective``, ``value``, ``feasible``, ``values``, ``bounds``, ``metrics``, ``nfev``,
         ``computed``, ``resumed``, ``flights``, ``generations``, ``message``, ``files``,
-        ``catch_radius_m`` (NaN is None)."""
+        ``catch_radius_m``, ``start`` and ``start_missing`` (NaN is None)."""
         return {
             "objective": self.objective,
             "value": py(self.value),
@@ -149,6 +155,8 @@ class OptimizeResult:
             "message": self.message,
             "files": {k: str(v) for k, v in self.files.items()},
             "catch_radius_m": self.catch_radius_m,
+            "start": self.start,
+            "start_missing": self.start_missing or None,
         }
 
     def to_toml(self) -> str:
@@ -231,13 +239,19 @@ class _Plan:
     definition: dict[str, Any]
     catch_radius_m: float = CATCH_RADIUS_M
     #: The design it starts from, in the first population (:func:`start_of`); None when the
-    #: config gives a varied key no value inside its bounds.
+    #: config gives a varied key no value inside its bounds, and then why (``start_missing``).
     start: np.ndarray | None = None
+    start_missing: str = ""
 
     def store(self, out: str | Path) -> Store:
         from boomsim.studies._store import fingerprint
 
-        return Store(Path(out), fingerprint("optimize", self.definition, []), self.definition)
+        return Store(
+            Path(out),
+            fingerprint("optimize", self.definition, []),
+            self.definition,
+            {"popsize": self.popsize},
+        )
 
 
 #: The search stops early once every design of a generation meets the constraints and their
@@ -256,15 +270,21 @@ def _converged(intermediate_result: Any) -> bool:
 
 def start_of(
     config: Config, specs: Mapping[str, KeySpec], box: Mapping[str, tuple[float, float]]
-) -> np.ndarray | None:
+) -> tuple[np.ndarray | None, str]:
     """The config's own values of the varied keys, as ``differential_evolution``'s ``x0`` (it
     takes the first place of the first population, so the design the search starts from is
-    flown and the answer is never worse than it); None when a key has no value in ``config``
-    (``[*]`` over arms that differ) or one lies outside its bounds."""
-    values = [value_of(config, spec) for spec in specs.values()]
-    pairs = zip(specs, values, strict=True)
-    inside = all(v is not None and box[k][0] <= v <= box[k][1] for k, v in pairs)
-    return np.array(values, dtype=float) if inside else None
+    flown and the answer is never worse than it), and ``""``; or None and why not: a key has no
+    one value in ``config`` (``[*]`` over arms that differ), or one lies outside its bounds."""
+    values = []
+    for key, spec in specs.items():
+        value = value_of(config, spec)
+        low, high = box[key]
+        if value is None:
+            return None, f"{spec.shown} has no one value in the config (its entries differ)"
+        if not low <= value <= high:
+            return None, f"{spec.shown} = {value:g} lies outside {low:g}:{high:g}"
+        values.append(value)
+    return np.array(values, dtype=float), ""
 
 
 def check_inputs(
@@ -300,6 +320,10 @@ def check_inputs(
     except ValueError as exc:
         raise ConfigError(str(exc)) from None
     specs = _specs(config, vary)
+    if popsize is None and resume and out is not None:
+        # the stored run's population, so that a larger budget goes on along its path (the
+        # default population follows the budget: a new one would draw other designs)
+        popsize = Store(Path(out), "", {}).stored("popsize")
     popsize, maxiter = _budgeted(len(specs), budget, popsize)
     dispersed = goal.needs_dispersion or any(c.metric == "catch_rate" for c in rules)
     if dispersed and (isinstance(n_throws, bool) or not isinstance(n_throws, int) or n_throws < 1):
@@ -319,7 +343,7 @@ def check_inputs(
         definition["catch_radius_m"] = radius
     plan = _Plan(
         goal, rules, specs, box, popsize, maxiter, throws, throw_keys, definition, radius,
-        start_of(config, specs, box),
+        *start_of(config, specs, box),
     )  # fmt: skip
     if out is not None:
         plan.store(out).check(resume)
@@ -400,7 +424,7 @@ def optimize(
 
     plan = check_inputs(
         config, vary, objective, constraints, budget=budget, popsize=popsize, seed=seed,
-        n_throws=n_throws, catch_radius_m=catch_radius_m,
+        n_throws=n_throws, out=out, resume=resume, catch_radius_m=catch_radius_m,
     )  # fmt: skip
     specs, box, goal = plan.specs, plan.box, plan.goal
     store, cache = None, {}
@@ -447,7 +471,7 @@ def optimize(
             client.close()
             if owned != "client":
                 owned.close()
-    return _result(config, specs, box, goal, evaluator, solution.nit, out)
+    return _result(config, specs, box, goal, evaluator, solution.nit, out, plan)
 
 
 def _table(records: list[dict[str, Any]], keys: Sequence[str]) -> pd.DataFrame:
@@ -459,7 +483,7 @@ def _table(records: list[dict[str, Any]], keys: Sequence[str]) -> pd.DataFrame:
     return frame.astype({k: "float64" for k in floats} | {"eval": "int64", "generation": "int64"})
 
 
-def _result(config, specs, box, goal, evaluator, nit, out) -> OptimizeResult:
+def _result(config, specs, box, goal, evaluator, nit, out, plan) -> OptimizeResult:
     table = _table(evaluator.records, list(specs))
     best_i = int(np.argmin(table["score"].to_numpy()))  # the first of equal scores
     best = evaluator.records[best_i]
@@ -483,6 +507,8 @@ def _result(config, specs, box, goal, evaluator, nit, out) -> OptimizeResult:
         bounds=dict(box),
         warnings=list(evaluator.seen),
         catch_radius_m=evaluator.catch_radius_m,
+        start=None if plan.start is None else dict(zip(specs, plan.start.tolist(), strict=True)),
+        start_missing=plan.start_missing,
     )
     if out is None:
         return result
