@@ -302,3 +302,24 @@ def test_the_message_counts_the_designs_drawn_again():
     text = _message(goal, evaluator, best, 24)
     assert "24 designs (22 flown, 0 resumed, 2 drawn again and not flown twice; 22 flights)" in text
     assert "drawn again" not in _message(goal, evaluator, best, 22)
+
+
+@pytest.mark.parametrize(
+    "keys",
+    [
+        ("boomerang.arms[*].coning_deg", "boomerang.arms[0].coning_deg"),
+        ("boomerang.arms[1].coning_deg", "boomerang.arms[*].coning_deg"),
+        ("boomerang.arms[0].coning_deg", "boomerang.arms[ 0 ].coning_deg"),
+    ],
+)
+def test_two_keys_that_set_the_same_arm_key_are_refused(keys):
+    # which would win depended on their order (set_keys gave [1, 5] or [5, 5])
+    base = _triblader()
+    values = dict(zip(keys, (1.0, 5.0), strict=True))
+    with pytest.raises(ConfigError, match="set the same arm's coning_deg"):
+        set_keys(base, values)
+    with pytest.raises(ConfigError, match="set the same arm's coning_deg"):
+        optimize(base, {k: (0.0, 6.0) for k in keys}, "accuracy", budget=10)
+    # different arms, or different keys of one arm, are fine
+    set_keys(base, {"boomerang.arms[0].coning_deg": 1.0, "boomerang.arms[1].coning_deg": 5.0})
+    set_keys(base, {"boomerang.arms[*].coning_deg": 1.0, "boomerang.arms[0].tip_pitch_deg": 2.0})

@@ -32,6 +32,7 @@ __all__ = [
     "KeySpec",
     "changes_for",
     "check_any_key",
+    "check_overlaps",
     "is_real",
     "key_spec",
     "set_keys",
@@ -292,6 +293,23 @@ def value_of(config: Config, spec: KeySpec) -> float | None:
     return float(value) if is_real(value) else None
 
 
+def check_overlaps(specs: Mapping[str, KeySpec]) -> None:
+    """A ConfigError when two keys set the same entry's key: ``boomerang.arms[*].coning_deg``
+    beside ``boomerang.arms[0].coning_deg`` (which would win depends on their order), or one
+    entry written two ways (``arms[0]``, ``arms[ 0 ]``)."""
+    seen: dict[tuple[str, str], list[KeySpec]] = {}
+    for spec in specs.values():
+        if spec.entries is None:
+            continue
+        for other in seen.setdefault((spec.entries, spec.name), []):
+            if None in (spec.index, other.index) or spec.index == other.index:
+                raise ConfigError(
+                    f"{other.key} and {spec.key} set the same {spec.entries[:-1]}'s "
+                    f"{spec.name}: give one of them (which would win depends on their order)"
+                )
+        seen[(spec.entries, spec.name)].append(spec)
+
+
 def changes_for(config: Config, values: Mapping[str, Any], specs: Mapping[str, KeySpec]) -> dict:
     """The ``override`` changes that set ``values`` (keyed like ``specs``) on ``config``.
 
@@ -337,4 +355,5 @@ def set_keys(config: Config, values: Mapping[str, Any]) -> Config:
     if not isinstance(config, Config):
         raise TypeError(f"set_keys: config must be a boomsim Config, got {type(config).__name__}")
     specs = {key: key_spec(key, config) for key in values}
+    check_overlaps(specs)
     return override(config, changes_for(config, values, specs))

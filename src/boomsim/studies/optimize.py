@@ -29,7 +29,14 @@ import pandas as pd
 from boomsim._config_text import short_repr
 from boomsim.config import Config, ConfigError, dump_toml, override
 from boomsim.studies._engine import default_chunk_size
-from boomsim.studies._keys import KeySpec, changes_for, key_spec, set_keys, value_of
+from boomsim.studies._keys import (
+    KeySpec,
+    changes_for,
+    check_overlaps,
+    key_spec,
+    set_keys,
+    value_of,
+)
 from boomsim.studies._objectives import (
     OBJECTIVES,
     PENALTY,
@@ -190,6 +197,7 @@ def _specs(config: Config, vary: Mapping[str, Sequence[float]]) -> dict[str, Key
             raise ConfigError(f"--vary {key}: bounds are (LO, HI), got {bounds!r}") from None
         spec.check_range(low, high, f"--vary {key}={low:g}:{high:g}")
         specs[spec.key] = spec
+    check_overlaps(specs)
     for low_or_high in (0, 1):  # the corners the schema checks as a whole (arms with radius_m …)
         corner = {k: float(vary[k][low_or_high]) for k in vary}
         try:

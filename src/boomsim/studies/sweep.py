@@ -19,6 +19,7 @@ from boomsim.studies._keys import (
     changes_for,
     check_any_key,
     check_derived,
+    check_overlaps,
     is_real,
     key_spec,
     set_keys,
@@ -286,6 +287,7 @@ class _EntryCases(Sequence[dict[str, Any]]):
     def __init__(self, config: Config, cases: Grid) -> None:
         self.config, self.cases = config, cases
         self.specs = {key: key_spec(key, config) for key in cases.keys}  # the arm count checked
+        check_overlaps(self.specs)
 
     def __len__(self) -> int:
         return len(self.cases)
