@@ -78,3 +78,16 @@ def test_bad_input_is_one_line_and_exit_2():
         assert result.exit_code == 2, result.output
         assert result.output.startswith(words), result.output
         assert len(result.output.strip().splitlines()) == 1
+
+
+def test_known_throw_advises_from_the_presets_return(tmp_path):
+    # The new-user trial: advise had no --known-throw. Oracle: its base flight is the flight of
+    # `fly --preset NAME --known-throw`.
+    args = ["--preset", "sport-triblader", "--known-throw"]
+    result = runner.invoke(app, ["advise", *args, "--only", "spin", "--json"])
+    assert result.exit_code == 0, result.output
+    base = json.loads(result.stdout)["base"]
+    fly = runner.invoke(app, ["fly", *args, "--json", "--no-plots", "--out", str(tmp_path)])
+    alone = json.loads(fly.stdout)
+    assert base["miss_m"] == alone["miss_distance_m"] and base["time_s"] == alone["flight_time_s"]
+    assert base["returned"] is True

@@ -157,3 +157,24 @@ def test_presets_show_says_where_a_known_return_is():
     assert tomllib.loads(result.stdout)["boomerang"]["mass_kg"] == 0.0978
     plain = runner.invoke(app, ["presets", "--show", "triblader-52g"]).stdout
     assert "--known-throw" not in plain
+
+
+@pytest.mark.parametrize("name", ["sport-triblader", "paper-v120"])
+def test_presets_show_known_throw_writes_a_file_that_flies_the_known_return(name, tmp_path):
+    """The new-user trial: a copied preset file could not carry its known return. Oracle: the
+    file flies the flight of `fly --preset NAME --known-throw`, summary for summary."""
+    result = runner.invoke(app, ["presets", "--show", name, "--known-throw"])
+    assert result.exit_code == 0, result.output
+    path = tmp_path / "known.toml"
+    path.write_text(result.stdout)
+    assert tomllib.loads(result.stdout)["model"]["name"] == "bet"
+
+    def flown(*args):
+        fly = runner.invoke(app, ["fly", *args, "--json", "--no-plots", "--out", str(tmp_path)])
+        assert fly.exit_code == 0, fly.output
+        return json.loads(fly.stdout)
+
+    assert flown(str(path)) == flown("--preset", name, "--known-throw")
+    refused = runner.invoke(app, ["presets", "--show", "triblader-52g", "--known-throw"])
+    assert refused.exit_code == 2 and refused.stdout == ""  # nothing half-written
+    assert "no known returning 6-DOF throw" in refused.output

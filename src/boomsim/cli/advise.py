@@ -12,6 +12,7 @@ from boomsim.cli._common import (
     CATCH_RADIUS,
     CatchRadiusOpt,
     ConfigArg,
+    KnownThrowOpt,
     PresetOpt,
     SetOpt,
     build_config,
@@ -88,6 +89,7 @@ def advise_command(
     model: ModelOpt = None,
     sets: SetOpt = None,
     preset: PresetOpt = None,
+    known_throw: KnownThrowOpt = False,
     out_dir: OutOpt = None,
     throws: ThrowsOpt = None,
     seed: SeedOpt = None,
@@ -110,7 +112,7 @@ def advise_command(
     check_catch_radius(catch_radius, f"--catch-radius {catch_radius:g}")
     if out_dir is not None and out_dir.exists() and not out_dir.is_dir():
         raise ValueError(f"--out {out_dir}: is not a folder")
-    config = build_config(config_path, None, sets, preset)
+    config = build_config(config_path, None, sets, preset, known_throw)
     kinds = KINDS if only is None else only
     if symptom is not None:
         symptom = symptom.strip()

@@ -33,6 +33,14 @@ def presets_command(
         str | None,
         typer.Option("--show", help="Print the TOML file of preset NAME (copy it, edit it)."),
     ] = None,
+    known_throw: Annotated[
+        bool,
+        typer.Option(
+            "--known-throw",
+            help="With --show: add the preset's known 6-DOF return (its [throw] and [model], and "
+            "[section] where it has one), so that the file flies it.",
+        ),
+    ] = False,
 ) -> None:
     """List the reference boomerangs (use one with --preset NAME)."""
     import sys
@@ -46,9 +54,12 @@ def presets_command(
         presets,
     )
 
+    if known_throw and show is None:
+        raise ValueError("--known-throw: give --show NAME (the preset whose file to print)")
     if show is not None:
-        sys.stdout.write(preset_text(show))
-        if show in RETURNING_THROWS:  # the file is the planform; its known return is not in it
+        extra = _known_return_tables(show) if known_throw else ""  # refused before any output
+        sys.stdout.write(preset_text(show) + extra)
+        if not known_throw and show in RETURNING_THROWS:  # the planform without its return
             sys.stdout.write(
                 f"\n# Its known 6-DOF return is not part of the planform: "
                 f"boomsim fly --preset {show} --known-throw (boomsim presets lists it).\n"
@@ -69,6 +80,24 @@ def presets_command(
         print_json(rows)
         return
     _print_presets(rows)
+
+
+def _known_return_tables(name: str) -> str:
+    """The TOML tables of a preset's known return (all but ``[boomerang]``), headed by a comment:
+    appended to the preset's file, it flies that return (``boomsim fly FILE``)."""
+    import tomli_w
+
+    from boomsim.presets import returning_throw
+
+    tables: dict[str, dict] = {}
+    for key, value in returning_throw(name).items():  # a typo or no known throw: named
+        table, field = key.split(".", 1)
+        if table != "boomerang":  # the preset's own planform is the file above
+            tables.setdefault(table, {})[field] = value
+    return (
+        f"\n# The known 6-DOF return of {name} (boomsim presets lists it): boomsim fly FILE flies"
+        " it.\n" + tomli_w.dumps(tables)
+    )
 
 
 def _print_presets(rows: dict) -> None:
