@@ -165,8 +165,10 @@ def key_label(key: str) -> str:
 
 #: The arrays of tables of a config, and what a table or drawing calls one of their items.
 _ITEMS = {"arms": "arm", "masses": "added mass"}
+#: A ``boomerang.arms[i]…`` key not yet named, and not glued to an ``=`` (``--vary KEY=LO:HI``
+#: as the user typed it keeps its form).
 _ITEM_KEY = re.compile(
-    r"\bboomerang\.(arms|masses)\[(\d+)\]((?:\.[A-Za-z_]\w*)*)(?![.\w\[]| \((?:arm|added mass) )"
+    r"\bboomerang\.(arms|masses)\[(\d+)\]((?:\.[A-Za-z_]\w*)*)(?![.\w\[=]| \((?:arm|added mass) )"
 )
 
 

@@ -82,6 +82,12 @@ def test_arm_keys_get_the_tables_number_and_keep_their_path():
     assert "boomerang.arms[1].root_chord_m (arm 2) = -1" in text
     assert "boomerang.masses[0] (added mass 1) = 5" in text
     assert name_arms(text) == text
+    # a key glued to its "=LO:HI" as typed keeps that form (a new user's trial found
+    # "--vary boomerang.arms[0].coning_deg (arm 1)=-60:10"); the bare key after it is named
+    typed = name_arms("--vary boomerang.arms[0].coning_deg=-60:10: boomerang.arms[0].coning_deg")
+    assert typed == (
+        "--vary boomerang.arms[0].coning_deg=-60:10: boomerang.arms[0].coning_deg (arm 1)"
+    )
 
 
 # -- planform show -------------------------------------------------------------------------------
