@@ -40,7 +40,7 @@ from typing import Any
 import numpy as np
 
 from boomsim._config_text import short_repr
-from boomsim._format import layover_deg
+from boomsim._format import layover_deg, number
 from boomsim.config import Config
 from boomsim.models.common import CATCH_RADIUS_M, GAVE_UP
 from boomsim.studies._study import gave_up
@@ -299,7 +299,8 @@ def _verdict(returned, throw, flight, catch_rate, pressed, n, n_failed, radius) 
         edge = f" The throw presses against {', '.join(pressed)}." if pressed else ""
         return (
             f"It comes back: {words}. It returns to {s['miss_distance_m']:.2f} m of you after "
-            f"{s['flight_time_s']:.1f} s; with a thrower's scatter {catch_rate:.0%} of {n} "
+            f"{s['flight_time_s']:.1f} s; with a thrower's scatter "
+            f"{number(100 * catch_rate, 3)}% of {n} "
             f"throws come back within {radius:g} m.{edge}{failed}"
         )
     if s["end_reason"] in GAVE_UP:  # the tuner ranks these last: every throw it tried failed
