@@ -68,9 +68,9 @@ def write_config() -> None:
     config = dict(imported.config)
     config["throw"] = {**config["throw"], **THROW}
     header = (
-        "# A classic two-blader imported from classic-two-blader.svg with\n"
+        "# A classic two-blader, imported from classic-two-blader.svg by\n"
         "#   boomsim planform from-outline examples/classic-two-blader.svg --out my.toml\n"
-        "# plus a returning 6-DOF throw ([throw]).\n"
+        "# and given a returning 6-DOF throw (the [throw] table).\n"
         "# Fly it: boomsim fly examples/classic-two-blader.toml\n"
     )
     Path("examples/classic-two-blader.toml").write_text(header + config_toml(config))
