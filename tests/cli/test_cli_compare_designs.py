@@ -118,11 +118,15 @@ def test_each_throw_shows_its_layover(designs):
 
 
 def test_the_model_comparison_shows_the_layover_of_each_theta(tmp_path):
-    """One throw in both models: θ at the launch (75°, the default throw) with its layover."""
+    """One throw in both models: θ at the launch (75°, the default throw) with its layover, as
+    the summary table of `fly` labels them, and their difference 0."""
     result = runner.invoke(app, ["compare", "--out", str(tmp_path)])
     assert result.exit_code == 0, result.output
-    (line,) = [row for row in result.stdout.splitlines() if "theta_launch_deg" in row]
-    assert line.count("(layover 15°)") == 2  # the paper column and the 6-DOF one
+    (line,) = [row for row in result.stdout.splitlines() if "layover at launch" in row]
+    cells = [c.strip() for c in line.split("│")[1:-1]]
+    assert cells == ["layover at launch, 90° − θ [°]", "15", "15", "0"]
+    (line,) = [row for row in result.stdout.splitlines() if "launch angle θ" in row]
+    assert [c.strip() for c in line.split("│")[2:-1]] == ["75", "75", "0"]  # no +1.4e-14
 
 
 def test_each_design_shows_its_section_and_bends(tmp_path):

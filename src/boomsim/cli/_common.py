@@ -335,9 +335,13 @@ def write_report(report, path: Path) -> Path:
 _THETA_KEYS = {"theta_launch_deg": "layover at launch", "theta_return_deg": "layover at the end"}
 
 
-def summary_table(summary: dict, title: str):
+def summary_table(summary: dict, title: str, *others: dict, columns: tuple[str, ...] = ()):
     """A flight's summary as a designer reads it: labels with units (``SUMMARY_LABELS``), numbers
-    rounded (:func:`boomsim._format.number`), and the layover ``90° − θ`` beside each θ."""
+    rounded (:func:`boomsim._format.number`), and the layover ``90° − θ`` beside each θ.
+
+    With ``others`` (summaries of the same keys) a column each, headed by ``columns`` (the first
+    summary's header first), and a last column with the difference of the last from the first
+    (``boomsim compare`` of the two models)."""
     from rich.table import Table
 
     from boomsim._format import key_label, layover_deg, number
@@ -345,13 +349,33 @@ def summary_table(summary: dict, title: str):
 
     table = Table(title=title, show_header=True, header_style="bold")
     table.add_column("quantity")
-    table.add_column("value", justify="right")
-    sizes = [abs(v) for v in summary.values() if isinstance(v, float) and math.isfinite(v)]
+    rows = [summary, *others]
+    for name in columns or ("value",):
+        table.add_column(name, justify="right")
+    if others:
+        table.add_column(f"{columns[-1]} − {columns[0]}", justify="right")
+    values = [v for row in rows for v in row.values()]
+    sizes = [abs(v) for v in values if isinstance(v, float) and math.isfinite(v)]
     scale = max(sizes, default=None)  # a y_min of -1e-17 m beside a 22 m loop is 0
-    for key, value in summary.items():
-        table.add_row(SUMMARY_LABELS.get(key, key_label(key)), number(value, scale=scale))
-        if key in _THETA_KEYS and isinstance(value, float):
-            table.add_row(f"{_THETA_KEYS[key]}, 90° − θ [°]", number(layover_deg(value)))
+
+    def cells(of) -> list[str]:
+        got = [of(row) for row in rows]
+        if not others:
+            return [number(v, scale=scale) for v in got]
+        both = all(isinstance(v, float) and math.isfinite(v) for v in (got[0], got[-1]))
+        diff = number(got[-1] - got[0], scale=scale) if both else ""
+        if diff and not diff.startswith("-") and diff != "0":
+            diff = "+" + diff
+        return [*(number(v, scale=scale) for v in got), diff]
+
+    for key in summary:
+        table.add_row(SUMMARY_LABELS.get(key, key_label(key)), *cells(lambda r, k=key: r[k]))
+        if key in _THETA_KEYS and isinstance(summary[key], float):
+
+            def layover(row, k=key):
+                return layover_deg(row[k]) if isinstance(row[k], float) else row[k]
+
+            table.add_row(f"{_THETA_KEYS[key]}, 90° − θ [°]", *cells(layover))
     return table
 
 

@@ -21,6 +21,7 @@ from boomsim.cli._common import (
     note,
     out,
     print_json,
+    summary_table,
     user_errors,
     write_report,
     wrote,
@@ -219,9 +220,7 @@ def compare_command(
     import warnings
 
     import matplotlib.pyplot as plt
-    from rich.table import Table
 
-    from boomsim._format import layover_deg
     from boomsim.config import override
     from boomsim.plotting.flight import plot_ground_track, plot_theta
     from boomsim.simulate import simulate
@@ -258,17 +257,9 @@ def compare_command(
         print_json(summaries)
         wrote(written)
         return
-    table = Table(title="paper model vs 6-DOF blade-element model", header_style="bold")
-    for column in ("key", "paper", "bet", "bet − paper"):
-        table.add_column(column, justify="right")
-    for key in summaries["paper"]:
-        a, b = summaries["paper"][key], summaries["bet"][key]
-        diff = f"{b - a:+.4g}" if isinstance(a, float) and isinstance(b, float) else ""
-        fmt = lambda v: f"{v:.4g}" if isinstance(v, float) else str(v)  # noqa: E731
-        if key.startswith("theta_"):  # θ beside the layover a thrower speaks of, 90° − θ
-            fmt = lambda v: f"{v:.4g} (layover {layover_deg(v):.3g}°)"  # noqa: E731
-        table.add_row(key, fmt(a), fmt(b), diff)
-    out.print(table)
+    title = "paper model vs 6-DOF blade-element model"
+    columns = ("paper", "bet")
+    out.print(summary_table(summaries["paper"], title, summaries["bet"], columns=columns))
     wrote(written)
 
 
