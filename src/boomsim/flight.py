@@ -59,7 +59,7 @@ SUMMARY_KEYS = (
 #: Each key of :data:`SUMMARY_KEYS` as a designer's table labels it, with its unit. The values are
 #: where the boomerang came back (closest to the thrower after its turn), or where it ended.
 SUMMARY_LABELS = {
-    "returned": "came back",
+    "returned": "turned back (180° turn, then closest approach)",
     "flight_time_s": "flight time [s]",
     "end_reason": "how it ended",
     "miss_distance_m": "miss distance from the thrower [m]",

@@ -7,6 +7,7 @@
 from __future__ import annotations
 
 import os
+import re
 import shutil
 
 import pytest
@@ -139,7 +140,8 @@ def test_busy_server_is_retried_with_a_message(browser, live_server):
         "busy, retrying (try 2 of 4 in 0.5 s)…",
         "busy, retrying (try 3 of 4 in 1.0 s)…",
     ]
-    assert log[-1].startswith(("came back after", "did not come back after")), log
+    # a return says how near (a turn 50 m out "came back" too)
+    assert re.match(r"(came back to [\d.]+ m of the thrower|did not come back) after", log[-1]), log
     page.close()
 
 

@@ -123,11 +123,13 @@ def _print(result) -> None:
         if key == "throw.launch_angle_deg":
             table.add_row("layover, 90° − θ [°]", number(layover_deg(value), 3))
     table.add_section()
-    table.add_row(key_label("returned"), number(data["returned"]))
+    radius = number(data["catch_radius_m"])
+    # "comes back" is assess's verdict: within the catch radius (a flight that turns back
+    # farther out is "turned back" in fly's table; the new user's trial read the two as one)
+    table.add_row(f"comes back within {radius} m", number(data["returned"]))
     table.add_row("miss distance of the throw found [m]", number(data["miss_distance_m"], 3))
     rate = data["catch_rate"]
     caught = "—" if rate is None else f"{number(100 * rate, 3)} % of {data['n']}"
-    radius = number(data["catch_radius_m"])
     table.add_row(f"caught within {radius} m, with a thrower's scatter", caught)
     back = data["turned_back_rate"]
     turned = "—" if back is None else f"{number(100 * back, 3)} % of {data['n']}"

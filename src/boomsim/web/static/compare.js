@@ -23,7 +23,8 @@
   function flightText(f) {
     if (!f) return "not flown";
     const s = f.summary;
-    return `${s.returned ? "came back" : "did not come back"} after ${nice(s.flight_time_s, 3)} s`;
+    const near = s.returned && typeof s.miss_distance_m === "number" ? ` to ${nice(s.miss_distance_m, 3)} m` : "";
+    return `${s.returned ? "came back" : "did not come back"}${near} after ${nice(s.flight_time_s, 3)} s`;
   }
 
   const p = (d) => d.props || {};
