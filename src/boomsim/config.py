@@ -16,7 +16,6 @@ from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
-import tomli_w
 from pydantic import (
     Field,
     ValidationError,
@@ -310,8 +309,11 @@ def load_config(path: str | Path) -> Config:
 
 
 def dump_toml(config: Config) -> str:
-    """The config as TOML text (round-trips through :func:`load_config`)."""
-    return tomli_w.dumps(config.to_dict())
+    """The config as TOML text (round-trips through :func:`load_config`), its arrays inline
+    (:func:`boomsim._toml.toml_text`: an outline is a few dozen lines, not one a number)."""
+    from boomsim._toml import toml_text
+
+    return toml_text(config.to_dict())
 
 
 def override(config: Config, changes: dict[str, Any]) -> Config:

@@ -214,45 +214,8 @@ def outline_boomerang(
     return OutlineBoomerang(config=config, polygon=polygon, plate=plate, arms=found, span_m=span)
 
 
-def _inline(value: Any) -> str:
-    """A nested list of numbers as one TOML inline array (floats exact, as ``repr`` gives)."""
-    if isinstance(value, list | tuple):
-        return "[" + ", ".join(_inline(v) for v in value) + "]"
-    return repr(float(value))
-
-
-def _wrap(items: list[str], first: str, indent: str, width: int = 100) -> list[str]:
-    """``first`` and the comma-separated ``items`` wrapped to ``width``, closed by ``]``."""
-    lines, line = [], first
-    for i, item in enumerate(items):
-        piece = item + ("," if i < len(items) - 1 else "]")
-        if len(line) + len(piece) + 1 > width and line.strip() not in ("", first.strip()):
-            lines.append(line)
-            line = indent + piece
-        else:
-            line += ("" if line.endswith("[") else " ") + piece
-    lines.append(line)
-    return lines
-
-
 def config_toml(config: dict[str, Any]) -> str:
     """The config tables of :func:`outline_boomerang` as compact TOML (arrays on few lines)."""
-    import tomli_w
+    from boomsim._toml import toml_text
 
-    boomerang = dict(config["boomerang"])
-    arms = boomerang.pop("arms")
-    arrays = {k: boomerang.pop(k) for k in ("com_m", "inertia_kgm2", "outline_m") if k in boomerang}
-    lines = [tomli_w.dumps({"boomerang": boomerang}).rstrip("\n")]
-    for key in ("com_m", "inertia_kgm2"):
-        if key in arrays:
-            lines += _wrap([_inline(v) for v in arrays[key]], f"{key} = [", "    ")
-    if "outline_m" in arrays:
-        lines.append("outline_m = [")
-        for ring in arrays["outline_m"]:
-            ring_lines = _wrap([_inline(v) for v in ring], "    [", "     ")
-            ring_lines[-1] += ","
-            lines += ring_lines
-        lines.append("]")
-    text = "\n".join(lines) + "\n\n" + tomli_w.dumps({"boomerang": {"arms": arms}})
-    rest = {k: v for k, v in config.items() if k != "boomerang"}
-    return text + "\n" + tomli_w.dumps(rest)
+    return toml_text(config)
