@@ -127,10 +127,12 @@ def test_a_chunk_size_of_the_wrong_type_is_refused():
         sweep(default_config(), {"throw.speed_mps": [20.0]}, chunk_size="5")
 
 
-def test_cli_assess_out_writes_the_design_with_the_throw_found(tmp_path):
+@pytest.mark.parametrize("name", ["found.toml", "found.json"])
+def test_cli_assess_out_writes_the_design_with_the_throw_found(tmp_path, name):
     """``--out`` writes the config with the throw found, to give ``optimize``, ``fly`` or
-    ``compare`` (the README's workflow); flown again, it is the throw's flight."""
-    out = tmp_path / "found.toml"
+    ``compare`` (the README's workflow), as TOML or JSON (a config file may be either); flown
+    again, it is the throw's flight."""
+    out = tmp_path / name
     args = ["assess", "--preset", "paper-typical", "--model", "paper", "--n", "4", "--json"]
     result = CliRunner().invoke(app, [*args, "--out", str(out)])
     assert result.exit_code in (0, 1), result.output
@@ -149,7 +151,7 @@ def test_cli_assess_out_of_another_kind_is_refused_before_the_search(tmp_path):
     args = ["assess", "--preset", "paper-typical", "--model", "paper", "--out", str(out)]
     result = CliRunner().invoke(app, args)
     assert result.exit_code == 2, result.output
-    assert "--out" in result.output and "ends in .toml" in result.output
+    assert "--out" in result.output and "ends in .toml or .json" in result.output
     assert "searching the envelope" not in result.output and not out.exists()
 
 

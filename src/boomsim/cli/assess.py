@@ -42,8 +42,8 @@ def assess_command(
         Path | None,
         typer.Option(
             "--out",
-            help="Write the design with the throw found as a config file (.toml): give it to "
-            "optimize, fly or compare.",
+            help="Write the design with the throw found as a config file (.toml, or .json): "
+            "give it to optimize, fly or compare.",
         ),
     ] = None,
     no_progress: NoProgressOpt = False,
@@ -56,8 +56,8 @@ def assess_command(
     check_catch_radius(catch_radius, f"--catch-radius {catch_radius:g}")
     check_report(report)
     if out_path is not None:
-        if out_path.suffix.lower() != ".toml":
-            raise ValueError(f"--out {out_path}: the config file's name ends in .toml")
+        if out_path.suffix.lower() not in (".toml", ".json"):
+            raise ValueError(f"--out {out_path}: the config file's name ends in .toml or .json")
         check_output_file(out_path, "--out")
     config = build_config(config_path, model, sets, preset)
     if not json_out:
@@ -99,9 +99,15 @@ def _write_found(result, path: Path) -> Path:
         f"# (it {verdict}; catch rate {100 * result.catch_rate:.1f} % of {result.dispersion.n}).\n"
         f"# Fly it: boomsim fly {name}; search its bends: boomsim optimize {name} --vary ...\n"
     )
+    if path.suffix.lower() == ".json":  # a JSON config has no comments: the tree alone
+        import json
+
+        text = json.dumps(result.config.to_dict(), indent=2) + "\n"
+    else:
+        text = header + dump_toml(result.config)
     path.parent.mkdir(parents=True, exist_ok=True)
     with atomic_file(path) as tmp:
-        tmp.write_text(header + dump_toml(result.config), encoding="utf-8")
+        tmp.write_text(text, encoding="utf-8")
     return path
 
 
