@@ -164,3 +164,23 @@ def test_aim_off_the_wind_is_tried_only_with_wind(two_blader):
     windy = override(two_blader, {"air.wind_mps": [2.0, 0.0, 0.0]})
     result = advise(windy, kinds=("aim",))
     assert sorted(a.config.throw.heading_deg for a in result.advice) == [-15.0, 15.0]
+
+
+def test_a_throw_change_beyond_a_human_thrower_says_so():
+    # The new user's trial: "throw it 10% harder (33.0 m/s)" beyond the 30 m/s that assess
+    # takes a thrower to reach. Oracle: assess's envelope (15–30 m/s, 5–15 rev/s, launch angle
+    # 55–85°, elevation 0–20°).
+    from boomsim.studies._advise_adjust import adjustments
+
+    config = override(
+        boomsim.default_config(),
+        {"throw.speed_mps": 29.0, "throw.spin_hz": 14.0, "throw.elevation_deg": 1.0},
+    )
+    actions = {a.action for a in adjustments(config, "bet", ("speed", "spin", "elevation"))}
+    assert "throw it 10% harder (31.9 m/s, beyond a human thrower's 15–30 m/s)" in actions
+    assert "throw it 10% softer (26.1 m/s)" in actions
+    assert "spin it 10% more (15.4 rev/s, beyond a human thrower's 5–15 rev/s)" in actions
+    assert (
+        "aim 3° lower (2° below the horizon, beyond a human thrower's 0–20° of elevation)"
+        in actions
+    )

@@ -198,6 +198,17 @@ def _blade_adjustments(config: Config, steps: Mapping[str, float], kinds) -> lis
     return out
 
 
+def _beyond(key: str, value: float, unit: str) -> str:
+    """A note for a throw that a hand cannot make: beyond ``assess``'s thrower's envelope."""
+    from boomsim.studies.assess import ENVELOPE
+
+    low, high = ENVELOPE[key]
+    if low <= value <= high:
+        return ""
+    space = "" if unit.startswith("°") else " "
+    return f", beyond a human thrower's {low:g}–{high:g}{space}{unit}"
+
+
 def _throw_adjustments(config: Config, model: str, steps: Mapping[str, float], kinds) -> list:
     t = config.throw
     out = []
@@ -205,14 +216,16 @@ def _throw_adjustments(config: Config, model: str, steps: Mapping[str, float], k
         d = steps["layover"]
         for sign, words in ((-1.0, "more"), (1.0, "less")):
             theta = t.launch_angle_deg + sign * d
-            action = f"lay it over {d:g}° {words} ({90 - theta:.0f}° from vertical)"
+            beyond = _beyond("throw.launch_angle_deg", theta, "° of launch angle")
+            action = f"lay it over {d:g}° {words} ({90 - theta:.0f}° from vertical{beyond})"
             out.append(Adjustment("layover", action, _throw("throw.launch_angle_deg", theta)))
     if "elevation" in kinds and model == "bet":  # the paper model has no elevation
         d = steps["elevation"]
         for sign, words in ((1.0, "higher"), (-1.0, "lower")):
             value = t.elevation_deg + sign * d
             where = "above" if value >= 0 else "below"
-            action = f"aim {d:g}° {words} ({abs(value):.0f}° {where} the horizon)"
+            beyond = _beyond("throw.elevation_deg", value, "° of elevation")
+            action = f"aim {d:g}° {words} ({abs(value):.0f}° {where} the horizon{beyond})"
             out.append(Adjustment("elevation", action, _throw("throw.elevation_deg", value)))
     windy = any(config.air.wind_mps) or any(config.air.wind_profile_mps)
     if "aim" in kinds and model == "bet" and windy:  # no wind: the heading changes nothing
@@ -237,7 +250,7 @@ def _throw_adjustments(config: Config, model: str, steps: Mapping[str, float], k
         f = steps[kind]
         for sign, words in ((1.0, up), (-1.0, down)):
             value = value0 * (1.0 + sign * f)
-            action = f"{words.format(f)} ({value:.1f} {unit})"
+            action = f"{words.format(f)} ({value:.1f} {unit}{_beyond(key, value, unit)})"
             out.append(Adjustment(kind, action, _throw(key, value)))
     return out
 
