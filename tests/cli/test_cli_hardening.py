@@ -204,3 +204,28 @@ def test_a_monte_carlo_where_every_throw_failed_exits_1_with_json_too(
     result = run(*args, *(["--json"] if json_out else []))
     assert result.exit_code == 1, result.output
     assert "every case failed (3)" in result.stderr
+
+
+@pytest.mark.parametrize(
+    ("args", "words"),
+    [
+        (["optimize", "--vary", "throw.spin_hz=8:12", "--objective", "accuracy", "--budget", "0"],
+         "Invalid value for '--budget'"),
+        (["assess", "--n", "0"], "Invalid value for '--n'"),
+        (["fly", "--bogus"], "No such option: --bogus"),
+        (["fly", "a.toml", "b.toml"], "unexpected extra argument"),
+    ],
+)  # fmt: skip
+def test_a_mistyped_option_is_one_error_line_and_exit_2(args, words):
+    """A new user's trial: click's usage block (Usage:, Try …, a blank line, Error: …) where
+    every other bad input is one ``error:`` line (README, "Command line")."""
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 2
+    lines = result.output.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: ") and words in lines[0], lines
+    assert f"(boomsim {args[0]} --help lists the options)" in lines[0]
+
+
+def test_no_command_still_prints_the_help():
+    result = CliRunner().invoke(app, [])
+    assert "Usage: boomsim" in result.output and "fly" in result.output

@@ -8,7 +8,8 @@ from __future__ import annotations
 
 import gc
 import importlib
-from typing import Annotated
+import importlib.util
+from typing import Annotated, Any
 
 import typer
 
@@ -24,6 +25,31 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
     rich_markup_mode=None,  # help text as written: rich markup would eat every "[m/s]"
 )
+
+
+def _one_line_usage_error(self: Any, file: Any = None) -> None:
+    """A mistyped option or a value out of an option's range is one ``error:`` line, as every
+    other bad input is (README, "Command line"), not click's usage block; exit status 2 still."""
+    where = self.ctx.command_path if self.ctx is not None else "boomsim"
+    message = self.format_message()
+    typer.echo(f"error: {message} ({where} --help lists the options)", file=file, err=True)
+
+
+def _usage_errors() -> list[type]:
+    """The usage-error classes the command line raises: typer's own copy of click (typer 0.20
+    and later vendor it as ``typer._click``), and click's."""
+    import click
+
+    found = [click.exceptions.UsageError]
+    vendored = importlib.util.find_spec("typer._click")
+    if vendored is not None:
+        found.append(importlib.import_module("typer._click.exceptions").UsageError)
+    return found
+
+
+# their show() for every usage error (help without arguments keeps its own, a subclass's)
+for _error in _usage_errors():
+    _error.show = _one_line_usage_error
 
 
 def _print_version(value: bool) -> None:
