@@ -164,7 +164,8 @@ def key_label(key: str) -> str:
 
 
 #: The arrays of tables of a config, and what a table or drawing calls one of their items.
-_ITEMS = {"arms": "arm", "masses": "added mass"}
+#: The tables' word for one entry of each list of ``boomerang``.
+ITEMS = {"arms": "arm", "masses": "added mass"}
 #: A ``boomerang.arms[i]…`` key not yet named, and not glued to an ``=`` (``--vary KEY=LO:HI``
 #: as the user typed it keeps its form).
 _ITEM_KEY = re.compile(
@@ -183,7 +184,7 @@ def name_arms(message: str) -> str:
     """
 
     def named(match: re.Match) -> str:
-        return f"{match.group(0)} ({_ITEMS[match.group(1)]} {int(match.group(2)) + 1})"
+        return f"{match.group(0)} ({ITEMS[match.group(1)]} {int(match.group(2)) + 1})"
 
     return _ITEM_KEY.sub(named, str(message))
 

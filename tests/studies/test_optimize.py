@@ -6,6 +6,8 @@ equals `simulate(config).summary()`), a count of the flights the engine was aske
 config schema. The paper model is used where the point is the machinery (~1 ms a flight).
 """
 
+import json
+
 import numpy as np
 import pytest
 from typer.testing import CliRunner
@@ -181,7 +183,7 @@ def test_no_start_where_the_config_gives_a_key_no_value_inside_its_bounds(tmp_pa
     specs = {k: key_spec(k, base) for k in (ANGLE, cone)}
     start, why = start_of(base, specs, {ANGLE: (60.0, 85.0), cone: (0.0, 5.0)})
     assert start is None  # the arms' coning differs: no one value for [*]
-    assert why == f"{cone} has no one value in the config (its entries differ)"
+    assert why == f"{cone} has no one value in the config (its arms' values differ or it is unset)"
     one = "boomerang.arms[1].coning_deg"
     specs = {ANGLE: key_spec(ANGLE, base), one: key_spec(one, base)}
     box = {ANGLE: (60.0, 85.0), one: (0.0, 5.0)}
@@ -323,3 +325,35 @@ def test_two_keys_that_set_the_same_arm_key_are_refused(keys):
     # different arms, or different keys of one arm, are fine
     set_keys(base, {"boomerang.arms[0].coning_deg": 1.0, "boomerang.arms[1].coning_deg": 5.0})
     set_keys(base, {"boomerang.arms[*].coning_deg": 1.0, "boomerang.arms[0].tip_pitch_deg": 2.0})
+
+
+@pytest.mark.parametrize(
+    "bounds", [(60.1, 75.0), (75.0, 75.3), (74.9, 75.0), (75.0, 80.7), (1e-3 + 70, 75.0)]
+)
+def test_a_start_on_a_bound_is_flown_first(bounds):
+    # the review: SciPy scales x0 into [0, 1] and its rounding could put the file's value on a
+    # bound just outside, which it refused ("Some entries in x0 lay outside the bounds")
+    result = optimize(BASE, {ANGLE: bounds}, "accuracy", budget=5, popsize=5)
+    assert result.start is not None
+    first = float(result.table.iloc[0][ANGLE])
+    assert bounds[0] <= first <= bounds[1]
+    assert first == pytest.approx(BASE.throw.launch_angle_deg, abs=1e-12)
+
+
+def test_a_store_without_settings_resumes_with_the_budgets_population(tmp_path):
+    vary = {ANGLE: (65.0, 80.0)}
+    kwargs = dict(budget=10, seed=1, backend="serial", out=tmp_path / "run")
+    first = optimize(BASE, vary, "accuracy", **kwargs)
+    meta = tmp_path / "run" / "study.json"
+    record = json.loads(meta.read_text())
+    for settings in (None, "nonsense"):  # an older store, or one edited by hand
+        meta.write_text(json.dumps({**record, "settings": settings}))
+        again = optimize(BASE, vary, "accuracy", resume=True, **kwargs)
+        assert again.resumed == first.computed and again.computed == 0
+
+
+def test_resuming_another_optimisation_says_so_whatever_the_budget(tmp_path):
+    out = tmp_path / "run"
+    optimize(BASE, {ANGLE: (65.0, 80.0)}, "accuracy", budget=30, seed=1, out=out)
+    with pytest.raises(ConfigError, match="holds a different optimisation"):
+        optimize(BASE, {ANGLE: (65.0, 80.0)}, "loop-size", budget=4, resume=True, out=out)

@@ -25,6 +25,7 @@ import annotated_types
 import numpy as np
 
 from boomsim._config_boomerang import TIP_DEFAULTS, AddedMass, Arm
+from boomsim._format import ITEMS
 from boomsim.config import Config, ConfigError, override
 from boomsim.studies._study import check_key
 
@@ -249,7 +250,7 @@ def _list_spec(key: str, config: Config, entries: str, index: str, name: str) ->
     at = None if index == "*" else int(index)
     if at is not None and at >= have:
         raise ConfigError(
-            f"{key} ({entries[:-1]} {at + 1}): the config has {have} {entries} "
+            f"{key} ({ITEMS[entries]} {at + 1}): the config has {have} {entries} "
             f"(index 0 to {have - 1}, or * for all)"
         )
     return _spec(key, "boomerang", name, field, entries, at)
@@ -304,7 +305,7 @@ def check_overlaps(specs: Mapping[str, KeySpec]) -> None:
         for other in seen.setdefault((spec.entries, spec.name), []):
             if None in (spec.index, other.index) or spec.index == other.index:
                 raise ConfigError(
-                    f"{other.key} and {spec.key} set the same {spec.entries[:-1]}'s "
+                    f"{other.key} and {spec.key} set the same {ITEMS[spec.entries]}'s "
                     f"{spec.name}: give one of them (which would win depends on their order)"
                 )
         seen[(spec.entries, spec.name)].append(spec)

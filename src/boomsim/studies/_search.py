@@ -60,25 +60,28 @@ class Store:
         self.settings = dict(settings or {})
         self.points = self.out / "points"
 
-    def stored(self, key: str) -> Any:
-        """A setting of the run stored in ``out`` (None when there is none, or it has none)."""
+    def _meta(self) -> dict[str, Any] | None:
+        """``study.json`` of the run stored in ``out``, or None when there is none."""
         meta = self.out / "study.json"
         if not meta.exists():
             return None
         from boomsim._io import read_bounded_text
 
         old = json.loads(read_bounded_text(meta, limit=1_000_000, what="study metadata"))
-        return old.get("settings", {}).get(key)
+        return old if isinstance(old, dict) else {}
+
+    def stored(self, key: str) -> Any:
+        """A setting of the run stored in ``out`` (None when there is none, or it has none: a
+        store written before the settings were kept)."""
+        settings = (self._meta() or {}).get("settings")
+        return settings.get(key) if isinstance(settings, dict) else None
 
     def check(self, resume: bool) -> bool:
         """Whether an earlier run of this optimisation is stored (refused without ``resume``,
         or when it is another optimisation)."""
-        meta = self.out / "study.json"
-        if not meta.exists():
+        old = self._meta()
+        if old is None:
             return False
-        from boomsim._io import read_bounded_text
-
-        old = json.loads(read_bounded_text(meta, limit=1_000_000, what="study metadata"))
         if not resume:
             raise ConfigError(
                 f"--out {self.out}: holds an earlier optimisation; pass --resume to re-use "
@@ -92,15 +95,17 @@ class Store:
         return True
 
     def open(self, resume: bool) -> pd.DataFrame | None:
-        meta = self.out / "study.json"
-        if self.check(resume):
-            parts = sorted(self.points.glob("part-*.parquet"))
-            return pd.concat([pd.read_parquet(p) for p in parts]) if parts else None
+        """The designs stored by an earlier run (None when new); ``study.json`` (re)written
+        with this run's settings, so that the next resume searches as this one did."""
+        resumed = self.check(resume)
         self.points.mkdir(parents=True, exist_ok=True)
         record = {"fingerprint": self.fingerprint, **self.definition, "settings": self.settings}
         text = json.dumps(record, indent=2)
-        atomic(meta, lambda tmp: tmp.write_text(text))
-        return None
+        atomic(self.out / "study.json", lambda tmp: tmp.write_text(text))
+        if not resumed:
+            return None
+        parts = sorted(self.points.glob("part-*.parquet"))
+        return pd.concat([pd.read_parquet(p) for p in parts]) if parts else None
 
     def write(self, frame: pd.DataFrame, batch: int) -> None:
         path = self.points / f"part-{batch:06d}-{os.getpid()}.parquet"

@@ -27,6 +27,7 @@ import numpy as np
 import pandas as pd
 
 from boomsim._config_text import short_repr
+from boomsim._format import ITEMS
 from boomsim.config import Config, ConfigError, dump_toml, override
 from boomsim.studies._engine import default_chunk_size
 from boomsim.studies._keys import (
@@ -282,17 +283,33 @@ def start_of(
     """The config's own values of the varied keys, as ``differential_evolution``'s ``x0`` (it
     takes the first place of the first population, so the design the search starts from is
     flown and the answer is never worse than it), and ``""``; or None and why not: a key has no
-    one value in ``config`` (``[*]`` over arms that differ), or one lies outside its bounds."""
+    value in ``config`` (unset, or ``[*]`` over arms that differ), or one lies outside its
+    bounds. A value on a bound is kept inside SciPy's unit box, which its rounding could leave
+    (it refuses such an ``x0``): the design flown first may then differ in the last bit."""
     values = []
     for key, spec in specs.items():
         value = value_of(config, spec)
         low, high = box[key]
         if value is None:
-            return None, f"{spec.shown} has no one value in the config (its entries differ)"
+            which = f"its {ITEMS[spec.entries]}s' values differ or it is unset"
+            why = which if spec.entries else "it is unset"
+            return None, f"{spec.shown} has no one value in the config ({why})"
         if not low <= value <= high:
             return None, f"{spec.shown} = {value:g} lies outside {low:g}:{high:g}"
-        values.append(value)
+        values.append(_inside_unit_box(value, low, high))
     return np.array(values, dtype=float), ""
+
+
+def _inside_unit_box(value: float, low: float, high: float) -> float:
+    """``value`` (in ``[low, high]``) moved toward the middle by as few ulps as make SciPy's
+    scaling of it (``(x − (low + high)/2) / |high − low| + 1/2``) land in ``[0, 1]``."""
+    middle, width = 0.5 * (low + high), abs(high - low)
+    for _ in range(8):
+        u = (value - middle) * (1.0 / width) + 0.5
+        if 0.0 <= u <= 1.0:
+            break
+        value = float(np.nextafter(value, middle))
+    return value
 
 
 def check_inputs(
@@ -328,11 +345,6 @@ def check_inputs(
     except ValueError as exc:
         raise ConfigError(str(exc)) from None
     specs = _specs(config, vary)
-    if popsize is None and resume and out is not None:
-        # the stored run's population, so that a larger budget goes on along its path (the
-        # default population follows the budget: a new one would draw other designs)
-        popsize = Store(Path(out), "", {}).stored("popsize")
-    popsize, maxiter = _budgeted(len(specs), budget, popsize)
     dispersed = goal.needs_dispersion or any(c.metric == "catch_rate" for c in rules)
     if dispersed and (isinstance(n_throws, bool) or not isinstance(n_throws, int) or n_throws < 1):
         raise ConfigError(f"--throws {n_throws!r}: a whole number, allowed [1, inf)")
@@ -349,13 +361,19 @@ def check_inputs(
     }
     if radius != CATCH_RADIUS_M:  # so that a store written before the option stays resumable
         definition["catch_radius_m"] = radius
-    plan = _Plan(
+    if out is not None:
+        from boomsim.studies._store import fingerprint
+
+        stored = Store(Path(out), fingerprint("optimize", definition, []), definition)
+        if stored.check(resume) and popsize is None:  # the same optimisation, resumed
+            # its population, so that a larger budget goes on along its path (the default
+            # population follows the budget: a new one would draw other designs)
+            popsize = stored.stored("popsize")
+    popsize, maxiter = _budgeted(len(specs), budget, popsize)
+    return _Plan(
         goal, rules, specs, box, popsize, maxiter, throws, throw_keys, definition, radius,
         *start_of(config, specs, box),
     )  # fmt: skip
-    if out is not None:
-        plan.store(out).check(resume)
-    return plan
 
 
 def optimize(
