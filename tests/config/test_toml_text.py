@@ -3,6 +3,7 @@ the same document as the config, its arrays inline. Oracle: ``tomllib`` reading 
 the config's ``to_dict()`` for every preset, an imported outline with added masses and wind, and
 the default; the example's outline fits on few lines (``tomli_w`` gave one number a line)."""
 
+import json
 import tomllib
 from pathlib import Path
 
@@ -10,6 +11,7 @@ import pytest
 import tomli_w
 
 import boomsim
+from boomsim._toml import toml_text
 from boomsim.config import config_from_dict, dump_toml, load_config
 from boomsim.presets import presets
 
@@ -33,12 +35,35 @@ def _configs():
     return out
 
 
+def _typed(data) -> str:
+    """The tree as JSON: ``3`` and ``3.0`` differ here, as they do not in ``==``."""
+    return json.dumps(data, sort_keys=True)
+
+
 @pytest.mark.parametrize("name", list(_configs()))
 def test_the_text_reads_back_as_the_config(name):
     config = _configs()[name]
     text = dump_toml(config)
-    assert tomllib.loads(text) == config.to_dict()
+    assert _typed(tomllib.loads(text)) == _typed(config.to_dict())
     assert config_from_dict(tomllib.loads(text)) == config
+
+
+@pytest.mark.parametrize(
+    "data",
+    [
+        {"b": {"arms": [{"len": 1.0, "sec": {"x": 1, "y": [1.0, 2.0]}}, {"len": 2}]}},
+        {"a": {"rows": [[], [1.0]], "e": [], "s": 'a "quote", \\ and \n', "on": [True, False]}},
+        {"version": 1, "t": {"my key": [1, 2], "dotted.name": 3}, "x y": {"z": 1}},
+        {"t": {"deep": {"deeper": {"v": [1.5, 2]}}}, "u": {}},
+        {"t": {"mixed": [1, "a"], "ints": [1, 2, 3], "tiny": [1.0, 2.5e-300, -0.0]}},
+        {"t": {"rows": [[0.123456789012345678] * 40, [1e300] * 3]}},
+    ],
+)
+def test_any_tree_of_tables_reads_back_with_its_types(data):
+    # the review: a sub-table of an array entry, an empty row, keys to quote, a top-level scalar
+    text = toml_text(data)
+    assert _typed(tomllib.loads(text)) == _typed(data)
+    assert max(len(line) for line in text.splitlines()) <= 100
 
 
 def test_an_outline_is_a_few_lines_not_one_a_number():

@@ -86,8 +86,7 @@ def presets_command(
 def _known_return_tables(name: str) -> str:
     """The TOML tables of a preset's known return (all but ``[boomerang]``), headed by a comment:
     appended to the preset's file, it flies that return (``boomsim fly FILE``)."""
-    import tomli_w
-
+    from boomsim._toml import toml_text
     from boomsim.presets import returning_throw
 
     tables: dict[str, dict] = {}
@@ -97,7 +96,7 @@ def _known_return_tables(name: str) -> str:
             tables.setdefault(table, {})[field] = value
     return (
         f"\n# The known 6-DOF return of {name} (boomsim presets lists it): boomsim fly FILE flies"
-        " it.\n" + tomli_w.dumps(tables)
+        " it.\n" + toml_text(tables)
     )
 
 
