@@ -9,7 +9,7 @@ the planform by :func:`boomsim.geometry.boomerang.paper_keys`, as the presets al
 from __future__ import annotations
 
 import math
-from typing import Annotated
+from typing import Annotated, Any
 
 from pydantic import Field, model_validator
 
@@ -81,6 +81,13 @@ class Arm(_Node):
     section: str | None = Field(
         None, description="this arm's section (preset, .dat, polar .csv); default: [section]"
     )
+
+    def value(self, name: str) -> Any:
+        """The arm's ``name``, a tip key left out being its root's (:data:`TIP_DEFAULTS`)."""
+        value = getattr(self, name)
+        return (
+            getattr(self, TIP_DEFAULTS[name]) if value is None and name in TIP_DEFAULTS else value
+        )
 
     @model_validator(mode="after")
     def _bounded_offset(self) -> Arm:

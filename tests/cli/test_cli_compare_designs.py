@@ -155,3 +155,20 @@ def test_each_design_shows_its_section_and_bends(tmp_path):
     heavy.write_text(HEAVY)
     rows = {row["design"]: row for row in _json(flat, heavy)["designs"]}  # the paper model
     assert rows["heavy"]["section"] == "constants"
+
+
+def test_arms_of_their_own_sections_show_each():
+    # the review: the column showed [section] alone where an arm flies its own section
+    from boomsim.config import config_from_dict
+    from boomsim.studies.designs import _section
+
+    arms = [
+        {"length_m": 0.15, "root_chord_m": 0.04, "azimuth_deg": 0.0},
+        {"length_m": 0.15, "root_chord_m": 0.04, "azimuth_deg": 180.0, "section": "vassberg-2012"},
+    ]
+    boomerang = {"mass_kg": 0.05, "thickness_m": 0.003, "arms": arms}
+    mixed = config_from_dict({"boomerang": boomerang, "model": {"name": "bet"}})
+    assert _section(mixed) == "standard / vassberg-2012"
+    arms[1]["section"] = "standard"
+    same = config_from_dict({"boomerang": boomerang, "model": {"name": "bet"}})
+    assert _section(same) == "standard"

@@ -58,12 +58,12 @@ def test_a_throw_beyond_a_human_thrower_is_noted(tmp_path):
             args += ["--set", s]
         result = runner.invoke(app, args)
         assert result.exit_code == 0, result.output
-        return [line for line in result.stderr.splitlines() if "beyond a human" in line]
+        return [line for line in result.stderr.splitlines() if "outside a human" in line]
 
     assert noted() == []  # the paper's 20 m/s, 10 rev/s
     assert noted("throw.speed_mps=30", "throw.spin_hz=15") == []
     (line,) = noted("throw.speed_mps=31.5", "throw.spin_hz=19.7")
-    assert "speed 31.5 m/s (a thrower's 15–30)" in line
-    assert "spin 19.7 rev/s (a thrower's 5–15)" in line
+    assert "speed 31.5 m/s (a thrower's 15–30 m/s)" in line
+    assert "spin 19.7 rev/s (a thrower's 5–15 rev/s)" in line
     (line,) = noted("throw.spin_hz=4")
     assert "spin 4 rev/s" in line and "speed" not in line

@@ -174,13 +174,22 @@ def test_a_throw_change_beyond_a_human_thrower_says_so():
 
     config = override(
         boomsim.default_config(),
-        {"throw.speed_mps": 29.0, "throw.spin_hz": 14.0, "throw.elevation_deg": 1.0},
+        {
+            "throw.speed_mps": 29.0,
+            "throw.spin_hz": 14.0,
+            "throw.elevation_deg": 1.0,
+            "throw.launch_angle_deg": 58.0,
+        },
     )
-    actions = {a.action for a in adjustments(config, "bet", ("speed", "spin", "elevation"))}
+    kinds = ("speed", "spin", "elevation", "layover")
+    actions = {a.action for a in adjustments(config, "bet", kinds)}
     assert "throw it 10% harder (31.9 m/s, beyond a human thrower's 15–30 m/s)" in actions
     assert "throw it 10% softer (26.1 m/s)" in actions
     assert "spin it 10% more (15.4 rev/s, beyond a human thrower's 5–15 rev/s)" in actions
+    assert "aim 3° lower (2° below the horizon, beyond a human thrower's 0–20°)" in actions
+    # the launch angle said as a thrower says it: layover from vertical, 5–35°
     assert (
-        "aim 3° lower (2° below the horizon, beyond a human thrower's 0–20° of elevation)"
+        "lay it over 5° more (37° from vertical, beyond a human thrower's 5–35° from vertical)"
         in actions
     )
+    assert "lay it over 5° less (27° from vertical)" in actions

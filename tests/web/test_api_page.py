@@ -56,3 +56,15 @@ def test_the_listing_shows_docstring_literals_as_code() -> None:
     text = "Fly ``{'a': 1}`` (module docstring), at most :data:`boomsim.x.FRAMES` frames."
     page = api_page({"info": {}, "paths": {"/a": {"get": {"description": text}}}})
     assert "Fly <code>{&#x27;a&#x27;: 1}</code>, at most <code>FRAMES</code> frames." in page
+
+
+def test_the_pages_catch_radius_is_the_models():
+    """readable.js words a flight's verdict with the catch radius of the CLI's message."""
+    import re
+    from importlib import resources
+
+    from boomsim.models.common import CATCH_RADIUS_M
+
+    text = resources.files("boomsim.web").joinpath("static", "readable.js").read_text()
+    (value,) = re.findall(r"const CATCH_RADIUS_M = ([\d.]+);", text)
+    assert float(value) == CATCH_RADIUS_M

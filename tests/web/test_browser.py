@@ -141,7 +141,11 @@ def test_busy_server_is_retried_with_a_message(browser, live_server):
         "busy, retrying (try 3 of 4 in 1.0 s)…",
     ]
     # a return says how near (a turn 50 m out "came back" too)
-    assert re.match(r"(came back to [\d.]+ m of the thrower|did not come back) after", log[-1]), log
+    verdicts = (
+        r"(came back to [\d.]+ m of the thrower"
+        r"|turned back, [\d.]+ m from the thrower .*|did not come back)"
+    )
+    assert re.match(verdicts + " after", log[-1]), log
     page.close()
 
 

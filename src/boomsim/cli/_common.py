@@ -347,9 +347,11 @@ def summary_table(summary: dict, title: str, *others: dict, columns: tuple[str, 
     from boomsim._format import key_label, layover_deg, number
     from boomsim.flight import SUMMARY_LABELS
 
+    rows = [summary, *others]
+    if others and len(columns) != len(rows):
+        raise ValueError(f"summary_table: {len(rows)} summaries need as many columns")
     table = Table(title=title, show_header=True, header_style="bold")
     table.add_column("quantity")
-    rows = [summary, *others]
     for name in columns or ("value",):
         table.add_column(name, justify="right")
     if others:

@@ -165,22 +165,22 @@ SHORT_FLIGHT_S = 1.0
 
 
 def _note_beyond_thrower(config) -> None:
-    """Say so when the throw's speed or spin lies beyond a human thrower's (``assess``'s
+    """Say so when the throw's speed or spin lies outside a human thrower's (``assess``'s
     envelope): the model flies it, but no hand throws it."""
-    from boomsim.studies.assess import ENVELOPE
+    from boomsim.studies.assess import beyond_thrower
 
     beyond = []
     for key, name, unit in (
         ("throw.speed_mps", "speed", "m/s"),
         ("throw.spin_hz", "spin", "rev/s"),
     ):
-        low, high = ENVELOPE[key]
         value = getattr(config.throw, key.split(".")[1])
-        if not low <= value <= high:
-            beyond.append(f"{name} {value:g} {unit} (a thrower's {low:g}–{high:g})")
+        range_ = beyond_thrower(key, value, digits=6)
+        if range_:
+            beyond.append(f"{name} {value:g} {unit} ({range_.replace('human thrower', 'thrower')})")
     if beyond:
         note(
-            f"beyond a human thrower (boomsim assess's envelope): {'; '.join(beyond)}. The "
+            f"outside a human thrower's envelope (boomsim assess's): {'; '.join(beyond)}. The "
             "model flies it; no hand throws it"
         )
 

@@ -198,15 +198,12 @@ def _blade_adjustments(config: Config, steps: Mapping[str, float], kinds) -> lis
     return out
 
 
-def _beyond(key: str, value: float, unit: str) -> str:
-    """A note for a throw that a hand cannot make: beyond ``assess``'s thrower's envelope."""
-    from boomsim.studies.assess import ENVELOPE
+def _beyond(key: str, value: float) -> str:
+    """``", beyond a human thrower's …"`` for a throw a hand cannot make, else ``""``."""
+    from boomsim.studies.assess import beyond_thrower
 
-    low, high = ENVELOPE[key]
-    if low <= value <= high:
-        return ""
-    space = "" if unit.startswith("°") else " "
-    return f", beyond a human thrower's {low:g}–{high:g}{space}{unit}"
+    range_ = beyond_thrower(key, value)
+    return f", beyond {range_}" if range_ else ""
 
 
 def _throw_adjustments(config: Config, model: str, steps: Mapping[str, float], kinds) -> list:
@@ -216,7 +213,7 @@ def _throw_adjustments(config: Config, model: str, steps: Mapping[str, float], k
         d = steps["layover"]
         for sign, words in ((-1.0, "more"), (1.0, "less")):
             theta = t.launch_angle_deg + sign * d
-            beyond = _beyond("throw.launch_angle_deg", theta, "° of launch angle")
+            beyond = _beyond("throw.launch_angle_deg", theta)
             action = f"lay it over {d:g}° {words} ({90 - theta:.0f}° from vertical{beyond})"
             out.append(Adjustment("layover", action, _throw("throw.launch_angle_deg", theta)))
     if "elevation" in kinds and model == "bet":  # the paper model has no elevation
@@ -224,7 +221,7 @@ def _throw_adjustments(config: Config, model: str, steps: Mapping[str, float], k
         for sign, words in ((1.0, "higher"), (-1.0, "lower")):
             value = t.elevation_deg + sign * d
             where = "above" if value >= 0 else "below"
-            beyond = _beyond("throw.elevation_deg", value, "° of elevation")
+            beyond = _beyond("throw.elevation_deg", value)
             action = f"aim {d:g}° {words} ({abs(value):.0f}° {where} the horizon{beyond})"
             out.append(Adjustment("elevation", action, _throw("throw.elevation_deg", value)))
     windy = any(config.air.wind_mps) or any(config.air.wind_profile_mps)
@@ -250,7 +247,7 @@ def _throw_adjustments(config: Config, model: str, steps: Mapping[str, float], k
         f = steps[kind]
         for sign, words in ((1.0, up), (-1.0, down)):
             value = value0 * (1.0 + sign * f)
-            action = f"{words.format(f)} ({value:.1f} {unit}{_beyond(key, value, unit)})"
+            action = f"{words.format(f)} ({value:.1f} {unit}{_beyond(key, value)})"
             out.append(Adjustment(kind, action, _throw(key, value)))
     return out
 

@@ -24,7 +24,7 @@ from typing import Any
 import annotated_types
 import numpy as np
 
-from boomsim._config_boomerang import TIP_DEFAULTS, AddedMass, Arm
+from boomsim._config_boomerang import AddedMass, Arm
 from boomsim._format import ITEMS
 from boomsim.config import Config, ConfigError, override
 from boomsim.studies._study import check_key
@@ -286,10 +286,7 @@ def value_of(config: Config, spec: KeySpec) -> float | None:
     values = set()
     for row in rows if spec.index is None else [rows[spec.index]]:
         entry = schema.model_validate(row)
-        value = getattr(entry, spec.name)
-        if value is None and spec.name in TIP_DEFAULTS:
-            value = getattr(entry, TIP_DEFAULTS[spec.name])
-        values.add(value)
+        values.add(entry.value(spec.name) if isinstance(entry, Arm) else getattr(entry, spec.name))
     value = values.pop() if len(values) == 1 else None
     return float(value) if is_real(value) else None
 

@@ -56,6 +56,7 @@ __all__ = [
     "AssessResult",
     "Catches",
     "assess",
+    "beyond_thrower",
     "catches",
     "dispersion",
 ]
@@ -92,6 +93,29 @@ STALL_FLIGHTS = 30
 #: hand's reach to the 20 m circle a competition throw must reach.
 CATCH_RADIUS_BOUNDS = (0.5, 20.0)
 _PAPER_KEYS = ("throw.speed_mps", "throw.spin_hz", "throw.launch_angle_deg")
+
+
+#: How a thrower reads each envelope key: its name, unit, and the value as said (the launch
+#: angle as the layover from vertical, 90° − θ).
+_SAID = {
+    "throw.speed_mps": ("speed", " m/s", lambda v: v),
+    "throw.spin_hz": ("spin", " rev/s", lambda v: v),
+    "throw.launch_angle_deg": ("layover", "° from vertical", lambda v: 90.0 - v),
+    "throw.elevation_deg": ("elevation", "°", lambda v: v),
+    "throw.disc_aoa_deg": ("disc incidence", "°", lambda v: v),
+}
+
+
+def beyond_thrower(key: str, value: float, digits: int = 1) -> str:
+    """``""`` when ``value`` of the throw key lies inside :data:`ENVELOPE` (as rounded to
+    ``digits``, the way it is shown), else what a thrower's range is: ``"a human thrower's
+    15–30 m/s"`` (a launch angle as its layover, ``5–35° from vertical``)."""
+    low, high = ENVELOPE[key]
+    if low <= round(value, digits) <= high:
+        return ""
+    _, unit, said = _SAID[key]
+    a, b = sorted((said(low), said(high)))
+    return f"a human thrower's {a:g}–{b:g}{unit}"
 
 
 @dataclass(frozen=True)

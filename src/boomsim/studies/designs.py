@@ -130,18 +130,20 @@ def _bends(config: Config) -> tuple[float, float, float]:
     if not arms:
         pitch = float(config.boomerang.pitch_deg)
         return 0.0, pitch, pitch
-    tips = [a.root_pitch_deg if a.tip_pitch_deg is None else a.tip_pitch_deg for a in arms]
-    columns = ([a.coning_deg for a in arms], [a.root_pitch_deg for a in arms], tips)
+    columns = [
+        [a.value(k) for a in arms] for k in ("coning_deg", "root_pitch_deg", "tip_pitch_deg")
+    ]
     coning, root, tip = (round(sum(c) / len(c), 3) for c in columns)
     return coning, root, tip
 
 
 def _section(config: Config) -> str:
-    """The section a design flies: its name (and polar source), or the paper model's constants."""
+    """The section a design flies: its name (and polar source), each arm's in turn where they
+    differ ("standard / vassberg-2012"), or the paper model's constants."""
     if config.model.name == "paper" or config.section.mode == "constants":
         return "constants"
-    name, source = config.section.of_arm(None)
-    return name if source is None else f"{name} ({source})"
+    flown = list(dict.fromkeys(config.arm_sections() or [config.section.of_arm(None)]))
+    return " / ".join(name if source is None else f"{name} ({source})" for name, source in flown)
 
 
 def _row(name: str, config: Config, flight: Flight) -> dict[str, Any]:

@@ -332,9 +332,7 @@ async function throwIt() {
     state.current = result.data;
     draw();
     const s = result.data.summary;
-    // how near: a flight that turns back 50 m out "came back" too (the CLI's message says so)
-    const near = s.returned && typeof s.miss_distance_m === "number" ? ` to ${window.boomsimNice(s.miss_distance_m, 3)} m of the thrower` : "";
-    setStatus(`${s.returned ? "came back" : "did not come back"}${near} after ${s.flight_time_s.toFixed(2)} s (${s.model} model)`);
+    setStatus(`${window.boomsimVerdict(s)} after ${s.flight_time_s.toFixed(2)} s (${s.model} model)`);
   } catch (error) {
     setStatus(`not thrown: ${error}`, true);
   } finally {

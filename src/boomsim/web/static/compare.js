@@ -23,8 +23,7 @@
   function flightText(f) {
     if (!f) return "not flown";
     const s = f.summary;
-    const near = s.returned && typeof s.miss_distance_m === "number" ? ` to ${nice(s.miss_distance_m, 3)} m` : "";
-    return `${s.returned ? "came back" : "did not come back"}${near} after ${nice(s.flight_time_s, 3)} s`;
+    return `${window.boomsimVerdict(s)} after ${nice(s.flight_time_s, 3)} s`;
   }
 
   const p = (d) => d.props || {};

@@ -76,7 +76,8 @@
         dataset: { arm: String(i), name, key: `boomerang.arms[${i}].${name}`, part: String(k) },
       });
       input.inputMode = name === "section" ? "text" : "decimal";
-      input.addEventListener("input", () => { armsEdited(); setActive(true); schedule(); });
+      // an arm's section changes its polars, not its shape: the outline still draws it
+      input.addEventListener("input", () => { if (name !== "section") armsEdited(); setActive(true); schedule(); });
       td.append(input);
     }
     return td;

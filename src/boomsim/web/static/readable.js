@@ -31,9 +31,22 @@
   const layover = (launchDeg) => (typeof launchDeg === "number" && Number.isFinite(launchDeg)
     ? `${nice(90 - launchDeg, 3)}°` : "—");
 
+  // A flight's verdict as the CLI's message gives it (boomsim.models.common.returned_message):
+  // how near a return came, and a turn that ends beyond the catch radius is no return to the hand.
+  const CATCH_RADIUS_M = 2.0; // boomsim.models.common.CATCH_RADIUS_M (tested equal)
+  function verdict(s) {
+    if (!s.returned) return "did not come back";
+    const miss = s.miss_distance_m;
+    if (typeof miss !== "number") return "came back";
+    return miss <= CATCH_RADIUS_M
+      ? `came back to ${nice(miss, 3)} m of the thrower`
+      : `turned back, ${nice(miss, 3)} m from the thrower (beyond the ${nice(CATCH_RADIUS_M)} m catch radius)`;
+  }
+
   window.boomsimNice = nice;
   window.boomsimFixed = fixed;
   window.boomsimLayover = layover;
+  window.boomsimVerdict = verdict;
 
   // Each field's label gets its unit: the one its hint gives in brackets, else its name's suffix
   // (a count or a ratio has none).
