@@ -46,35 +46,9 @@ def loose(rtol: float):
         self._landed(len(starts))
         ranked = np.argsort(scores, kind="stable")
         top = [starts[i] for i in ranked[: TUNE.GLOBAL_STARTS]]
-        # the shipped stage from here on: local searches from ``top`` at the default tolerance
-        self._local_from(top)
+        self.search_from(top)  # the shipped local searches, at the default tolerance
 
     return run_global
-
-
-def _local_from(self, local_starts) -> None:
-    """The local searches of the shipped ``run_global`` (its code after the Sobol ranking)."""
-    from boomsim.studies._lockstep import run_overlapped
-
-    stall = self.stall_flights
-
-    def search(objective, u):
-        self._nelder_mead(TUNE._stalling(objective, stall), u, self.max_flights)
-
-    import warnings
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        rounds = run_overlapped(
-            local_starts,
-            search,
-            self.value,
-            budget=self.max_flights - self.flights,
-            ends_all=lambda f: f <= self.tol,
-            workers=len(local_starts),
-        )
-    for batch in rounds:
-        self.accept([u for _, u, _ in batch], [f for _, _, f in batch])
 
 
 def cost(rtol: float, repeat: int = 3) -> None:
@@ -98,7 +72,6 @@ def cost(rtol: float, repeat: int = 3) -> None:
 
 def main(argv: list[str]) -> int:
     rtol = float(argv[0]) if argv else 1e-4
-    TUNE._Search._local_from = _local_from
     ASSESS.assess(override(default_config(), {"model.name": "bet"}), n=2, max_flights=2)
     cost(rtol)
     print("| design | Sobol stage | comes back | flights | miss of the throw found | "

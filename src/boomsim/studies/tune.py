@@ -468,15 +468,18 @@ class _Search:
         """
         from scipy.stats import qmc
 
-        from boomsim.studies._lockstep import run_lockstep, run_overlapped
-
         sampler = qmc.Sobol(d=len(self.free), scramble=True, seed=GLOBAL_SEED)
         starts = list(sampler.random(n_points))[: self.max_flights]  # never past the budget
         ranked = np.argsort(self.scores(starts), kind="stable")
         if self.found or self.flights >= self.max_flights:
             return
+        self.search_from([starts[i] for i in ranked[:GLOBAL_STARTS]])
+
+    def search_from(self, local_starts: list[np.ndarray]) -> None:
+        """The local searches of :meth:`run_global` from ``local_starts`` (its docstring)."""
+        from boomsim.studies._lockstep import run_lockstep, run_overlapped
+
         stall = self.stall_flights
-        local_starts = [starts[i] for i in ranked[:GLOBAL_STARTS]]
 
         def search(objective, u):
             self._nelder_mead(_stalling(objective, stall), u, self.max_flights)
