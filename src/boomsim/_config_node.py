@@ -5,6 +5,7 @@ Its own module so that :mod:`boomsim._config_boomerang` and :mod:`boomsim.config
 
 from __future__ import annotations
 
+import math
 import types
 from typing import Annotated, Any, Literal, Union, get_args, get_origin
 
@@ -30,11 +31,34 @@ class _Node(BaseModel):
         if _numeric(field.annotation) and _holds_text(value):
             # pydantic's lax mode reads "20" as 20: a number typed as text (speed_mps = "20"
             # in a TOML file) is a mistake to name, not to guess at
-            raise ValueError("expected a number such as 20 or 0.5, got text")
+            raise ValueError(_text_for_number(value))
         return value
 
 
 _NUMBERS = (int, float)
+
+
+def _text_for_number(value: Any) -> str:
+    """What is wrong with text given for a number: text, a number past the double's range
+    (``1e999``, which the page sends as typed), or a decimal comma (``12,5``)."""
+    texts = [
+        v for v in (value if isinstance(value, list | tuple) else (value,)) if isinstance(v, str)
+    ]
+    for text in texts:
+        try:
+            number = float(text)
+        except ValueError:
+            number = None
+        if number is not None and not math.isfinite(number):
+            return f"expected a finite number, got {text.strip()} (beyond a double's range)"
+        if number is None and "," in text:
+            try:
+                float(text.replace(",", "."))
+            except ValueError:
+                continue
+            point = text.strip().replace(",", ".")
+            return f"expected a number with a decimal point ({point}), got {text.strip()}"
+    return "expected a number such as 20 or 0.5, got text"
 
 
 def _numeric(annotation: Any) -> bool:

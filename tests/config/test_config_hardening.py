@@ -6,6 +6,8 @@ on nesting (a config is 3 deep); Python's own ``TypeError`` convention for wrong
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 import boomsim
@@ -155,3 +157,20 @@ def test_a_set_value_written_as_people_write_numbers_is_a_number(text, value):
     changed = boomsim.override(boomsim.default_config(), {"throw.spin_hz": parse_value(text)})
     assert changed.throw.spin_hz == value
     assert parse_value("1,5") == "1,5" and parse_value("0.5.1") == "0.5.1"  # still text
+
+
+@pytest.mark.parametrize(
+    ("value", "words"),
+    [
+        ("1e999", "expected a finite number, got 1e999 (beyond a double's range)"),
+        ("12,5", "expected a number with a decimal point (12.5), got 12,5"),
+        (["1e999", 0.0, 0.0], "expected a finite number, got 1e999"),
+        ("abc", "expected a number such as 20 or 0.5, got text"),
+    ],
+)
+def test_text_for_a_number_says_what_is_wrong_with_it(value, words):
+    """The web trial: the page sends a field as typed, and 1e999 (too large) or 12,5 (a decimal
+    comma) were both "got text"."""
+    key = "air.wind_mps" if isinstance(value, list) else "throw.speed_mps"
+    with pytest.raises(ConfigError, match=re.escape(words)):
+        boomsim.override(boomsim.default_config(), {key: value})

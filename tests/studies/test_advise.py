@@ -193,3 +193,21 @@ def test_a_throw_change_beyond_a_human_thrower_says_so():
         in actions
     )
     assert "lay it over 5° less (27° from vertical)" in actions
+
+
+def test_the_distance_along_the_throw_is_worded_as_distance_to_you():
+    # a new user's trial: "it lands 1.1 m farther along the throw (1.2 m short)" of a throw that
+    # came back; the ranking is by |x|, the distance to you along the line of the throw
+    from boomsim.studies._advise_goals import Outcome, _along_words
+
+    def ended(x: float, returned: bool) -> Outcome:
+        reason = "returned" if returned else "ground"
+        return Outcome(returned, False, abs(x), x, 0.0, 0.0, 5.0, 20.0, 5.0, reason)
+
+    base = ended(-0.3, True)
+    assert _along_words(base, ended(1.2, True)) == (
+        "it comes back 0.9 m farther from you along the line of the throw (1.2 m short)"
+    )
+    assert _along_words(ended(3.0, False), ended(1.0, False)) == (
+        "it lands 2.0 m nearer to you along the line of the throw (1.0 m short)"
+    )

@@ -180,6 +180,10 @@ def test_planform_editor_outline_and_6dof_animation(browser, live_server, tmp_pa
     assert shown == str(verdict).lower()
     message = page.inner_text("#assess-message")
     assert ("does not come back" in message) is (not verdict) and "come back" in message
+    # which model answered, in the table and the status (the imported outline flies in 6-DOF)
+    model_row = page.locator("#assess-result tr[data-key='model'] td").nth(1).inner_text()
+    assert answer["model"] == "bet" and model_row == "6-DOF blade-element model"
+    assert page.inner_text("#status").startswith("assessed by the 6-DOF blade-element model")
 
     shot = tmp_path / "web-planform.png"
     page.screenshot(path=str(shot), full_page=True)

@@ -138,19 +138,23 @@ def _miss_words(a: Outcome, b: Outcome) -> str:
 
 
 def _along_words(a: Outcome, b: Outcome) -> str:
+    # the distance to you along the line of the throw, whichever side of you it ends on (a new
+    # user read "farther along the throw" as "farther out", of a landing behind the thrower)
     d = abs(a.end_x_m) - abs(b.end_x_m)
     if abs(d) < RESOLUTION:
-        return f"no real change (it lands {_along(b.end_x_m)})"
-    way = "nearer" if d > 0 else "farther"
-    return f"it lands {abs(d):.1f} m {way} along the throw ({_along(b.end_x_m)})"
+        return f"no real change (it {_verb(b)} {_along(b.end_x_m)})"
+    way = "nearer to" if d > 0 else "farther from"
+    return (
+        f"it {_verb(b)} {abs(d):.1f} m {way} you along the line of the throw ({_along(b.end_x_m)})"
+    )
 
 
 def _across_words(a: Outcome, b: Outcome) -> str:
     d = abs(a.end_y_m) - abs(b.end_y_m)
     if abs(d) < RESOLUTION:
-        return f"no real change (it lands {_across(b.end_y_m)})"
+        return f"no real change (it {_verb(b)} {_across(b.end_y_m)})"
     side = "nearer to" if d > 0 else "farther from"
-    return f"it lands {abs(d):.1f} m {side} the line of the throw ({_across(b.end_y_m)})"
+    return f"it {_verb(b)} {abs(d):.1f} m {side} the line of the throw ({_across(b.end_y_m)})"
 
 
 def _height_words(a: Outcome, b: Outcome) -> str:

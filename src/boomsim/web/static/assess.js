@@ -26,19 +26,24 @@
         return;
       }
       showAssess(result.data);
-      page.setStatus(result.data.returned ? "assessed: it comes back" : "assessed: it does not come back", !result.data.returned);
+      const by = MODELS[result.data.model] || result.data.model;
+      page.setStatus(`assessed by the ${by}: it ${result.data.returned ? "comes back" : "does not come back"}`, !result.data.returned);
     } finally {
       button.disabled = false;
     }
   }
 
+  // which model answered: the paper model flies an armed design as radial blades, ignoring
+  // its coning and twist (a new user's trial read its verdict as the design's)
+  const MODELS = { paper: "paper level-flight model", bet: "6-DOF blade-element model" };
+
   function showAssess(data) {
     assessed = data;
     const body = $("#assess-result tbody");
     body.replaceChildren();
-    const rows = [...Object.entries(data.throw).map(([k, v]) => [k, fmt(v, 3) + (k.endsWith("launch_angle_deg") ? ` (layover ${window.boomsimLayover(v)})` : "")]),
+    const rows = [["model", MODELS[data.model] || String(data.model)], ...Object.entries(data.throw).map(([k, v]) => [k, fmt(v, 3) + (k.endsWith("launch_angle_deg") ? ` (layover ${window.boomsimLayover(v)})` : "")]),
       ["returned", String(data.returned)], ["catch_radius_m", fmt(data.catch_radius_m, 3)],
-      ["catch_rate", `${(100 * data.catch_rate).toFixed(0)} % of ${data.n} within ${fmt(data.catch_radius_m, 3)} m`],
+      ["catch_rate", `${fmt(100 * data.catch_rate, 3)} % of ${data.n} within ${fmt(data.catch_radius_m, 3)} m`],
       ["miss_p50_m", fmt(data.miss_p50_m, 3)], ["miss_p95_m", fmt(data.miss_p95_m, 3)],
       ["max_range_m", fmt(data.max_range_m, 3)], ["max_height_m", fmt(data.max_height_m, 3)],
       ["flight_time_s", fmt(data.flight_time_s, 3)]];
