@@ -229,6 +229,11 @@ def test_an_arm_edit_drops_the_imported_outline(browser, live_server, watch_page
     names = page.evaluate("() => document.getElementById('plot-planform').data.map((t) => t.name)")
     assert "outline" in names
 
+    # a bend after cutting leaves the flat outline true: it stays
+    with page.expect_response(lambda r: "/api/planform" in r.url):
+        page.locator('[data-key="boomerang.arms[0].coning_deg"]').fill("4")
+    page.wait_for_timeout(300)
+    assert page.locator("#pf-props tr[data-key='area_m2'] td").nth(2).inner_text() == "outline"
     page.locator('[data-key="boomerang.arms[0].length_m"]').fill("0.2")
     page.locator("#pf-props tr[data-key='area_m2'] td").nth(2).filter(has_text="strips").wait_for(
         timeout=30_000

@@ -20,6 +20,8 @@
     ["root_offset_m", "root of the reference line (x, y) [m]"],
     ["section", "this arm's section, a named one (blank: the [section] table; 6-DOF model)"],
   ];
+  // the arm keys that change the flat shape an imported outline draws
+  const SHAPE_KEYS = new Set(["length_m", "root_chord_m", "tip_chord_m", "azimuth_deg", "sweep_deg", "root_offset_m"]);
   const OWN_KEYS = { mass_kg: "#pf-mass", thickness_m: "#pf-thickness", description: "#pf-description" };
   // carried as given: an outline's plate, and the added point masses ([[boomerang.masses]])
   const KEPT = ["com_m", "inertia_kgm2", "outline_m", "masses"];
@@ -76,8 +78,9 @@
         dataset: { arm: String(i), name, key: `boomerang.arms[${i}].${name}`, part: String(k) },
       });
       input.inputMode = name === "section" ? "text" : "decimal";
-      // an arm's section changes its polars, not its shape: the outline still draws it
-      input.addEventListener("input", () => { if (name !== "section") armsEdited(); setActive(true); schedule(); });
+      // the outline is the flat cut shape: a bend after cutting (coning, pitch, twist) or a
+      // section leaves it true; only a change of the arm's shape drops it
+      input.addEventListener("input", () => { if (SHAPE_KEYS.has(name)) armsEdited(); setActive(true); schedule(); });
       td.append(input);
     }
     return td;
