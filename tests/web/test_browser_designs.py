@@ -174,6 +174,18 @@ def test_a_preset_over_edits_asks_first_and_cancel_keeps_them(page):
     assert page.locator('#form-fields [data-key="boomerang.mass_kg"]').input_value() == "0.07"
 
 
+def test_a_model_or_section_choice_is_no_edit_a_preset_asks_about(page):
+    # the web trial: clicking 6-DOF, then picking a planform preset, asked to replace an
+    # "edited" design; a preset replaces the boomerang alone, so only its edits count
+    _start_from(page, "paper-v120", 2)
+    page.check('input[name="pf-model"][value="bet"]')
+    _settled(page)
+    page.select_option("#pf-preset", "triblader-52g")
+    page.locator("#pf-arms thead th").nth(3).wait_for(timeout=10_000)
+    assert page.locator("#design-confirm").is_hidden()
+    assert page.is_checked('input[name="pf-model"][value="bet"]')  # the choice stays
+
+
 def test_a_reload_brings_the_design_back(page, live_server):
     _start_from(page, "paper-v120", 2)
     page.locator('[data-key="boomerang.arms[1].length_m"]').fill("0.18")

@@ -72,6 +72,9 @@
   // what a preset replaces (the boomerang, its section, the model); what an assessment depends on
   // (all but the throw, which is only where its search starts); the whole of it (a flight's)
   const designKey = (snap) => part(snap, (k) => /^(boomerang|section|model)\./.test(k));
+  // what picking a preset replaces: the boomerang alone (the model and the section stay; a new
+  // user's click on 6-DOF had made a preset ask to replace an "edited" design)
+  const presetKey = (snap) => part(snap, (k) => k.startsWith("boomerang."));
   const assessKey = (snap) => part(snap, (k) => !k.startsWith("throw."));
   const fullKey = (snap) => JSON.stringify(snap);
 
@@ -102,7 +105,10 @@
       ds.last = snap;
       ds.lastKey = key;
     }
-    if (ds.pendingLoad || ds.baseline === null) ds.baseline = designKey(snap);
+    if (ds.pendingLoad || ds.baseline === null) {
+      ds.baseline = designKey(snap);
+      ds.presetBaseline = presetKey(snap);
+    }
     ds.pendingLoad = false;
     writeStore();
     showUndo();
@@ -208,6 +214,7 @@
       try {
         restore(stored.current);
         ds.baseline = stored.baseline;
+        ds.presetBaseline = null; // not stored: a preset pick asks as a design load does
         ds.pendingLoad = stored.baseline === null;
         note = note || "your last design is back (from this browser)";
       } catch (error) {
@@ -364,7 +371,9 @@
     const chosen = node.value;
     const now = snapshot();
     if ("boomerang.preset" in now.form) now.form["boomerang.preset"] = previous; // the pick itself is no edit
-    if (!chosen || !dirty(now)) {
+    const known = typeof ds.presetBaseline === "string";
+    const edited = known ? !ds.pendingLoad && presetKey(now) !== ds.presetBaseline : dirty(now);
+    if (!chosen || !edited) {
       loaded();
       return;
     }
