@@ -92,19 +92,19 @@ def _write_found(result, path: Path) -> Path:
     from boomsim._io import atomic_file
     from boomsim.config import dump_toml
 
-    verdict = "comes back" if result.returned else "does not come back: the nearest miss"
-    name = "".join(c if c.isprintable() else "?" for c in path.name)  # one comment line
-    header = (
-        f"# boomsim assess: the design with the throw found inside the thrower's envelope\n"
-        f"# (it {verdict}; catch rate {100 * result.catch_rate:.1f} % of {result.dispersion.n}).\n"
-        f"# Fly it: boomsim fly {name}; search its bends: boomsim optimize {name} --vary ...\n"
-    )
     if path.suffix.lower() == ".json":  # a JSON config has no comments: the tree alone
         import json
 
         text = json.dumps(result.config.to_dict(), indent=2) + "\n"
     else:
-        text = header + dump_toml(result.config)
+        verdict = "comes back" if result.returned else "does not come back: the nearest miss"
+        name = "".join(c if c.isprintable() else "?" for c in path.name)  # one comment line
+        rate = f"{100 * result.catch_rate:.1f} % of {result.dispersion.n}"
+        text = (
+            f"# boomsim assess: the design with the throw found inside the thrower's envelope\n"
+            f"# (it {verdict}; catch rate {rate}).\n"
+            f"# Fly it: boomsim fly {name}; search its bends: boomsim optimize {name} --vary ...\n"
+        ) + dump_toml(result.config)
     path.parent.mkdir(parents=True, exist_ok=True)
     with atomic_file(path) as tmp:
         tmp.write_text(text, encoding="utf-8")

@@ -177,7 +177,7 @@ def _note_beyond_thrower(config) -> None:
         value = getattr(config.throw, key.split(".")[1])
         range_ = beyond_thrower(key, value, digits=6)
         if range_:
-            beyond.append(f"{name} {value:g} {unit} ({range_.replace('human thrower', 'thrower')})")
+            beyond.append(f"{name} {value:g} {unit} (a thrower's {range_})")
     if beyond:
         note(
             f"outside a human thrower's envelope (boomsim assess's): {'; '.join(beyond)}. The "

@@ -203,7 +203,7 @@ def _beyond(key: str, value: float) -> str:
     from boomsim.studies.assess import beyond_thrower
 
     range_ = beyond_thrower(key, value)
-    return f", beyond {range_}" if range_ else ""
+    return f", beyond a human thrower's {range_}" if range_ else ""
 
 
 def _throw_adjustments(config: Config, model: str, steps: Mapping[str, float], kinds) -> list:

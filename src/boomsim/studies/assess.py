@@ -108,14 +108,14 @@ _SAID = {
 
 def beyond_thrower(key: str, value: float, digits: int = 1) -> str:
     """``""`` when ``value`` of the throw key lies inside :data:`ENVELOPE` (as rounded to
-    ``digits``, the way it is shown), else what a thrower's range is: ``"a human thrower's
-    15–30 m/s"`` (a launch angle as its layover, ``5–35° from vertical``)."""
+    ``digits``, the way it is shown), else a thrower's range as a thrower says it: ``"15–30
+    m/s"`` (a launch angle as its layover, ``"5–35° from vertical"``)."""
     low, high = ENVELOPE[key]
     if low <= round(value, digits) <= high:
         return ""
     _, unit, said = _SAID[key]
     a, b = sorted((said(low), said(high)))
-    return f"a human thrower's {a:g}–{b:g}{unit}"
+    return f"{a:g}–{b:g}{unit}"
 
 
 @dataclass(frozen=True)

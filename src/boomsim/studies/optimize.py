@@ -253,14 +253,15 @@ class _Plan:
     start_missing: str = ""
 
     def store(self, out: str | Path) -> Store:
-        from boomsim.studies._store import fingerprint
+        return _store(out, self.definition, self.popsize)
 
-        return Store(
-            Path(out),
-            fingerprint("optimize", self.definition, []),
-            self.definition,
-            {"popsize": self.popsize},
-        )
+
+def _store(out: str | Path, definition: dict[str, Any], popsize: int | None = None) -> Store:
+    """The store of the optimisation ``definition`` in ``out`` (its settings: ``popsize``)."""
+    from boomsim.studies._store import fingerprint
+
+    settings = {} if popsize is None else {"popsize": popsize}
+    return Store(Path(out), fingerprint("optimize", definition, []), definition, settings)
 
 
 #: The search stops early once every design of a generation meets the constraints and their
@@ -362,9 +363,7 @@ def check_inputs(
     if radius != CATCH_RADIUS_M:  # so that a store written before the option stays resumable
         definition["catch_radius_m"] = radius
     if out is not None:
-        from boomsim.studies._store import fingerprint
-
-        stored = Store(Path(out), fingerprint("optimize", definition, []), definition)
+        stored = _store(out, definition)
         if stored.check(resume) and popsize is None:  # the same optimisation, resumed
             # its population, so that a larger budget goes on along its path (the default
             # population follows the budget: a new one would draw other designs)
