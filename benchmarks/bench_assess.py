@@ -3,13 +3,13 @@
 A plain script (``python benchmarks/bench_assess.py``, or a section of ``make bench``): it prints,
 it asserts nothing about time. The case: ``paper-v120`` in the 6-DOF model, which cannot return
 inside the thrower's envelope, so the search runs until its local searches stall (at most
-``assess.MAX_FLIGHTS``, 1,000 flights; 495 since the stall rule, issue 22) before the 200
-dispersed throws. The baseline
-is the same assessment with the dispersed throws flown on one thread (``backend="serial"``); the
-two are interleaved, best of 5. The same assessment with the local searches overlapped (the
-default, ``tune._Search.overlap``) against their lockstep rounds (the same flights), interleaved,
-best of 5. Then every other preset once per round, best of 2 (issue 22's target is any preset's
-``assess`` in 3 s; they have no baseline: ``nan``).
+``assess.MAX_FLIGHTS``, 1,000 flights; 477 since the stall and trailing rules, issue 22)
+before the 200 dispersed throws. The baseline is the same assessment with the dispersed
+throws flown on one thread (``backend="serial"``); the two are interleaved, best of 5. The same
+assessment with the local searches overlapped (the default, ``tune._Search.overlap``) against
+their lockstep rounds (the same flights), interleaved, best of 5. Then every other preset once
+per round, best of 2 (issue 22's target is any preset's ``assess`` in 3 s; they have no
+baseline: ``nan``).
 """
 
 from __future__ import annotations

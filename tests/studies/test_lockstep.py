@@ -10,6 +10,10 @@ rounds, points and values for 1–5 workers with random delays in each evaluatio
 that cut the searches mid-round, and when a value ends every search; each search's evaluations
 run in the caller's context; an error in an evaluation or a search is raised and no thread is
 left.
+
+A search that trails (``Trailing``): the rule written out again from its definition on each
+search's values alone says where it ends; the lockstep ends it there and the overlapped
+searches give the lockstep's rounds, with and without a budget.
 """
 
 from __future__ import annotations
@@ -21,7 +25,7 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize
 
-from boomsim.studies._lockstep import run_lockstep, run_overlapped
+from boomsim.studies._lockstep import Trailing, run_lockstep, run_overlapped
 
 STARTS = [np.array([0.9, -0.4]), np.array([-1.2, 1.0]), np.array([0.3, 2.0])]
 
@@ -128,7 +132,7 @@ def test_an_error_in_a_search_stops_the_others_and_is_raised():
 _FOUND = 0.2  # a value at or below this ends every search after its round (tune's "found")
 
 
-def _lockstep_rounds(allowance, ends=lambda f: False):
+def _lockstep_rounds(allowance, ends=lambda f: False, trailing=None):
     """``run_lockstep``'s rounds as (search, point, value), the allowance 0 once ``ends``."""
     rounds: list[list[tuple[int, tuple[float, ...], float]]] = []
     seen_end = [False]
@@ -139,11 +143,13 @@ def _lockstep_rounds(allowance, ends=lambda f: False):
         rounds.append([(None, tuple(p), f) for p, f in zip(points, values, strict=True)])
         return values
 
-    run_lockstep(STARTS, _search, evaluate, lambda: 0 if seen_end[0] else allowance(rounds))
+    run_lockstep(
+        STARTS, _search, evaluate, lambda: 0 if seen_end[0] else allowance(rounds), trailing
+    )
     return [[(tuple(p), f) for _, p, f in r] for r in rounds]
 
 
-def _overlapped_rounds(budget, ends=lambda f: False, workers=2, jitter=0.0):
+def _overlapped_rounds(budget, ends=lambda f: False, workers=2, jitter=0.0, trailing=None):
     rng = np.random.default_rng(7)
     lock = threading.Lock()
 
@@ -154,7 +160,9 @@ def _overlapped_rounds(budget, ends=lambda f: False, workers=2, jitter=0.0):
             time.sleep(pause)  # a flight's time varies: the threads' order must not matter
         return _value(u)
 
-    rounds = run_overlapped(STARTS, _search, value, budget=budget, ends_all=ends, workers=workers)
+    rounds = run_overlapped(
+        STARTS, _search, value, budget=budget, ends_all=ends, workers=workers, trailing=trailing
+    )
     return [[(tuple(p), f) for _, p, f in r] for r in rounds]
 
 
@@ -224,3 +232,65 @@ def test_an_error_in_an_overlapped_value_or_search_is_raised_and_no_search_is_le
     with pytest.raises(KeyError, match="search 2 broke"):
         run_overlapped(STARTS, search, _value, budget=10**9, ends_all=lambda f: False, workers=2)
     assert _no_search_left(before)
+
+
+# --- Trailing: a search that another is ahead of ends -------------------------------------------
+
+#: Search 2 (best 4.19 of its first 12 values, search 1's 0.036) trails at round 14; search 3
+#: (1.23) does not, and later finds search 1's minimum.
+_TRAILING = Trailing(lambda mine, lead: mine > lead + 3.0, after=14, lag=2)
+
+
+def _trailing_ends(alone: list[list[float]], trailing: Trailing) -> list[int]:
+    """How many values each search gets under ``trailing``, from the definition: search ``k``
+    ends before round ``i ≥ after`` when its best of its first ``i − lag`` values trails the best
+    of the others' first ``i − lag`` (those still running, or all of one that ended)."""
+    ends = [len(v) for v in alone]
+    for i in range(trailing.after, max(ends)):
+        p = i - trailing.lag
+        behind = [
+            k for k in range(len(alone)) if ends[k] > i
+            and trailing.trails(min(alone[k][:p]), min(min(alone[j][: min(p, ends[j])])
+                                for j in range(len(alone)) if j != k))
+        ]  # fmt: skip
+        for k in behind:
+            ends[k] = i
+    return ends
+
+
+def test_a_trailing_search_ends_where_the_rule_first_holds():
+    alone = [_alone(s) for s in STARTS]
+    values = [[_value(np.asarray(u)) for u in points] for points in alone]
+    ends = _trailing_ends(values, _TRAILING)
+    assert ends == [len(values[0]), _TRAILING.after, len(values[2])]  # the case is not trivial
+    rounds = _lockstep_rounds(lambda rounds: 10**9, trailing=_TRAILING)
+    # search 2 ended at round 14: from then on a round holds searches 1 and 3
+    assert [len(r) for r in rounds[:16]] == [3] * 14 + [2, 2]
+    for k, end in enumerate(ends):  # each search flew its own first points, in order
+        assert [p for r in rounds for p, _ in r if p in alone[k]] == alone[k][:end]
+    flown = {p for r in rounds for p, _ in r}
+    assert flown == set(alone[0]) | set(alone[1][:14]) | set(alone[2])
+
+
+@pytest.mark.parametrize("workers", [1, 2, 3])
+def test_overlapped_trailing_searches_give_the_lockstep_rounds(workers):
+    expected = _lockstep_rounds(lambda rounds: 10**9, trailing=_TRAILING)
+    assert sum(len(r) for r in expected) < sum(len(r) for r in _lockstep_rounds(lambda r: 10**9))
+    got = _overlapped_rounds(10**9, workers=workers, jitter=2e-4, trailing=_TRAILING)
+    assert got == expected
+
+
+@pytest.mark.parametrize("budget", [30, 40, 100])
+def test_overlapped_trailing_searches_stop_at_the_budget_as_the_lockstep_does(budget):
+    expected = _lockstep_rounds(
+        lambda rounds: budget - sum(len(r) for r in rounds), trailing=_TRAILING
+    )
+    got = _overlapped_rounds(budget, workers=2, jitter=2e-4, trailing=_TRAILING)
+    assert got == expected
+    assert sum(len(r) for r in got) == budget
+
+
+@pytest.mark.parametrize(("after", "lag"), [(5, 0), (5, 5), (3, 7)])
+def test_trailing_reads_only_finished_rounds(after, lag):
+    with pytest.raises(ValueError, match="1 ≤ lag < after"):
+        Trailing(lambda mine, lead: True, after=after, lag=lag)

@@ -277,3 +277,74 @@ def test_the_starts_measurement_covers_the_documented_designs():
     assert sum(c.model.name == "paper" for c in found.values()) == 2
     assert found["the example two-blader (from-outline)"].boomerang.arms is not None
     assert tune_module.GLOBAL_STARTS == 3
+
+
+# --- a search that trails another ends (tune.TRAIL_*; docs/planform.md, "When a search trails")
+
+
+def test_a_search_trails_by_half_again_and_a_metre_or_by_a_class():
+    trails = tune_module._trails
+    assert tune_module.TRAIL_FACTOR == 1.5 and tune_module.TRAIL_MARGIN == 1.0
+    assert trails(4.6, 3.0) and not trails(4.5, 3.0)  # 1.5× of 3 m
+    assert trails(1.3, 0.2) and not trails(1.2, 0.2)  # 1 m beyond 0.2 m
+    assert trails(2040.0, 11.8)  # no valid return against a return 11.8 m off
+    assert not trails(2040.0, 2030.0)  # two searches without a return: same class
+    assert not trails(3.0, 3.0)
+
+
+def _trailing_tune(monkeypatch, overlap: bool, after: int):
+    """The stalling tune of :func:`_searched`'s corner, and each search's values by its start,
+    with a rule that trails there: from ``after`` flights (lag 2), 0.5 m behind (the corner's
+    searches crawl within 2 m of each other, 47 m off)."""
+    monkeypatch.setattr(tune_module, "TRAIL_AFTER", after)
+    monkeypatch.setattr(tune_module, "TRAIL_FACTOR", 1.0)
+    monkeypatch.setattr(tune_module, "TRAIL_MARGIN", 0.5)
+    monkeypatch.setattr(tune_module, "TRAIL_LAG", 2)
+    monkeypatch.setattr(tune_module._Search, "overlap", overlap)
+    return _searched(monkeypatch, stall=10, max_flights=400)
+
+
+def test_trailing_searches_end_by_the_rule_and_fly_a_prefix(monkeypatch):
+    full, twins, flown_full = _trailing_tune(monkeypatch, False, after=10**6)
+    result, searches, flown = _trailing_tune(monkeypatch, False, after=12)
+    ends = [len(v) for v in searches]
+    # measured: two of the three trail at the 12th flight (19, 28, 22 flights without the rule)
+    assert sum(len(v) < len(t) for v, t in zip(searches, twins, strict=True)) >= 1, ends
+    for values, twin in zip(searches, twins, strict=True):
+        assert values == twin[: len(values)]
+
+    def trails_at(k: int, i: int) -> bool:  # the rule from its definition, before round i
+        lead = min(min(v[: i - 2]) for j, v in enumerate(searches) if j != k)
+        return tune_module._trails(min(searches[k][: i - 2]), lead)
+
+    for k, (values, twin) in enumerate(zip(searches, twins, strict=True)):
+        # a search ends where the rule first holds (or as its twin did, the rule never holding)
+        held = [i for i in range(12, len(values) + (len(values) < len(twin))) if trails_at(k, i)]
+        assert held == ([len(values)] if len(values) < len(twin) else [])
+    assert flown < flown_full
+    assert result.nfev == 16 + sum(ends) < full.nfev
+    overlapped, twins_o, _ = _trailing_tune(monkeypatch, True, after=12)
+    assert twins_o == searches and overlapped.values == result.values
+    assert overlapped.nfev == result.nfev
+
+
+def test_the_trailing_measurement_covers_the_documented_rule():
+    """``scripts/measure_assess_trailing.py`` makes planform.md's tables: twelve held-out designs
+    beside the sixteen 6-DOF designs of the starts measurement, and the package's rule among the
+    rules it compares."""
+    from _scripts import load_script
+
+    script = load_script("measure_assess_trailing")
+    assert len(script.HELD_OUT) == 12
+    assert sum(c.model.name == "bet" for c in script.designs().values()) == 16
+    package = (
+        tune_module.TRAIL_FACTOR,
+        tune_module.TRAIL_MARGIN,
+        tune_module.TRAIL_AFTER,
+        tune_module.TRAIL_LAG,
+    )
+    assert package in script.RULES
+    trailing = script.LOCKSTEP.Trailing(tune_module._trails, 45, 3)
+    # its exact replay: a search trailing from the 45th flight keeps 45 of its values
+    values = [[1.0] * 60, [5.0] * 80, [1.2] * 50]
+    assert script.with_rule(values, trailing) == (80 - 45, 1.0)

@@ -15,6 +15,12 @@ evaluated; the batch is assembled in the searches' order once every running sear
 its next point. A search's points depend only on its own values, and a flight only on its throw,
 so the outcome does not depend on the threads' timing: running it twice gives the same searches,
 the same flights and the same answer.
+
+Both can end a search that **trails** (:class:`Trailing`): before its point of round ``i`` it
+compares its best of its first ``i − lag`` values with the best of every other search's first
+``i − lag``. That decision reads only values of rounds every search has finished (or all the
+values of a search that ended sooner), so it too is the same whatever the threads' timing;
+:func:`run_overlapped` waits for those rounds where a search runs ahead of them.
 """
 
 from __future__ import annotations
@@ -23,10 +29,11 @@ import contextvars
 import math
 import threading
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Stop", "run_lockstep", "run_overlapped"]
+__all__ = ["Stop", "Trailing", "run_lockstep", "run_overlapped"]
 
 
 class Stop(Exception):
@@ -35,6 +42,36 @@ class Stop(Exception):
 
 
 _STOP = object()
+
+
+@dataclass(frozen=True)
+class Trailing:
+    """When a search ends because another is ahead of it.
+
+    Before its point of round ``i ≥ after``, a search ends if ``trails(mine, lead)``: ``mine``
+    the best (lowest) of its own first ``i − lag`` values, ``lead`` the best of the first
+    ``i − lag`` values of every other search (all of them for one that ended sooner).
+    ``lag ≥ 1``: the rounds the decision reads are finished before a search asks for round
+    ``i``, so the overlapped searches seldom wait for them.
+    """
+
+    trails: Callable[[float, float], bool]
+    after: int
+    lag: int
+
+    def __post_init__(self) -> None:
+        if not 1 <= self.lag < self.after:
+            raise ValueError(f"Trailing: lag = {self.lag}, after = {self.after}: 1 ≤ lag < after")
+
+    def ends(self, k: int, values: Sequence[Sequence[float]], i: int) -> bool:
+        """Whether search ``k`` ends before its point of round ``i``; ``values[j]``: search
+        ``j``'s values so far (at least its first ``i − lag``, or all it will have)."""
+        if i < self.after:
+            return False
+        p = i - self.lag
+        mine = min(values[k][:p])
+        others = [min(v[:p]) for j, v in enumerate(values) if j != k and len(v)]
+        return bool(others) and self.trails(mine, min(others))
 
 
 def _search_until_stopped(
@@ -58,6 +95,7 @@ def run_lockstep(
     search: Callable[[Callable[[np.ndarray], float], np.ndarray], object],
     evaluate: Callable[[list[np.ndarray]], list[float]],
     allowance: Callable[[], int],
+    trailing: Trailing | None = None,
 ) -> None:
     """Run ``search(objective, start)`` from every start, the objectives' points evaluated in
     rounds of one batch.
@@ -76,6 +114,9 @@ def run_lockstep(
         How many more points may be evaluated (checked at each round; 0 stops every search).
         A round with more requests than that evaluates the first ones, in the searches' order,
         and stops the others.
+    trailing : Trailing, optional
+        Ends a search that trails the others (:class:`Trailing`), before the round's allowance
+        is asked for.
 
     An error in ``evaluate`` or ``allowance`` (or an interrupt) stops every search before it
     reaches the caller; an error in a search stops the others at the next round and is raised
@@ -87,6 +128,7 @@ def run_lockstep(
     running = set(range(len(starts)))
     errors: list[BaseException] = []
     closed = False  # once set, every search's next point is answered with Stop
+    history: list[list[float]] = [[] for _ in starts]  # each search's values (Trailing reads)
 
     def objective_of(k: int) -> Callable[[np.ndarray], float]:
         def objective(u: np.ndarray) -> float:
@@ -124,10 +166,21 @@ def run_lockstep(
                     break
                 order = sorted(pending)
                 points = [pending.pop(k) for k in order]
+            behind = [] if trailing is None else [
+                k for k in order if trailing.ends(k, history, len(history[k]))
+            ]  # fmt: skip
+            if behind:
+                with cond:
+                    answers.update((k, _STOP) for k in behind)
+                    cond.notify_all()
+                points = [u for k, u in zip(order, points, strict=True) if k not in behind]
+                order = [k for k in order if k not in behind]
             allowed = 0 if errors else max(min(int(allowance()), len(order)), 0)
             values: list[object] = list(evaluate(points[:allowed])) if allowed else []
             if len(values) != allowed:
                 raise ValueError(f"evaluate gave {len(values)} values for {allowed} points")
+            for k, f in zip(order, values, strict=False):
+                history[k].append(float(f))  # type: ignore[arg-type]
             values += [_STOP] * (len(order) - allowed)
             with cond:
                 answers.update(zip(order, values, strict=True))
@@ -155,6 +208,7 @@ def run_overlapped(
     budget: int,
     ends_all: Callable[[float], bool],
     workers: int,
+    trailing: Trailing | None = None,
 ) -> list[list[tuple[int, np.ndarray, float]]]:
     """The rounds :func:`run_lockstep` would evaluate, each search flying as soon as a worker is
     free (module docstring).
@@ -174,6 +228,9 @@ def run_overlapped(
         dropping to 0 once such a value has been seen).
     workers : int
         How many points are evaluated at once.
+    trailing : Trailing, optional
+        As :func:`run_lockstep`'s: a search that trails ends there (it waits, without a
+        worker, for the rounds the decision reads).
 
     Returns
     -------
@@ -192,6 +249,7 @@ def run_overlapped(
     waiting: set[tuple[int, int]] = set()  # (round, search) of the points waiting for a worker
     errors: list[BaseException] = []
     state = {"stop_round": math.inf, "busy": 0, "closed": False}
+    ended: set[int] = set()  # searches whose threads are done: their records are all they have
     budget = max(int(budget), 0)
     workers = max(int(workers), 1)
 
@@ -205,11 +263,29 @@ def run_overlapped(
         before += sum(1 for j in range(k) if len(records[j]) > i)
         return before >= budget
 
+    def trails(i: int, k: int) -> bool:
+        """:class:`Trailing`'s decision for search ``k`` at round ``i`` (as :func:`cut` reads
+        them), once every other search
+        has the values it reads. Called holding ``cond``."""
+        if trailing is None or i < trailing.after:
+            return False
+        need = i - trailing.lag
+        while not state["closed"] and any(
+            j != k and j not in ended and len(records[j]) < need for j in range(n)
+        ):
+            cond.wait()
+        if state["closed"]:
+            return False  # cut() stops it
+        return trailing.ends(k, [[f for _, f in r] for r in records], i)
+
     def objective_of(k: int) -> Callable[[np.ndarray], float]:
         def objective(u: np.ndarray) -> float:
             point = np.array(u, dtype=float)
             with cond:
                 key = (len(records[k]), k)
+                if trails(*key):
+                    cond.notify_all()
+                    raise Stop
                 waiting.add(key)
                 while not cut(*key) and not (state["busy"] < workers and key == min(waiting)):
                     cond.wait()
@@ -235,10 +311,11 @@ def run_overlapped(
 
     def worker(k: int) -> None:
         _search_until_stopped(search, objective_of(k), starts[k], errors)
-        if errors:  # this search's or another's: every search stops at its next point
-            with cond:
+        with cond:
+            ended.add(k)
+            if errors:  # this search's or another's: every search stops at its next point
                 state["closed"] = True
-                cond.notify_all()
+            cond.notify_all()
 
     threads = [
         threading.Thread(target=contextvars.copy_context().run, args=(worker, k), daemon=True)

@@ -7,8 +7,9 @@
    search covers the whole envelope and never starts from the config's throw, so one design gets
    one verdict: :data:`GLOBAL_POINTS` throws of a Sobol sequence spread over the envelope, then
    local searches from the best three (``tune.GLOBAL_STARTS``), each until its best improves
-   by less than 1 % over its last :data:`STALL_FLIGHTS` flights (``tuning.nfev`` flights in
-   all, at most ``max_flights``, said in the message).
+   by less than 1 % over its last :data:`STALL_FLIGHTS` flights or it trails another search
+   (``tune.TRAIL_AFTER``; ``tuning.nfev`` flights in all, at most ``max_flights``, said in the
+   message).
 2. **Throw it N times** (default 200) with a thrower's dispersion (:data:`DISPERSION`, 1σ:
    speed and spin 5 % of the throw's, launch angle, elevation and incidence 2°, all normal and
    independent; seed 0), as a Monte Carlo study on every core.

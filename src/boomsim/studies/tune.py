@@ -53,6 +53,19 @@ GLOBAL_STARTS = 3
 #: throw that comes back, else 1 point of the penalty scale (1 % more of the way back, or 0.5 s
 #: longer in the air; 0.01 s longer for a flight too short to count).
 STALL_FRACTION = 0.01
+#: A local search of the global mode with ``stall_flights`` also ends once it **trails**: from
+#: its :data:`TRAIL_AFTER`-th flight on, when its best of all but its last :data:`TRAIL_LAG`
+#: flights is worse than both :data:`TRAIL_FACTOR` times and :data:`TRAIL_MARGIN` more than the
+#: best of another search's as many first flights (``_lockstep.Trailing``; for a miss, 1.5× and
+#: 1 m farther; a search with no valid return against one with a return always trails). Chosen
+#: by measurement (issue 22; docs/planform.md, "When a search trails";
+#: ``scripts/measure_assess_trailing.py``): on 28 designs no answer changed, and the searches
+#: that ran longest flew a quarter fewer throws; the rule without the margin, or from the 30th
+#: flight, changed an answer.
+TRAIL_AFTER = 45
+TRAIL_LAG = 3
+TRAIL_FACTOR = 1.5
+TRAIL_MARGIN = 1.0
 #: The lowest penalty of :func:`_score` (a return too short to count starts here): every valid
 #: return scores its miss distance [m], below it.
 _PENALTY_FLOOR = 1e3
@@ -217,9 +230,9 @@ def tune(
     stall_flights : int
         With ``global_points``: a local search ends once its best score improved by less than
         :data:`STALL_FRACTION` over its last ``stall_flights`` flights (1 % of the miss of a
-        throw that comes back, else 1 point of the penalty); 0 (default): each runs until
-        Nelder–Mead converges, a throw is found or the budget is spent. Ignored without
-        ``global_points``.
+        throw that comes back, else 1 point of the penalty), or once it trails another search
+        (:data:`TRAIL_AFTER`, :func:`_trails`); 0 (default): each runs until Nelder–Mead
+        converges, a throw is found or the budget is spent. Ignored without ``global_points``.
     progress : callable, optional
         Called as ``progress(flown, max_flights)``: once with 0 before the search, then as the
         flights land (from the worker threads too: it must be thread-safe, as rich's progress
@@ -462,7 +475,8 @@ class _Search:
         The local searches give the flights of lockstep rounds
         (:func:`boomsim.studies._lockstep.run_lockstep`: each round the next throw of every
         search still running, until a throw within ``tol`` is found or ``max_flights`` are
-        spent; with ``stall_flights``, a search that stalls (:func:`_stalling`) ends on its own),
+        spent; with ``stall_flights``, a search that stalls (:func:`_stalling`) ends on its own,
+        and one that trails another (:func:`_trails`) ends too),
         flown without waiting for the rounds (:func:`~boomsim.studies._lockstep.run_overlapped`;
         ``overlap = False``: in the rounds themselves, the same flights).
         """
@@ -477,9 +491,10 @@ class _Search:
 
     def search_from(self, local_starts: list[np.ndarray]) -> None:
         """The local searches of :meth:`run_global` from ``local_starts`` (its docstring)."""
-        from boomsim.studies._lockstep import run_lockstep, run_overlapped
+        from boomsim.studies._lockstep import Trailing, run_lockstep, run_overlapped
 
         stall = self.stall_flights
+        trailing = Trailing(_trails, TRAIL_AFTER, TRAIL_LAG) if stall > 0 else None
 
         def search(objective, u):
             self._nelder_mead(_stalling(objective, stall), u, self.max_flights)
@@ -490,6 +505,7 @@ class _Search:
                 search,
                 self.scores,
                 lambda: 0 if self.found else self.max_flights - self.flights,
+                trailing,
             )
             return
         # every search's next flight in the air at once, whatever the cores: while one search's
@@ -505,6 +521,7 @@ class _Search:
                 budget=self.max_flights - self.flights,
                 ends_all=lambda f: f <= self.tol,
                 workers=len(local_starts),
+                trailing=trailing,
             )
         for batch in rounds:
             self.accept([u for _, u, _ in batch], [f for _, _, f in batch])
@@ -529,6 +546,12 @@ def _improvement_needed(best: float) -> float:
     (:data:`STALL_FRACTION`) of a miss distance [m] (a valid return, below :data:`_PENALTY_FLOOR`),
     else one point of the penalty scale of :func:`_score` (100·fraction)."""
     return STALL_FRACTION * best if best < _PENALTY_FLOOR else 100.0 * STALL_FRACTION
+
+
+def _trails(mine: float, lead: float) -> bool:
+    """Whether a search whose best score is ``mine`` trails one whose best is ``lead``
+    (:data:`TRAIL_FACTOR`, :data:`TRAIL_MARGIN`)."""
+    return mine > max(TRAIL_FACTOR * lead, lead + TRAIL_MARGIN)
 
 
 def _stalling(objective, flights: int):
