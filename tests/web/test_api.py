@@ -78,6 +78,26 @@ def test_each_preset_flies(client):
         assert response.json()["config"]["boomerang"]["preset"] == preset["name"]
 
 
+def test_presets_give_their_known_return_which_flies_back(client):
+    """``known_throw`` is ``boomsim.presets.returning_throw`` for the presets that have one and
+    absent for the others; flown as the page's Known return sends it (the changes on the
+    defaults), ``paper-v120``'s comes back (docs/model.md: to 0.02 m; 0.5 m is a tolerance across
+    CPUs far above the pin's, tests/models/bet)."""
+    from boomsim.presets import RETURNING_THROWS, returning_throw
+
+    presets = {p["name"]: p for p in client.get("/api/presets").json()["presets"]}
+    with_one = {name for name, p in presets.items() if "known_throw" in p}
+    assert with_one == set(RETURNING_THROWS)
+    for name in with_one:
+        assert presets[name]["known_throw"] == returning_throw(name)
+    config = boomsim.default_config().to_dict()
+    for key, value in presets["paper-v120"]["known_throw"].items():
+        table, name = key.split(".")
+        config[table][name] = value
+    summary = client.post("/api/fly", json=config).json()["summary"]
+    assert summary["returned"] and summary["miss_distance_m"] < 0.5
+
+
 def test_toml_round_trip(client):
     config = {"throw": {"speed_mps": 23.5}, "model": {"drag": False}}
     toml_text = client.post("/api/config.toml", json=config)

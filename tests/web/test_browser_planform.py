@@ -213,6 +213,14 @@ def test_an_arm_edit_drops_the_imported_outline(browser, live_server, watch_page
     page.click("#pf-import")
     mass = page.locator("#pf-props tr[data-key='mass_kg'] td").nth(1)
     mass.filter(has_text="79.8 g").wait_for(timeout=60_000)
+    # the plate's exact mass (the CLI's import of the same file, examples/classic-two-blader.toml)
+    # is shown to six digits and flown exact
+    exact = 0.0798281476393296
+    assert page.input_value("#pf-mass") == "0.0798281"
+    flown = page.evaluate("() => window.boomsimPlanform.snapshot().table.mass_kg")
+    assert flown == pytest.approx(exact, rel=1e-12)
+    imported = page.input_value("#pf-description")
+    assert imported.startswith("2-arm outline, span 433 mm")
     page.check("#pf-density-on")
     page.locator("#pf-props tr[data-key='mass_kg'] td").nth(2).filter(
         has_text="plate at 700"
@@ -244,4 +252,30 @@ def test_an_arm_edit_drops_the_imported_outline(browser, live_server, watch_page
     names = page.evaluate("() => document.getElementById('plot-planform').data.map((t) => t.name)")
     assert "outline" not in names
     assert "imported outline is dropped" in page.inner_text("#status")
+    # the importer's description measured the outline: it says it was edited since
+    assert page.input_value("#pf-description") == f"edited from: {imported}"
+    assert not problems, problems
+
+
+def test_a_bad_density_is_marked_at_its_field(browser, live_server, watch_page):
+    """A density outside 50–3000 kg/m³: the server's message under the density field, the field
+    marked (the web trial of 2026-12-25: the message was in the editor's general box)."""
+    page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    problems = watch_page(page, lambda r: r.status == 422 and "/api/planform" in r.url)
+    page.goto(live_server + "/")
+    page.wait_for_selector("body[data-ready='1']", timeout=30_000)
+    page.select_option("#pf-preset", "paper-v120")
+    page.locator("#pf-props tr[data-key='mass_kg']").wait_for(timeout=30_000)
+    page.check("#pf-density-on")
+    page.locator("#pf-density").fill("5")
+    box = page.locator('[data-pf-error-for="density_kgpm3"]')
+    box.filter(has_text="allowed range [50, 3000] kg/m³").wait_for(timeout=30_000)
+    assert "density_kgpm3 = '5'" in box.inner_text()
+    assert "invalid" in (page.get_attribute("#pf-density", "class") or "")
+    assert page.inner_text("#pf-error") == ""
+    page.locator("#pf-density").fill("700")
+    page.locator('[data-pf-error-for="density_kgpm3"]:empty').wait_for(
+        state="attached", timeout=30_000
+    )
+    assert "invalid" not in (page.get_attribute("#pf-density", "class") or "")
     assert not problems, problems

@@ -240,12 +240,15 @@ def _planform_geometry(shape: Any) -> dict[str, Any] | None:
 
 
 def _presets() -> list[dict[str, Any]]:
-    """Preset boomerangs, with the ``boomerang`` table each one sets.
+    """Preset boomerangs, with the ``boomerang`` table each one sets, and the dotted-key changes
+    of its known returning 6-DOF throw (``known_throw``, ``boomsim.returning_throw``) where it
+    has one.
 
     Uses ``boomsim.presets()`` and ``boomsim.preset_boomerang(name)`` where this boomsim has them,
     else the planforms of ``boomsim.geometry.planform``.
     """
     import boomsim
+    from boomsim.presets import returning_throw
 
     planforms: dict[str, Any] = {}
     descriptions: dict[str, str] = {}
@@ -272,6 +275,8 @@ def _presets() -> list[dict[str, Any]]:
         planform_table = preset_planform(name)
         if planform_table is not None:
             entry["planform"] = planform_table  # the preset's own table, arms and all
+        with contextlib.suppress(ValueError, KeyError):  # a preset without a known return
+            entry["known_throw"] = json_ready(dict(returning_throw(name)))
         out.append(entry)
     return out
 

@@ -313,7 +313,7 @@ function showErrors(detail) {
 // --- actions --------------------------------------------------------------------------------
 
 function busy(on) {
-  for (const id of ["throw", "tune", "download-csv"]) $(`#${id}`).disabled = on;
+  for (const id of ["throw", "tune", "known-throw", "download-csv"]) $(`#${id}`).disabled = on;
 }
 
 async function throwIt() {
@@ -338,6 +338,42 @@ async function throwIt() {
   } finally {
     busy(false);
   }
+}
+
+// The preset in the boomerang box whose known returning throw the Known return button flies
+// (GET /api/presets' known_throw), or a sentence saying why there is none.
+function knownReturn() {
+  const planform = window.boomsimPlanform;
+  if (planform && planform.active()) {
+    return { why: "the known return is a preset's: switch the planform editor off (use planform editor) and choose the preset in the boomerang box" };
+  }
+  const select = $('#form-fields [data-key="boomerang.preset"]');
+  const name = select ? select.value : "";
+  const known = state.presets.filter((p) => p.known_throw).map((p) => p.name).join(", ");
+  const preset = state.presets.find((p) => p.name === name);
+  if (!preset || !preset.known_throw) {
+    return { why: `${name ? `preset ${name} has no known return` : "no preset chosen"}: choose one that has (${known})` };
+  }
+  return { preset };
+}
+
+// Fill the form with the preset's known return (its throw, and the model and section it returns
+// with) and fly it: what boomsim fly --known-throw flies.
+async function flyKnownThrow() {
+  const { preset, why } = knownReturn();
+  if (!preset) {
+    setStatus(`not thrown: ${why}`, true);
+    return;
+  }
+  for (const [key, value] of Object.entries(preset.known_throw)) {
+    const el = $(`#form-fields [data-key="${CSS.escape(key)}"]`);
+    if (!el) continue;
+    if (el.dataset.kind === "bool") el.checked = Boolean(value);
+    else el.value = String(value);
+    el.dispatchEvent(new Event("change")); // the model switch follows model.name
+  }
+  await throwIt();
+  if (!$("#status").classList.contains("error")) setStatus(`known return of ${preset.name}: ${$("#status").textContent}`);
 }
 
 async function tune() {
@@ -549,6 +585,7 @@ async function start() {
   if (!state.limits.tune_available) $("#tune").title = "the tuner is not available in this boomsim";
   $("#throw").addEventListener("click", throwIt);
   $("#tune").addEventListener("click", tune);
+  $("#known-throw").addEventListener("click", flyKnownThrow);
   $("#config-form").addEventListener("submit", (event) => { event.preventDefault(); throwIt(); });
   $("#reset").addEventListener("click", () => fillForm(state.defaults));
   $("#download-toml").addEventListener("click", () =>

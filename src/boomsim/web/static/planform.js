@@ -143,6 +143,11 @@
   function armsEdited() {
     if (!("outline_m" in pf.kept)) return;
     delete pf.kept.outline_m;
+    // the importer's description measured the outline ("span 433 mm, 80 g"): say it no longer does
+    const description = $("#pf-description");
+    if (pf.loadedDescription && description.value === pf.loadedDescription) {
+      description.value = `edited from: ${pf.loadedDescription}`;
+    }
     page.setStatus("the arms changed: the imported outline is dropped, and the drawing and the plate's area now follow the arms");
   }
 
@@ -169,12 +174,31 @@
     schedule();
   }
 
+  // A number loaded into one of the editor's own fields is shown to 6 significant digits (an
+  // imported plate's mass has 16); the field keeps the exact value, which the table flies for as
+  // long as the field shows what was loaded.
+  function showNumber(input, value) {
+    if (typeof value !== "number") {
+      input.value = value ?? "";
+      delete input.dataset.exact;
+      return;
+    }
+    input.value = fmt(value, 6);
+    input.dataset.exact = String(value);
+    input.dataset.shown = input.value;
+  }
+
+  function fieldValue(input) {
+    return input.dataset.exact !== undefined && input.value === input.dataset.shown
+      ? Number(input.dataset.exact) : parseValue(input.value);
+  }
+
   // The boomerang table the editor flies.
   function table() {
     const out = {};
     for (const [name, id] of Object.entries(OWN_KEYS)) {
       const value = $(id).value;
-      if (value.trim() !== "") out[name] = name === "description" ? value : parseValue(value);
+      if (value.trim() !== "") out[name] = name === "description" ? value : fieldValue($(id));
     }
     Object.assign(out, pf.kept);
     out.arms = readArms();
@@ -183,7 +207,8 @@
 
   function load(boomerang) { // designs.js hears of it: a load, not an edit
     pf.arms = (boomerang.arms || []).map((arm) => ({ ...arm }));
-    for (const [name, id] of Object.entries(OWN_KEYS)) $(id).value = boomerang[name] ?? "";
+    for (const [name, id] of Object.entries(OWN_KEYS)) showNumber($(id), boomerang[name]);
+    pf.loadedDescription = boomerang.description;
     pf.kept = {};
     for (const key of KEPT) if (boomerang[key] !== undefined && boomerang[key] !== null) pf.kept[key] = boomerang[key];
     $("#pf-density-on").checked = false;
@@ -247,7 +272,7 @@
     box.textContent = "";
     pf.report = result.data;
     if (pf.report.density_kgpm3 !== undefined) { // the plate's: the added masses are not in mass_kg
-      $("#pf-mass").value = fmt(pf.report.mass_kg - (pf.report.added_mass_kg || 0), 6);
+      showNumber($("#pf-mass"), pf.report.mass_kg - (pf.report.added_mass_kg || 0));
     }
     drawPlanform(pf.report);
     drawProps(pf.report);
