@@ -229,3 +229,26 @@ def test_a_mistyped_option_is_one_error_line_and_exit_2(args, words):
 def test_no_command_still_prints_the_help():
     result = CliRunner().invoke(app, [])
     assert "Usage: boomsim" in result.output and "fly" in result.output
+
+
+def test_the_one_line_usage_error_is_this_command_lines_alone():
+    """The one-line usage error comes from boomsim's command group (``cli._Group``), not from a
+    patch of click's or typer's classes: importing boomsim's command line leaves another click
+    program's usage block as click prints it (the last closing note: the patch was process-wide)."""
+    import click
+    import typer._click.exceptions as vendored
+
+    import boomsim.cli  # noqa: F401
+
+    for cls in (click.exceptions.UsageError, vendored.UsageError):
+        assert not cls.show.__module__.startswith("boomsim"), cls
+
+    @click.command()
+    def other() -> None:
+        """Another program in the same process."""
+
+    from click.testing import CliRunner as ClickRunner
+
+    result = ClickRunner().invoke(other, ["--bogus"])
+    assert result.exit_code == 2
+    assert "Usage: other" in result.output and "Error: No such option" in result.output

@@ -12,30 +12,14 @@ import importlib.util
 from typing import Annotated, Any
 
 import typer
+from typer.core import TyperGroup
 
 from boomsim._version import __version__
 
 __all__ = ["app", "main"]
 
-app = typer.Typer(
-    name="boomsim",
-    help="Simulate the flight of boomerangs (Gudem, Schütz & Holland's model and beyond).",
-    no_args_is_help=True,
-    add_completion=False,
-    pretty_exceptions_enable=False,
-    rich_markup_mode=None,  # help text as written: rich markup would eat every "[m/s]"
-)
 
-
-def _one_line_usage_error(self: Any, file: Any = None) -> None:
-    """A mistyped option or a value out of an option's range is one ``error:`` line, as every
-    other bad input is (README, "Command line"), not click's usage block; exit status 2 still."""
-    where = self.ctx.command_path if self.ctx is not None else "boomsim"
-    message = self.format_message()
-    typer.echo(f"error: {message} ({where} --help lists the options)", file=file, err=True)
-
-
-def _usage_errors() -> list[type]:
+def _usage_errors() -> tuple[type, ...]:
     """The usage-error classes the command line raises: typer's own copy of click (typer 0.20
     and later vendor it as ``typer._click``), and click's."""
     import click
@@ -44,12 +28,66 @@ def _usage_errors() -> list[type]:
     vendored = importlib.util.find_spec("typer._click")
     if vendored is not None:
         found.append(importlib.import_module("typer._click.exceptions").UsageError)
-    return found
+    return tuple(found)
 
 
-# their show() for every usage error (help without arguments keeps its own, a subclass's)
-for _error in _usage_errors():
-    _error.show = _one_line_usage_error
+def _click_exception() -> type:
+    """The exception class whose ``show`` typer's main loop calls (its vendored click's)."""
+    if importlib.util.find_spec("typer._click") is not None:
+        return importlib.import_module("typer._click.exceptions").ClickException
+    import click
+
+    return click.ClickException
+
+
+class _OneLineUsageError(_click_exception()):  # type: ignore[misc]
+    """A usage error said as one ``error:`` line, as every other bad input is (README, "Command
+    line"), not click's usage block; exit status 2 still."""
+
+    exit_code = 2
+
+    def show(self, file: Any = None) -> None:
+        typer.echo(f"error: {self.format_message()}", file=file, err=True)
+
+
+def _one_line(exc: Exception) -> Exception:
+    """``exc`` as a :class:`_OneLineUsageError` naming the command whose ``--help`` lists the
+    options; a usage error with a ``show`` of its own (the help printed for a group without
+    arguments) is left as it is."""
+    if type(exc).show is not next(c for c in type(exc).__mro__ if c in _usage_errors()).show:
+        return exc
+    ctx = getattr(exc, "ctx", None)
+    where = ctx.command_path if ctx is not None else "boomsim"
+    return _OneLineUsageError(f"{exc.format_message()} ({where} --help lists the options)")
+
+
+class _Group(TyperGroup):
+    """boomsim's command group: a mistyped option or a value out of an option's range, in the
+    group's own options or any command's, is one ``error:`` line (:func:`_one_line`). Only this
+    command line's errors are changed, not click's or typer's classes."""
+
+    def make_context(self, *args: Any, **kwargs: Any) -> Any:
+        try:
+            return super().make_context(*args, **kwargs)
+        except _usage_errors() as exc:
+            raise _one_line(exc) from None
+
+    def invoke(self, ctx: Any) -> Any:
+        try:
+            return super().invoke(ctx)
+        except _usage_errors() as exc:
+            raise _one_line(exc) from None
+
+
+app = typer.Typer(
+    name="boomsim",
+    help="Simulate the flight of boomerangs (Gudem, Schütz & Holland's model and beyond).",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    rich_markup_mode=None,  # help text as written: rich markup would eat every "[m/s]"
+    cls=_Group,
+)
 
 
 def _print_version(value: bool) -> None:
