@@ -64,6 +64,33 @@ def test_untrimmed_launch_reports_and_warns_about_misalignment():
     assert flight.summary()["cl0_plus_used"] == 0.6
 
 
+@pytest.mark.parametrize("spin_hz", [0.1, 0.5])
+def test_a_throw_without_spin_says_where_the_level_flight_model_stopped_holding(spin_hz):
+    """A fraction of a rev/s: the precession runs away from the heading, the lift of Eq. 21
+    (set to carry the weight) pushes along the flight, and the speed grows until the integrator
+    fails. Oracle: without wind and at a constant height, a boomerang cannot fly faster than it
+    was thrown, so the speed over the release speed is the model's breakdown; the message says
+    so, with the numbers of the series, instead of the integrator's alone."""
+    with pytest.warns(MisalignmentWarning):
+        flight = fly({"throw.spin_hz": spin_hz})
+    speed = flight.series["speed_mps"]
+    assert flight.status == "solver_failure"
+    assert max(speed) > 5 * speed[0]  # measured: 20 → 200–319 m/s
+    assert flight.message.startswith("The integrator failed")
+    assert "the level-flight model no longer holds" in flight.message
+    assert f"from {speed[0]:.3g} to {max(speed):.3g} m/s" in flight.message
+
+
+def test_a_return_past_the_misalignment_bound_keeps_its_message():
+    """Only an integration stopped past the bound says the model stopped holding: a return
+    whose misalignment passed a 5° bound is still said as a return."""
+    changes = {**CIRCLE, "model.trim": False, "section.cl0_plus": 0.6}
+    with pytest.warns(MisalignmentWarning):
+        flight = fly({**changes, "model.misalignment_warn_deg": 5.0})
+    assert flight.status == "returned"
+    assert "level-flight model" not in flight.message
+
+
 def test_pitching_moment_lays_the_disc_over_about_twenty_degrees():
     """Paper Fig. 22: 75° at launch to about 55° at the return with M_Y (×1)."""
     literal = fly({"model.drag": False}).summary()

@@ -307,6 +307,36 @@ def flight_warnings(
     return found
 
 
+#: End reasons that say how the integration stopped, not what the boomerang did: past the
+#: misalignment bound their message says the level-flight model had stopped holding.
+_STOPPED = ("solver_failure", "max_steps", "time_limit")
+
+
+def _messages(
+    reason: str, config: Config, t: np.ndarray, speed: np.ndarray, passed_s: float
+) -> dict[str, str]:
+    """:data:`MESSAGES`, the one of an integration stopped after the misalignment bound was
+    passed saying so (docs/model.md, "Misalignment"): the lift of Eq. 21, set to carry the
+    weight, then pushes along the flight (``g·tanθ·sin(β − φ)``) and the speed can grow without
+    bound, as it does for a throw with a fraction of a rev/s of spin."""
+    if reason not in _STOPPED or math.isnan(passed_s):
+        return MESSAGES
+    bound = config.model.misalignment_warn_deg
+    after = t[-1] - passed_s
+    when = f"{after:.1f} s after" if after >= 0.05 else "as"
+    text = (
+        f"{MESSAGES[reason]} It stopped {when} heading and precession drifted more than "
+        f"{bound:g}° apart, where the level-flight model no longer holds"
+    )
+    top = float(np.nanmax(speed)) if np.isfinite(speed).any() else math.nan
+    if top > speed[0]:
+        text += (
+            f": its lift, set to carry the weight, pushed along the flight, and the speed grew "
+            f"from {speed[0]:.3g} to {top:.3g} m/s"
+        )
+    return {**MESSAGES, reason: text + "."}
+
+
 def simulate_paper(config: Config) -> Flight:
     """Fly ``config`` with the paper's level-flight model."""
     p, y0, cl0 = params_and_state(config)
@@ -328,7 +358,7 @@ def simulate_paper(config: Config) -> Flight:
         series=_series(config, t, y, p.beta0),
         state=_mirrored_state(config, y),
         reason=reason,
-        messages=MESSAGES,
+        messages=_messages(reason, config, t, y[:, kp.S_V], passed),
         cl0_plus_used=float(cl0),
         nfev=nfev,
         state_columns=STATE_COLUMNS,
