@@ -264,9 +264,9 @@ def run_overlapped(
         return before >= budget
 
     def trails(i: int, k: int) -> bool:
-        """:class:`Trailing`'s decision for search ``k`` at round ``i`` (as :func:`cut` reads
-        them), once every other search
-        has the values it reads. Called holding ``cond``."""
+        """:class:`Trailing`'s decision for search ``k`` at round ``i`` (the arguments in
+        :func:`cut`'s order), once every other search has the values it reads. Called holding
+        ``cond``."""
         if trailing is None or i < trailing.after:
             return False
         need = i - trailing.lag
