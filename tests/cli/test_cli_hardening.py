@@ -252,3 +252,16 @@ def test_the_one_line_usage_error_is_this_command_lines_alone():
     result = ClickRunner().invoke(other, ["--bogus"])
     assert result.exit_code == 2
     assert "Usage: other" in result.output and "Error: No such option" in result.output
+
+
+def test_an_embedded_caller_still_gets_a_usage_error():
+    """``app([...], standalone_mode=False)`` raises the usage error of the click typer runs on,
+    as before the one-line form (the review), with the one line as its message."""
+    import importlib
+
+    vendored = importlib.import_module("typer._click.exceptions")
+    with pytest.raises(vendored.UsageError) as caught:
+        app(["fly", "--bogus"], prog_name="boomsim", standalone_mode=False)
+    assert caught.value.exit_code == 2
+    assert "No such option: --bogus" in caught.value.format_message()
+    assert "(boomsim fly --help lists the options)" in caught.value.format_message()

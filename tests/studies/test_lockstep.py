@@ -294,3 +294,70 @@ def test_overlapped_trailing_searches_stop_at_the_budget_as_the_lockstep_does(bu
 def test_trailing_reads_only_finished_rounds(after, lag):
     with pytest.raises(ValueError, match="1 ≤ lag < after"):
         Trailing(lambda mine, lead: True, after=after, lag=lag)
+
+
+def _slow_lead(delay: float):
+    """A value that takes ``delay`` seconds for search 1's points (the lead): the others run
+    ahead of it, so a search deciding whether it trails must wait for the lead's rounds."""
+    lead = set(_alone(STARTS[0]))
+
+    def value(u):
+        if tuple(u) in lead:
+            time.sleep(delay)
+        return _value(u)
+
+    return value
+
+
+@pytest.mark.parametrize("workers", [2, 3])
+def test_a_trailing_search_waits_for_the_rounds_it_reads(workers):
+    """Search 2 reaches round 14 long before search 1 has flown the 12 rounds its decision reads:
+    it waits for them (without them it would read a shorter lead and decide otherwise)."""
+    expected = _lockstep_rounds(lambda rounds: 10**9, trailing=_TRAILING)
+    rounds = run_overlapped(
+        STARTS, _search, _slow_lead(3e-3), budget=10**9, ends_all=lambda f: False,
+        workers=workers, trailing=_TRAILING,
+    )  # fmt: skip
+    assert [[(tuple(p), f) for _, p, f in r] for r in rounds] == expected
+
+
+@pytest.mark.parametrize("budget", [43, 44])
+def test_the_budget_cuts_the_round_in_which_a_search_trails(budget):
+    """Round 14 starts after 42 flights; search 2 trails there, so the 43rd flight is search 1's
+    and the 44th search 3's (a trailing search's slot is not counted against the budget)."""
+    expected = _lockstep_rounds(
+        lambda rounds: budget - sum(len(r) for r in rounds), trailing=_TRAILING
+    )
+    assert [len(r) for r in expected][-1] == budget - 42
+    got = _overlapped_rounds(budget, workers=2, jitter=2e-4, trailing=_TRAILING)
+    assert got == expected
+
+
+def test_a_value_that_ends_all_after_a_search_trailed():
+    """Search 1 reaches a value of 0.006 or less at its 20th point, after search 2 trailed at round
+    14: the searches end after that round."""
+    ends = lambda f: f <= 0.006  # noqa: E731
+    expected = _lockstep_rounds(lambda rounds: 10**9, ends, trailing=_TRAILING)
+    assert len(expected) == 20 and [len(r) for r in expected[13:15]] == [3, 2]
+    for workers in (1, 2, 3):
+        got = _overlapped_rounds(10**9, ends, workers=workers, jitter=2e-4, trailing=_TRAILING)
+        assert got == expected
+
+
+def test_an_error_while_a_search_waits_to_decide_is_raised_and_no_search_is_left():
+    """Search 1 (slow) fails at its 13th point while search 2 waits at round 14 for its rounds."""
+    before = threading.active_count()
+    lead = _alone(STARTS[0])
+    slow = _slow_lead(3e-3)
+
+    def value(u):
+        if tuple(u) == lead[12]:
+            raise RuntimeError("the flight engine failed")
+        return slow(u)
+
+    with pytest.raises(RuntimeError, match="engine failed"):
+        run_overlapped(
+            STARTS, _search, value, budget=10**9, ends_all=lambda f: False, workers=2,
+            trailing=_TRAILING,
+        )  # fmt: skip
+    assert _no_search_left(before)

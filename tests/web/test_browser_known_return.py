@@ -54,4 +54,13 @@ def test_known_return_fills_the_form_and_flies_it(browser, live_server, watch_pa
     assert page.is_checked('input[name="pf-model"][value="bet"]')  # the switch followed
     model = page.locator("#summary tr[data-key='model'] td").nth(1).inner_text()
     assert model == "bet"
+
+    # one known return after another: each on the defaults, not on the options the last one set
+    # (the review: sport-triblader after azuma-120 kept its elliptic loading and missed by 20 m)
+    for name in ("azuma-120", "sport-triblader"):
+        preset.select_option(name)
+        page.click("#known-throw")
+        status.filter(has_text=f"known return of {name}: came back to").wait_for(timeout=240_000)
+    loading = page.locator('#form-fields [data-key="model.span_loading"]').input_value()
+    assert loading == "lifting-line"  # the default again, azuma-120's elliptic gone
     assert not problems, problems

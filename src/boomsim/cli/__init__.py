@@ -31,20 +31,10 @@ def _usage_errors() -> tuple[type, ...]:
     return tuple(found)
 
 
-def _click_exception() -> type:
-    """The exception class whose ``show`` typer's main loop calls (its vendored click's)."""
-    if importlib.util.find_spec("typer._click") is not None:
-        return importlib.import_module("typer._click.exceptions").ClickException
-    import click
-
-    return click.ClickException
-
-
-class _OneLineUsageError(_click_exception()):  # type: ignore[misc]
+class _OneLineUsageError(_usage_errors()[-1]):  # type: ignore[misc]
     """A usage error said as one ``error:`` line, as every other bad input is (README, "Command
-    line"), not click's usage block; exit status 2 still."""
-
-    exit_code = 2
+    line"), not click's usage block; exit status 2 still. A usage error of the click that typer
+    runs on (``app(..., standalone_mode=False)`` raises it as it raised click's)."""
 
     def show(self, file: Any = None) -> None:
         typer.echo(f"error: {self.format_message()}", file=file, err=True)

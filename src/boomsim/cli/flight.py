@@ -88,8 +88,9 @@ def fly(
 ) -> None:
     """Fly one throw: summary table, plots and the flight table (CSV + JSON metadata) in --out.
 
-    The files appear together when all are written (none on a failure); stderr names each.
-    Exit status 1 when the solver gave up (max_steps, solver_failure); its files are written.
+    The files appear together when all are written (none when the command stops on an error);
+    stderr names each. Exit status 1 when the solver gave up (max_steps, solver_failure): the
+    flight up to there is written all the same.
     """
     from boomsim.models.common import GAVE_UP
     from boomsim.simulate import simulate
@@ -101,7 +102,7 @@ def fly(
     config = build_config(config_path, model, sets, preset, known_throw)
     if not json_out:
         note(f"flying ({config.model.name} model) …")
-        _note_beyond_thrower(config)
+    _note_beyond_thrower(config)  # on stderr, so with --json too (README: warnings to stderr)
     flight = simulate(config)
     summary = flight.summary()
     outside: list[Path] = []
@@ -121,7 +122,7 @@ def fly(
     if json_out:
         print_json(summary)
     else:
-        out.print(summary_table(summary, f"boomsim fly: {flight.status}"))
+        out.print(summary_table(summary, f"boomsim fly: {_ending(flight)}"))
         note(flight.message)
     gave_up = flight.status in GAVE_UP  # where the solver stopped, not where it flew
     if gave_up:
@@ -162,6 +163,19 @@ def _write_animation(
 
 #: A flight that ends sooner than this without returning gets a hint beside its summary [s].
 SHORT_FLIGHT_S = 1.0
+
+
+def _ending(flight) -> str:
+    """How the flight ended, for the table's title: a return said as the catch it is or is not
+    (``returned`` counts any closest approach after a 180° turn), any other end by its reason."""
+    from boomsim.models.common import CATCH_RADIUS_M
+
+    miss = flight.summary()["miss_distance_m"]
+    if flight.status != "returned" or miss is None:
+        return flight.status
+    if miss <= CATCH_RADIUS_M:
+        return f"came back to {miss:.2f} m"
+    return f"turned back, {miss:.1f} m from the thrower"
 
 
 def _note_beyond_thrower(config) -> None:

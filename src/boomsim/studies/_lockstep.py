@@ -270,12 +270,12 @@ def run_overlapped(
         if trailing is None or i < trailing.after:
             return False
         need = i - trailing.lag
-        while not state["closed"] and any(
+        while not cut(i, k) and any(
             j != k and j not in ended and len(records[j]) < need for j in range(n)
         ):
             cond.wait()
-        if state["closed"]:
-            return False  # cut() stops it
+        if cut(i, k):
+            return False  # cut() stops it: the lockstep never reaches this decision
         return trailing.ends(k, [[f for _, f in r] for r in records], i)
 
     def objective_of(k: int) -> Callable[[np.ndarray], float]:
@@ -283,7 +283,7 @@ def run_overlapped(
             point = np.array(u, dtype=float)
             with cond:
                 key = (len(records[k]), k)
-                if trails(*key):
+                if trails(*key):  # (a search cut already is stopped below, as before)
                     cond.notify_all()
                     raise Stop
                 waiting.add(key)

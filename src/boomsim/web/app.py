@@ -241,8 +241,8 @@ def _planform_geometry(shape: Any) -> dict[str, Any] | None:
 
 def _presets() -> list[dict[str, Any]]:
     """Preset boomerangs, with the ``boomerang`` table each one sets, and the dotted-key changes
-    of its known returning 6-DOF throw (``known_throw``, ``boomsim.returning_throw``) where it
-    has one.
+    of its known returning 6-DOF throw where it has one (``known_throw``,
+    ``boomsim.presets.returning_throw``).
 
     Uses ``boomsim.presets()`` and ``boomsim.preset_boomerang(name)`` where this boomsim has them,
     else the planforms of ``boomsim.geometry.planform``.

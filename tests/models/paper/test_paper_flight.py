@@ -78,6 +78,7 @@ def test_a_throw_without_spin_says_where_the_level_flight_model_stopped_holding(
     assert max(speed) > 5 * speed[0]  # measured: 20 → 200–319 m/s
     assert flight.message.startswith("The integrator failed")
     assert "the level-flight model no longer holds" in flight.message
+    assert "had drifted more than 30° apart from t = " in flight.message
     assert f"from {speed[0]:.3g} to {max(speed):.3g} m/s" in flight.message
 
 

@@ -322,11 +322,9 @@ def _messages(
     if reason not in _STOPPED or math.isnan(passed_s):
         return MESSAGES
     bound = config.model.misalignment_warn_deg
-    after = t[-1] - passed_s
-    when = f"{after:.1f} s after" if after >= 0.05 else "as"
     text = (
-        f"{MESSAGES[reason]} It stopped {when} heading and precession drifted more than "
-        f"{bound:g}° apart, where the level-flight model no longer holds"
+        f"{MESSAGES[reason]} Heading and precession had drifted more than {bound:g}° apart "
+        f"from t = {passed_s:.2f} s on, where the level-flight model no longer holds"
     )
     top = float(np.nanmax(speed)) if np.isfinite(speed).any() else math.nan
     if top > speed[0]:

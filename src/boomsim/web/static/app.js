@@ -345,7 +345,7 @@ async function throwIt() {
 function knownReturn() {
   const planform = window.boomsimPlanform;
   if (planform && planform.active()) {
-    return { why: "the known return is a preset's: switch the planform editor off (use planform editor) and choose the preset in the boomerang box" };
+    return { why: "the known return is a preset's: untick the planform editor's \"fly these arms\" and choose the preset in the boomerang box" };
   }
   const select = $('#form-fields [data-key="boomerang.preset"]');
   const name = select ? select.value : "";
@@ -357,13 +357,27 @@ function knownReturn() {
   return { preset };
 }
 
+// The tables a known return sets: known_throw gives only its changes from the defaults, so these
+// start from the defaults (an option left from an earlier return or edit would fly another throw).
+const KNOWN_RETURN_TABLES = ["throw", "model", "section"];
+
 // Fill the form with the preset's known return (its throw, and the model and section it returns
-// with) and fly it: what boomsim fly --known-throw flies.
+// with, on the defaults) and fly it: what boomsim fly --preset NAME --known-throw flies.
 async function flyKnownThrow() {
   const { preset, why } = knownReturn();
   if (!preset) {
     setStatus(`not thrown: ${why}`, true);
     return;
+  }
+  const start = {};
+  for (const table of KNOWN_RETURN_TABLES) start[table] = state.defaults[table] || {};
+  for (const el of document.querySelectorAll("#form-fields [data-key]")) {
+    const [table, name] = el.dataset.key.split(".");
+    if (!KNOWN_RETURN_TABLES.includes(table)) continue;
+    let value = start[table][name];
+    if (el.dataset.kind === "vector") value = (value || [])[Number(el.dataset.index)];
+    if (el.dataset.kind === "bool") el.checked = Boolean(value);
+    else el.value = value === undefined || value === null ? "" : String(value);
   }
   for (const [key, value] of Object.entries(preset.known_throw)) {
     const el = $(`#form-fields [data-key="${CSS.escape(key)}"]`);

@@ -212,6 +212,7 @@
     pf.kept = {};
     for (const key of KEPT) if (boomerang[key] !== undefined && boomerang[key] !== null) pf.kept[key] = boomerang[key];
     $("#pf-density-on").checked = false;
+    $("#pf-mass").readOnly = false; // the loaded mass is the design's own again
     renderArms();
     showKept();
     document.dispatchEvent(new CustomEvent("boomsim:planform-loaded"));
