@@ -41,10 +41,12 @@ def test_dispersion_is_the_documented_one():
 
 
 def test_pressed_names_the_bounds_touched():
-    values = {"throw.speed_mps": 30.0, "throw.spin_hz": 10.0, "throw.elevation_deg": 0.1}
+    values = {"throw.speed_mps": 29.9996, "throw.spin_hz": 10.0, "throw.elevation_deg": 0.1}
+    values["throw.disc_aoa_deg"] = 9.9  # within 2 % of 0–10°, shown as 9.9, not 10
     assert _pressed(values, ENVELOPE) == [
         "throw.speed_mps at its upper bound 30",
-        "throw.elevation_deg at its lower bound 0",
+        "throw.elevation_deg near its lower bound 0 (0.1)",
+        "throw.disc_aoa_deg near its upper bound 10 (9.9)",
     ]
 
 
@@ -197,6 +199,25 @@ def test_a_return_on_the_envelopes_edge_says_so():
         " The throw presses against throw.spin_hz at its upper bound 15."
     )
     assert "presses" not in _verdict(True, throw, flight, 0.5, [], 10, 0, CATCH_RADIUS_M)
+
+
+def test_a_catch_in_the_hand_is_said_as_within_a_centimetre():
+    """The new-user trial: "It returns to 0.00 m of you" for a miss under 5 mm."""
+    import boomsim
+    from boomsim.studies.assess import _verdict
+
+    flight = boomsim.simulate(default_config())  # 0.26 m: said to the centimetre
+    throw = {"throw.speed_mps": 20.0, "throw.spin_hz": 10.0, "throw.launch_angle_deg": 75.0}
+    miss = flight.summary()["miss_distance_m"]
+    text = _verdict(True, throw, flight, 0.5, [], 10, 0, CATCH_RADIUS_M)
+    assert f"It returns to {miss:.2f} m of you after" in text
+
+    class Near:  # the same flight, its closest approach 3 mm off
+        def summary(self):
+            return {**flight.summary(), "miss_distance_m": 0.003}
+
+    near = _verdict(True, throw, Near(), 0.5, [], 10, 0, CATCH_RADIUS_M)
+    assert "It returns within 0.01 m of you after" in near and "0.00 m" not in near
 
 
 def test_the_answer_gives_the_found_throws_own_miss():

@@ -34,7 +34,9 @@ def assess_command(
     sets: SetOpt = None,
     preset: PresetOpt = None,
     n: Annotated[int, typer.Option("--n", help="Dispersed throws.", min=1, max=100_000)] = 200,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the dispersion.")] = 0,
+    seed: Annotated[
+        int, typer.Option("--seed", help="Seed of the dispersion.", min=0, max=2**63 - 1)
+    ] = 0,
     catch_radius: CatchRadiusOpt = CATCH_RADIUS,
     json_out: Annotated[bool, typer.Option("--json", help="Print the answer as JSON.")] = False,
     report: ReportOpt = None,

@@ -154,7 +154,7 @@ _ROWS = (
     ("mass [g]", "mass_g", "{:.1f}"),
     ("span [mm]", "span_mm", "{:.0f}"),
     ("I_z [kg m²]", "inertia_z_kgm2", "{:.3g}"),
-    ("I_x [kg m²]", "inertia_x_kgm2", "{:.3g}"),
+    ("I_x = (I_xx + I_yy)/2 [kg m²]", "inertia_x_kgm2", "{:.3g}"),  # the in-plane mean
     ("section", "section", None),
     ("coning [°]", "coning_deg", "{:.1f}"),
     ("root pitch [°]", "root_pitch_deg", "{:.1f}"),

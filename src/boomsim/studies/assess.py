@@ -227,14 +227,20 @@ class AssessResult:
 
 
 def _pressed(values: dict[str, float], bounds: dict[str, tuple[float, float]]) -> list[str]:
+    """The bounds the throw ``values`` lies within 2 % of the range from: "at" a bound its value
+    shows as (three digits), else "near" it with the value (0.14° of incidence had been "at its
+    lower bound 0" beside a table that showed 0.14: the new-user trial)."""
     out = []
     for key, value in values.items():
         lo, hi = bounds[key]
         tol = 0.02 * (hi - lo)
-        if value <= lo + tol:
-            out.append(f"{key} at its lower bound {lo:g}")
-        elif value >= hi - tol:
-            out.append(f"{key} at its upper bound {hi:g}")
+        for side, bound in (("lower", lo), ("upper", hi)):
+            if abs(value - bound) <= tol:
+                at = f"{value:.3g}" == f"{bound:.3g}"
+                where = "at" if at else "near"
+                shown = "" if at else f" ({value:.3g})"
+                out.append(f"{key} {where} its {side} bound {bound:g}{shown}")
+                break
     return out
 
 
@@ -322,8 +328,10 @@ def _verdict(returned, throw, flight, catch_rate, pressed, n, n_failed, radius) 
         # a throw on the envelope's edge is one a thrower may not make (the new-user trial: only
         # the nearest miss said so)
         edge = f" The throw presses against {', '.join(pressed)}." if pressed else ""
+        miss = s["miss_distance_m"]  # "to 0.00 m" said a catch in the hand as no distance
+        where = f"to {miss:.2f} m of you" if miss >= 0.005 else "within 0.01 m of you"
         return (
-            f"It comes back: {words}. It returns to {s['miss_distance_m']:.2f} m of you after "
+            f"It comes back: {words}. It returns {where} after "
             f"{s['flight_time_s']:.1f} s; with a thrower's scatter "
             f"{number(100 * catch_rate, 3)}% of {n} "
             f"throws come back within {radius:g} m.{edge}{failed}"

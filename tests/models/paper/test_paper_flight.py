@@ -283,3 +283,16 @@ def test_slow_release_keeps_steady_precession_without_scale_separation():
     corrected = kp._precession_rates(z, p, acc[0], acc[1])
     change = max(abs(corrected[0] - theta_dot), abs(corrected[1] - phi_dot)) / abs(phi_dot)
     assert change > kp.SLOW_RELEASE_MAX_CHANGE
+
+
+@pytest.mark.parametrize(
+    "changes", [{"section.name": "vasberg-2012"}, {"section.name": "naca0012"}]
+)
+def test_the_paper_model_says_it_ignores_a_section_name(changes):
+    """The paper model flies [section]'s constants, never a named section: a name (a misspelled
+    one too: the new-user trial) is said to be ignored, and the flight is the one without it."""
+    from boomsim.models.paper.model import IgnoredInputWarning
+
+    with pytest.warns(IgnoredInputWarning, match=r"ignores section\.name"):
+        named = fly(changes)
+    assert named.summary() == fly().summary()  # nothing in the flight changed
