@@ -357,3 +357,19 @@ def test_resuming_another_optimisation_says_so_whatever_the_budget(tmp_path):
     optimize(BASE, {ANGLE: (65.0, 80.0)}, "accuracy", budget=30, seed=1, out=out)
     with pytest.raises(ConfigError, match="holds a different optimisation"):
         optimize(BASE, {ANGLE: (65.0, 80.0)}, "loop-size", budget=4, resume=True, out=out)
+
+
+@pytest.mark.parametrize(
+    ("vary", "words"),
+    [
+        ("throw.spin_hz=15:8", "LO < HI"),
+        ("throw.spinhz=8:15", "throw.spinhz: unknown key"),
+        ("throw.spin_hz=8:15", "--objective: give one of"),
+    ],
+)
+def test_a_missing_objective_does_not_hide_a_bad_vary(vary, words):
+    """The new-user trial: without --objective, a reversed range or a misspelled key was said
+    only as the missing objective."""
+    result = CliRunner().invoke(app, ["optimize", "--vary", vary])
+    assert result.exit_code == 2
+    assert words in result.output and len(result.output.strip().splitlines()) == 1

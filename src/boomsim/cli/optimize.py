@@ -35,7 +35,7 @@ from boomsim.cli.studies import JsonOpt, NoProgressOpt, WorkersOpt, _progress_ba
 __all__ = ["register"]
 
 _OBJECTIVE_HELP = (
-    "catch-rate (share of a thrower's scattered throws caught within --catch-radius, maximised), "
+    "Required. catch-rate (share of a thrower's scattered throws caught within --catch-radius, maximised), "
     "loop-size (farthest distance [m], max), time-aloft (flight time [s], max), "
     "fast-catch (time to the catch [s], min; must come back within --catch-radius), "
     "accuracy (miss distance at the return [m], min; must return), "
@@ -112,17 +112,18 @@ def optimize_command(
     check_catch_radius(catch_radius, f"--catch-radius {catch_radius:g}")
     if not vary:
         raise ValueError("--vary: give at least one KEY=LO:HI, e.g. throw.spin_hz=8:14")
-    if objective is None:
-        from boomsim.studies.optimize import OBJECTIVES
-
-        raise ValueError(f"--objective: give one of {', '.join(OBJECTIVES)}")
-    config = build_config(config_path, model, sets, preset)
     box: dict[str, tuple[float, float]] = {}
     for item in vary:
         key, bounds = parse_bounds(item)
         if key in box:
             raise ValueError(f"--vary {key}: given twice")
         box[key] = bounds
+    config = build_config(config_path, model, sets, preset)
+    if objective is None:  # the other inputs first: a missing objective hid a bad --vary range
+        from boomsim.studies.optimize import OBJECTIVES  # (the new-user trial)
+
+        check_inputs(config, box, "mass", constraint or (), out=None, seed=seed)
+        raise ValueError(f"--objective: give one of {', '.join(OBJECTIVES)} (required)")
     options: dict[str, Any] = dict(
         budget=budget, popsize=popsize, seed=seed, n_throws=throws, catch_radius_m=catch_radius
     )
