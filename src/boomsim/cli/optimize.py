@@ -35,7 +35,8 @@ from boomsim.cli.studies import JsonOpt, NoProgressOpt, WorkersOpt, _progress_ba
 __all__ = ["register"]
 
 _OBJECTIVE_HELP = (
-    "Required. catch-rate (share of a thrower's scattered throws caught within --catch-radius, maximised), "
+    "Required. catch-rate (share of a thrower's scattered throws caught within --catch-radius, "
+    "maximised), "
     "loop-size (farthest distance [m], max), time-aloft (flight time [s], max), "
     "fast-catch (time to the catch [s], min; must come back within --catch-radius), "
     "accuracy (miss distance at the return [m], min; must return), "
