@@ -208,6 +208,22 @@ def loads_toml(text: str, what: str = "config") -> dict[str, Any]:
     return data
 
 
+_AT_LINE = re.compile(r"\(at line (\d+), column \d+\)")
+
+
+def _toml_line(text: str, exc: Exception) -> str:
+    """The line a TOML error points at, quoted (cut to 60 characters), and for a value written
+    twice that it is a key given twice: tomllib says only "Cannot overwrite a value (at line 92,
+    column 15)" (the new-user trial)."""
+    found = _AT_LINE.search(str(exc))
+    lines = text.splitlines()
+    if found is None or not 1 <= int(found.group(1)) <= len(lines):
+        return ""
+    line = lines[int(found.group(1)) - 1].strip()
+    twice = ", a key given twice" if "overwrite" in str(exc).lower() else ""
+    return f": {short_repr(line)}{twice}"
+
+
 #: An integer literal of TOML too long for Python to read (``int`` refuses past 4,300 digits).
 _LONG_INT = re.compile(r"(?<![\w.\"'])[+-]?\d[\d_]{" + str(MAX_NUMBER_DIGITS) + r",}(?![\w.])")
 
@@ -216,7 +232,7 @@ def _parse_toml(text: str, what: str) -> Any:
     try:
         return tomllib.loads(text, parse_float=_toml_float)
     except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(f"{what}: not valid TOML ({exc})") from None
+        raise ConfigError(f"{what}: not valid TOML ({exc}{_toml_line(text, exc)})") from None
     except RecursionError:
         raise _too_deep(what) from None
     except ValueError:  # an int past Python's digit limit: tomllib cannot hook its ints
@@ -461,6 +477,7 @@ def format_errors(exc: ValidationError, root: type[BaseModel]) -> str:
     # errors is left out (one pass, not a comparison of every pair of errors)
     inner = {e["loc"][:i] for e in errors for i in range(1, len(e["loc"]))}
     shown = 0
+    said_allowed: set[str] = set()  # each list of allowed keys said once (a typo in every arm)
     for error in errors:
         if error["type"] == "too_short" and error["loc"] in inner:
             continue  # "at least 1 item ... not 0" only echoes the bad items named on their own
@@ -475,7 +492,15 @@ def format_errors(exc: ValidationError, root: type[BaseModel]) -> str:
         if error["type"] == "extra_forbidden":
             parent = loc[:-1]
             allowed = ", ".join(_allowed_keys(root, parent)) or "none"
+            if allowed in said_allowed:
+                allowed = "as above"
+            said_allowed.add(allowed)
             lines.append(f"{_short_key(key)}: unknown key (allowed: {allowed})")
+            continue
+        if error["type"] == "missing":  # its input is the table it is missing from: not repeated
+            allowed_range = _field_range(root, loc)
+            where = f" (allowed range {allowed_range})" if allowed_range else ""
+            lines.append(f"{key}: missing, a required key{where}")
             continue
         message = _plain(_bound_message(error) or error["msg"].removeprefix("Value error, "))
         got = short_repr(error.get("input"))

@@ -77,6 +77,26 @@ def test_missing_file_is_a_clear_error(tmp_path):
         load_config(bad)
 
 
+def test_a_toml_error_quotes_its_line_and_a_key_given_twice_says_so(tmp_path):
+    """tomllib says only "Cannot overwrite a value (at line 4, column 15)" (the new-user trial):
+    the message quotes that line of the file, and names the mistake."""
+    twice = tmp_path / "twice.toml"
+    twice.write_text("[throw]\nspeed_mps = 20\nspin_hz = 10\nspeed_mps = 21\n")
+    with pytest.raises(ConfigError) as caught:
+        load_config(twice)
+    text = str(caught.value)
+    assert "at line 4" in text and "'speed_mps = 21', a key given twice" in text
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[throw]\nspeed_mps = = 20\n")
+    with pytest.raises(ConfigError, match=r"at line 2, column \d+\): 'speed_mps = = 20'\)"):
+        load_config(bad)
+    long = tmp_path / "long.toml"  # a pasted line is cut, not repeated back whole
+    long.write_text("[throw]\nspeed_mps = = " + "9" * 5000 + "\n")
+    with pytest.raises(ConfigError) as caught:
+        load_config(long)
+    assert len(str(caught.value)) < 300
+
+
 def test_release_on_the_ground_and_runaway_output_are_rejected():
     with pytest.raises(ConfigError, match=r"throw\.release_height_m"):
         config_from_dict({"throw": {"release_height_m": 0.0}})
@@ -142,3 +162,18 @@ def test_a_flood_of_errors_is_described_briefly_and_quickly():
     assert text.count("boomerang.outline_m[") == MAX_ERROR_PARTS
     assert text.endswith(f"… and {21_500 - MAX_ERROR_PARTS:,} more problems")
     assert len(text) < 2_000
+
+
+def test_a_key_misspelled_in_every_arm_is_said_once_per_arm_without_the_table():
+    """The new-user trial: ``lenght_m`` in both arms gave 700 characters, each arm's table
+    repeated as the value of the missing key and the allowed keys listed twice."""
+    arm = {"lenght_m": 0.26, "root_chord_m": 0.05, "azimuth_deg": 0.0}
+    data = {"boomerang": {"mass_kg": 0.08, "arms": [arm, {**arm, "azimuth_deg": 120.0}]}}
+    with pytest.raises(ConfigError) as caught:
+        config_from_dict(data)
+    text = str(caught.value)
+    for i in (0, 1):
+        assert f"boomerang.arms[{i}].length_m: missing, a required key" in text
+        assert f"boomerang.arms[{i}].lenght_m: unknown key" in text
+    assert text.count("root_pitch_deg") == 1 and "(allowed: as above)" in text
+    assert "{" not in text  # no table repeated as a value
