@@ -122,7 +122,7 @@ def fly(
     if json_out:
         print_json(summary)
     else:
-        out.print(summary_table(summary, f"boomsim fly: {_ending(flight)}"))
+        out.print(summary_table(summary, f"boomsim fly: {_ending(summary)}"))
         note(flight.message)
     gave_up = flight.status in GAVE_UP  # where the solver stopped, not where it flew
     if gave_up:
@@ -165,14 +165,15 @@ def _write_animation(
 SHORT_FLIGHT_S = 1.0
 
 
-def _ending(flight) -> str:
-    """How the flight ended, for the table's title: a return said as the catch it is or is not
-    (``returned`` counts any closest approach after a 180° turn), any other end by its reason."""
+def _ending(summary: dict) -> str:
+    """How the flight of ``summary`` ended, for the table's title: a return said as the catch it
+    is or is not (``returned`` counts any closest approach after a 180° turn), any other end by
+    its reason."""
     from boomsim.models.common import CATCH_RADIUS_M
 
-    miss = flight.summary()["miss_distance_m"]
-    if flight.status != "returned" or miss is None:
-        return flight.status
+    miss = summary["miss_distance_m"]
+    if summary["end_reason"] != "returned" or miss is None:
+        return summary["end_reason"]
     if miss <= CATCH_RADIUS_M:
         return f"came back to {miss:.2f} m"
     return f"turned back, {miss:.1f} m from the thrower"

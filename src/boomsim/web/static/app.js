@@ -255,6 +255,13 @@ function readForm() {
   return config;
 }
 
+// Set one form field from its table's value (a vector field takes its own item).
+function setField(el, value) {
+  if (el.dataset.kind === "vector") value = (value || [])[Number(el.dataset.index)];
+  if (el.dataset.kind === "bool") el.checked = Boolean(value);
+  else el.value = value === undefined || value === null ? "" : String(value);
+}
+
 function fillForm(config) {
   // A preset's config leaves out what the preset derives (blades, radius, chord, pitch, and its
   // mass and thickness unless given): those fields take the preset's values, not blanks.
@@ -265,9 +272,7 @@ function fillForm(config) {
     const [table, name] = el.dataset.key.split(".");
     let value = (config[table] || {})[name];
     if (value === undefined && table === "boomerang") value = derived[name];
-    if (el.dataset.kind === "vector") value = (value || [])[Number(el.dataset.index)];
-    if (el.dataset.kind === "bool") el.checked = Boolean(value);
-    else el.value = value === undefined || value === null ? "" : String(value);
+    setField(el, value);
   }
   clearErrors();
   tellEditors("fill", config);
@@ -369,21 +374,14 @@ async function flyKnownThrow() {
     setStatus(`not thrown: ${why}`, true);
     return;
   }
-  const start = {};
-  for (const table of KNOWN_RETURN_TABLES) start[table] = state.defaults[table] || {};
   for (const el of document.querySelectorAll("#form-fields [data-key]")) {
     const [table, name] = el.dataset.key.split(".");
-    if (!KNOWN_RETURN_TABLES.includes(table)) continue;
-    let value = start[table][name];
-    if (el.dataset.kind === "vector") value = (value || [])[Number(el.dataset.index)];
-    if (el.dataset.kind === "bool") el.checked = Boolean(value);
-    else el.value = value === undefined || value === null ? "" : String(value);
+    if (KNOWN_RETURN_TABLES.includes(table)) setField(el, (state.defaults[table] || {})[name]);
   }
   for (const [key, value] of Object.entries(preset.known_throw)) {
     const el = $(`#form-fields [data-key="${CSS.escape(key)}"]`);
     if (!el) continue;
-    if (el.dataset.kind === "bool") el.checked = Boolean(value);
-    else el.value = String(value);
+    setField(el, value);
     el.dispatchEvent(new Event("change")); // the model switch follows model.name
   }
   await throwIt();
