@@ -248,3 +248,27 @@ def test_characters_xml_cannot_hold_leave_the_svg_well_formed(tmp_path):
     root = ET.fromstring(svg)  # raises on a character XML does not allow
     texts = "".join(root.itertext())
     assert "a\ufffdb\ufffdc\ufffd <&> d" in texts
+
+
+def test_the_sheet_says_its_size_and_how_many_a4_sheets_it_tiles_onto():
+    """The new-user trial: a 382 × 315 mm PDF page said nothing of its size. Oracle: A4 is
+    210 × 297 mm; a page tiles onto ⌈w/210⌉·⌈h/297⌉ sheets upright or ⌈w/297⌉·⌈h/210⌉ turned,
+    whichever is fewer."""
+    from boomsim.models.bet.template import a4_sheets
+
+    assert a4_sheets(200.0, 290.0) == 1 and a4_sheets(290.0, 200.0) == 1  # either way up
+    assert a4_sheets(382.0, 320.0) == 4  # 2 × 2 both ways
+    assert a4_sheets(420.0, 297.0) == 2  # A3 upright: two A4 side by side
+    assert a4_sheets(300.0, 200.0) == 2  # 2 upright (⌈300/210⌉ · 1) or 2 turned (⌈300/297⌉ · 1)
+
+
+def test_the_example_sheet_names_its_size(tmp_path):
+    """The example two-blader's sheet (382 mm wide) says its size and its four A4 sheets."""
+    example = Path(__file__).parents[2] / "examples" / "classic-two-blader.toml"
+    out = tmp_path / "t.svg"
+    result = CliRunner().invoke(app, ["planform", "export", str(example), "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    text = out.read_text()
+    width = float(re.search(r'width="([\d.]+)mm"', text).group(1))
+    height = float(re.search(r'height="([\d.]+)mm"', text).group(1))
+    assert f"sheet {width:.0f} × {height:.0f} mm: 4 A4 sheets, tiled" in text

@@ -17,6 +17,7 @@ lines, since chord and sweep vary linearly along an arm).
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass
 from html import escape
@@ -88,26 +89,46 @@ class Template:
 
     @property
     def notes(self) -> tuple[str, ...]:
-        """The sheet's text lines (under the scale bar)."""
+        """The sheet's text lines (under the scale bar): how to print it, the sheet's size and
+        how many A4 sheets it tiles onto (a 382 × 315 mm page had said nothing of its size: the
+        new-user trial), then the boomerang."""
+        width, height = self.page_mm
         first = f"{SCALE_BAR_MM:g} mm: print at 100 % (no 'fit to page') and measure it"
+        sheets = a4_sheets(width, height)
+        tiles = "fits one A4 sheet" if sheets == 1 else f"{sheets} A4 sheets, tiled"
+        size = f"sheet {width:.0f} × {height:.0f} mm: {tiles}"
         plate = (
             f"{self.handedness}-handed, seen from the top (rounded side up), "
             f"plate {self.thickness_mm:g} mm"
         )
-        return (first, f"{self.title} · {plate}" if self.title else plate)
+        return (first, size, f"{self.title} · {plate}" if self.title else plate)
 
     @property
     def page_mm(self) -> tuple[float, float]:
         """Width and height of the sheet [mm]: the outline, the bar and notes, the margins."""
         x0, y0, x1, y1 = self.bounds_mm
         width = max(x1 - x0, SCALE_BAR_MM + 10.0) + 2 * MARGIN_MM
-        return width, (y1 - y0) + 24.0 + 2 * MARGIN_MM
+        return width, (y1 - y0) + 29.0 + 2 * MARGIN_MM  # the bar and three lines of notes
 
     def to_page(self, xy: Any) -> np.ndarray:
         """Body ``(x, y)`` [mm] to the sheet's ``(x, y down)`` [mm] from its top-left corner."""
         x0, _, _, y1 = self.bounds_mm
         p = np.asarray(xy, dtype=float)
         return np.stack([p[..., 0] - x0 + MARGIN_MM, y1 + MARGIN_MM - p[..., 1]], axis=-1)
+
+
+#: An A4 sheet [mm], portrait.
+A4_MM = (210.0, 297.0)
+
+
+def a4_sheets(width_mm: float, height_mm: float) -> int:
+    """How many A4 sheets a page of ``width_mm`` × ``height_mm`` tiles onto, edge to edge, in
+    the better of the two orientations (1 when it fits on one)."""
+    a, b = A4_MM
+    return min(
+        math.ceil(width_mm / a) * math.ceil(height_mm / b),
+        math.ceil(width_mm / b) * math.ceil(height_mm / a),
+    )
 
 
 def _outline_polygon(report: dict[str, Any]):
