@@ -208,20 +208,26 @@ def loads_toml(text: str, what: str = "config") -> dict[str, Any]:
     return data
 
 
-_AT_LINE = re.compile(r"\(at line (\d+), column \d+\)")
+_AT_LINE = re.compile(r"\(at line (\d+), column (\d+)\)")
+#: Characters of the line quoted on either side of the column a TOML error points at.
+_TOML_WINDOW = 30
 
 
 def _toml_line(text: str, exc: Exception) -> str:
-    """The line a TOML error points at, quoted (cut to 60 characters), and for a value written
-    twice that it is a key given twice: tomllib says only "Cannot overwrite a value (at line 92,
-    column 15)" (the new-user trial)."""
+    """The line a TOML error points at, quoted (a long one as the 60 characters around the
+    column, marked "…" where cut), and for a value written twice that it is a key given twice:
+    tomllib says only "Cannot overwrite a value (at line 92, column 15)" (the new-user trial).
+    Lines are counted as tomllib counts them, at ``\n`` only."""
     found = _AT_LINE.search(str(exc))
-    lines = text.splitlines()
+    lines = text.split("\n")
     if found is None or not 1 <= int(found.group(1)) <= len(lines):
         return ""
-    line = lines[int(found.group(1)) - 1].strip()
+    line = lines[int(found.group(1)) - 1].rstrip("\r")
+    column = int(found.group(2)) - 1
+    lo, hi = max(column - _TOML_WINDOW, 0), column + _TOML_WINDOW
+    shown = ("…" if lo else "") + line[lo:hi].strip() + ("…" if hi < len(line) else "")
     twice = ", a key given twice" if "overwrite" in str(exc).lower() else ""
-    return f": {short_repr(line)}{twice}"
+    return f": {shown!r}{twice}"
 
 
 #: An integer literal of TOML too long for Python to read (``int`` refuses past 4,300 digits).
@@ -477,7 +483,7 @@ def format_errors(exc: ValidationError, root: type[BaseModel]) -> str:
     # errors is left out (one pass, not a comparison of every pair of errors)
     inner = {e["loc"][:i] for e in errors for i in range(1, len(e["loc"]))}
     shown = 0
-    said_allowed: set[str] = set()  # each list of allowed keys said once (a typo in every arm)
+    said_allowed: dict[str, str] = {}  # each list of allowed keys said once, then "as for" it
     for error in errors:
         if error["type"] == "too_short" and error["loc"] in inner:
             continue  # "at least 1 item ... not 0" only echoes the bad items named on their own
@@ -492,9 +498,11 @@ def format_errors(exc: ValidationError, root: type[BaseModel]) -> str:
         if error["type"] == "extra_forbidden":
             parent = loc[:-1]
             allowed = ", ".join(_allowed_keys(root, parent)) or "none"
-            if allowed in said_allowed:
-                allowed = "as above"
-            said_allowed.add(allowed)
+            table = key.rpartition(".")[0] or "config"
+            if allowed in said_allowed:  # (each part stands alone in the web API's details)
+                allowed = f"as in {said_allowed[allowed]}"
+            else:
+                said_allowed[allowed] = table
             lines.append(f"{_short_key(key)}: unknown key (allowed: {allowed})")
             continue
         if error["type"] == "missing":  # its input is the table it is missing from: not repeated

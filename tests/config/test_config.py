@@ -86,6 +86,15 @@ def test_a_toml_error_quotes_its_line_and_a_key_given_twice_says_so(tmp_path):
         load_config(twice)
     text = str(caught.value)
     assert "at line 4" in text and "'speed_mps = 21', a key given twice" in text
+    # a long line: the 60 characters around the column the error points at, where the fault is
+    long_line = "[throw]\nlaunch_angle_deg = 75.0 deg  # layover 15, a long comment, longer still\n"
+    (tmp_path / "unit.toml").write_text(long_line)
+    with pytest.raises(ConfigError, match=r"'launch_angle_deg = 75\.0 deg  # layover"):
+        load_config(tmp_path / "unit.toml")
+    # lines are counted at "\n" only, as tomllib counts them (U+2028 is allowed in a comment)
+    (tmp_path / "sep.toml").write_text('# a note\u2028more\n[throw]\nname_x = "a\n')
+    with pytest.raises(ConfigError, match=r"at line 3, column \d+\): 'name_x = \"a'"):
+        load_config(tmp_path / "sep.toml")
     bad = tmp_path / "bad.toml"
     bad.write_text("[throw]\nspeed_mps = = 20\n")
     with pytest.raises(ConfigError, match=r"at line 2, column \d+\): 'speed_mps = = 20'\)"):
@@ -175,5 +184,6 @@ def test_a_key_misspelled_in_every_arm_is_said_once_per_arm_without_the_table():
     for i in (0, 1):
         assert f"boomerang.arms[{i}].length_m: missing, a required key" in text
         assert f"boomerang.arms[{i}].lenght_m: unknown key" in text
-    assert text.count("root_pitch_deg") == 1 and "(allowed: as above)" in text
+    # said once, then named (each part stands alone in the web API's details)
+    assert text.count("root_pitch_deg") == 1 and "(allowed: as in boomerang.arms[0])" in text
     assert "{" not in text  # no table repeated as a value

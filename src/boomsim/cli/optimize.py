@@ -120,14 +120,14 @@ def optimize_command(
             raise ValueError(f"--vary {key}: given twice")
         box[key] = bounds
     config = build_config(config_path, model, sets, preset)
-    if objective is None:  # the other inputs first: a missing objective hid a bad --vary range
-        from boomsim.studies.optimize import OBJECTIVES  # (the new-user trial)
-
-        check_inputs(config, box, "mass", constraint or (), out=None, seed=seed)
-        raise ValueError(f"--objective: give one of {', '.join(OBJECTIVES)} (required)")
     options: dict[str, Any] = dict(
         budget=budget, popsize=popsize, seed=seed, n_throws=throws, catch_radius_m=catch_radius
     )
+    if objective is None:  # the other inputs first: a missing objective hid a bad --vary range
+        from boomsim.studies.optimize import OBJECTIVES  # (the new-user trial)
+
+        check_inputs(config, box, "mass", constraint or (), out=None, **options)
+        raise ValueError(f"--objective: give one of {', '.join(OBJECTIVES)} (required)")
     plan = check_inputs(
         config, box, objective, constraint or (), out=out_dir, resume=resume, **options
     )

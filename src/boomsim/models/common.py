@@ -44,17 +44,28 @@ MESSAGES: dict[str, str] = {
 CATCH_RADIUS_M = 2.0
 
 
+def said_miss(miss_m: float) -> str:
+    """A miss distance as the messages say it [m]: to the centimetre under 10 m (2.03 m beyond a
+    2 m catch radius had read "2.0 m"), else to the decimetre."""
+    return f"{miss_m:.2f} m" if miss_m < 10.0 else f"{miss_m:.1f} m"
+
+
+def came_back_to(miss_m: float) -> str:
+    """ "to 0.26 m", or "within 0.01 m" for a catch under 5 mm (it had read "to 0.00 m")."""
+    return f"to {miss_m:.2f} m" if miss_m >= 0.005 else "within 0.01 m"
+
+
 def returned_message(miss_m: float) -> str:
     """The message of a flight that came back: its closest approach after the 180° turn, and
     whether that is at the thrower (a return 51 m off had been "came back")."""
     if miss_m <= CATCH_RADIUS_M:
         return (
-            f"The boomerang came back to {miss_m:.2f} m of the thrower: its closest approach "
-            "after a 180° turn."
+            f"The boomerang came back {came_back_to(miss_m)} of the thrower: its closest "
+            "approach after a 180° turn."
         )
     return (
         f"The boomerang turned back, but its closest approach after the 180° turn was "
-        f"{miss_m:.1f} m from the thrower, beyond the {CATCH_RADIUS_M:g} m catch radius."
+        f"{said_miss(miss_m)} from the thrower, beyond the {CATCH_RADIUS_M:g} m catch radius."
     )
 
 

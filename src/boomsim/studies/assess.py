@@ -43,7 +43,7 @@ import numpy as np
 from boomsim._config_text import short_repr
 from boomsim._format import layover_deg, number
 from boomsim.config import Config
-from boomsim.models.common import CATCH_RADIUS_M, GAVE_UP
+from boomsim.models.common import CATCH_RADIUS_M, GAVE_UP, came_back_to, said_miss
 from boomsim.studies._study import gave_up
 from boomsim.studies.distributions import Normal
 from boomsim.studies.montecarlo import MonteCarloResult, montecarlo
@@ -236,9 +236,9 @@ def _pressed(values: dict[str, float], bounds: dict[str, tuple[float, float]]) -
         tol = 0.02 * (hi - lo)
         for side, bound in (("lower", lo), ("upper", hi)):
             if abs(value - bound) <= tol:
-                at = f"{value:.3g}" == f"{bound:.3g}"
+                at = number(value, 3) == number(float(bound), 3)
                 where = "at" if at else "near"
-                shown = "" if at else f" ({value:.3g})"
+                shown = "" if at else f" ({number(value, 3)})"
                 out.append(f"{key} {where} its {side} bound {bound:g}{shown}")
                 break
     return out
@@ -328,10 +328,8 @@ def _verdict(returned, throw, flight, catch_rate, pressed, n, n_failed, radius) 
         # a throw on the envelope's edge is one a thrower may not make (the new-user trial: only
         # the nearest miss said so)
         edge = f" The throw presses against {', '.join(pressed)}." if pressed else ""
-        miss = s["miss_distance_m"]  # "to 0.00 m" said a catch in the hand as no distance
-        where = f"to {miss:.2f} m of you" if miss >= 0.005 else "within 0.01 m of you"
         return (
-            f"It comes back: {words}. It returns {where} after "
+            f"It comes back: {words}. It returns {came_back_to(s['miss_distance_m'])} of you after "
             f"{s['flight_time_s']:.1f} s; with a thrower's scatter "
             f"{number(100 * catch_rate, 3)}% of {n} "
             f"throws come back within {radius:g} m.{edge}{failed}"
@@ -346,7 +344,7 @@ def _verdict(returned, throw, flight, catch_rate, pressed, n, n_failed, radius) 
     why = f" The best throw presses against {', '.join(pressed)}." if pressed else ""
     miss, t, far = s["miss_distance_m"], s["flight_time_s"], s["max_range_m"]
     if s["returned"]:
-        end = f"came back to {miss:.1f} m from you, beyond the {radius:g} m catch radius,"
+        end = f"came back to {said_miss(miss)} from you, beyond the {radius:g} m catch radius,"
     else:
         end = f"ended ({s['end_reason']}) {miss:.1f} m from you"
     return (

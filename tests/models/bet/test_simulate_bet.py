@@ -228,3 +228,14 @@ def test_a_known_throw_of_a_misspelt_preset_says_the_preset_is_unknown():
     known throw, as if it existed."""
     with pytest.raises(ValueError, match=r"'sport-tribladder': unknown preset \(allowed: .*sport"):
         returning_throw("sport-tribladder")
+
+
+def test_a_miss_is_said_to_the_centimetre_near_the_catch_radius():
+    """A review: 2.03 m beyond a 2 m catch radius read "2.0 m", and a catch under 5 mm "to
+    0.00 m". Oracle: the numbers themselves, rounded as written."""
+    from boomsim.models.common import came_back_to, returned_message, said_miss
+
+    assert said_miss(2.03) == "2.03 m" and said_miss(18.49) == "18.5 m"
+    assert came_back_to(0.003) == "within 0.01 m" and came_back_to(0.26) == "to 0.26 m"
+    assert "was 2.03 m from the thrower, beyond the 2 m catch radius" in returned_message(2.03)
+    assert "came back within 0.01 m of the thrower" in returned_message(0.003)

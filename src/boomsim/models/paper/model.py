@@ -113,7 +113,8 @@ def _ignored_inputs(config: Config) -> list[str]:
         ignored.append("model.dynamic_stall")
     # the paper model flies [section]'s constants, never a named section's polars: a name, even
     # a misspelled one, changed nothing and said nothing (the new-user trial of 2026-12-25)
-    ignored += [f"section.{key}" for key in ("name", "source") if getattr(config.section, key)]
+    if config.section.mode != "constants":  # (with constants the 6-DOF model ignores it too)
+        ignored += [f"section.{k}" for k in ("name", "source") if getattr(config.section, k)]
     # one set of section coefficients, [section]'s, for every blade (docs/planform.md)
     ignored += [f"boomerang.arms[{i}].section" for i in config.own_section_arms()]
     ignored += _ignored_bends(config)
