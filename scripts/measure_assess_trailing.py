@@ -19,6 +19,7 @@ interleaved, best of 3 (wall time on every core; a shared host's noise is about 
 
 from __future__ import annotations
 
+import functools
 import importlib
 import itertools
 import sys
@@ -138,9 +139,8 @@ def main(argv: list[str]) -> int:
     )
     print("| ---: | ---: | ---: | ---: | ---: | --- |")
     for factor, margin, after, lag in RULES:
-        trailing = LOCKSTEP.Trailing(
-            lambda mine, lead, f=factor, m=margin: mine > max(f * lead, lead + m), after, lag
-        )
+        rule = functools.partial(TUNE._trails, factor=factor, margin=margin)
+        trailing = LOCKSTEP.Trailing(rule, after, lag)
         saved = {"chosen": 0, "held": 0}
         changed = []
         for name, v in values.items():

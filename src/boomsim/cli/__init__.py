@@ -44,7 +44,8 @@ def _one_line(exc: Exception) -> Exception:
     """``exc`` as a :class:`_OneLineUsageError` naming the command whose ``--help`` lists the
     options; a usage error with a ``show`` of its own (the help printed for a group without
     arguments) is left as it is."""
-    if type(exc).show is not next(c for c in type(exc).__mro__ if c in _usage_errors()).show:
+    classes = _usage_errors()
+    if type(exc).show is not next(c for c in type(exc).__mro__ if c in classes).show:
         return exc
     ctx = getattr(exc, "ctx", None)
     where = ctx.command_path if ctx is not None else "boomsim"

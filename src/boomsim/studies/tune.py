@@ -548,10 +548,15 @@ def _improvement_needed(best: float) -> float:
     return STALL_FRACTION * best if best < _PENALTY_FLOOR else 100.0 * STALL_FRACTION
 
 
-def _trails(mine: float, lead: float) -> bool:
-    """Whether a search whose best score is ``mine`` trails one whose best is ``lead``
-    (:data:`TRAIL_FACTOR`, :data:`TRAIL_MARGIN`)."""
-    return mine > max(TRAIL_FACTOR * lead, lead + TRAIL_MARGIN)
+def _trails(
+    mine: float, lead: float, factor: float | None = None, margin: float | None = None
+) -> bool:
+    """Whether a search whose best score is ``mine`` trails one whose best is ``lead``: worse
+    than ``factor`` times it and ``margin`` more (default :data:`TRAIL_FACTOR`,
+    :data:`TRAIL_MARGIN`; ``scripts/measure_assess_trailing.py`` compares others)."""
+    factor = TRAIL_FACTOR if factor is None else factor
+    margin = TRAIL_MARGIN if margin is None else margin
+    return mine > max(factor * lead, lead + margin)
 
 
 def _stalling(objective, flights: int):
