@@ -491,14 +491,11 @@ def format_errors(exc: ValidationError, root: type[BaseModel]) -> str:
         if shown > MAX_ERROR_PARTS:
             continue  # counted, not described
         loc = tuple(p for p in error["loc"] if not isinstance(p, int))
-        key = (
-            "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in error["loc"]).lstrip(".")
-            or "config"
-        )
+        key = _dotted(error["loc"])
         if error["type"] == "extra_forbidden":
             parent = loc[:-1]
             allowed = ", ".join(_allowed_keys(root, parent)) or "none"
-            table = key.rpartition(".")[0] or "config"
+            table = _short_key(_dotted(error["loc"][:-1]))  # (a key may hold a dot itself)
             if allowed in said_allowed:  # (each part stands alone in the web API's details)
                 allowed = f"as in {said_allowed[allowed]}"
             else:
@@ -529,6 +526,11 @@ def format_errors(exc: ValidationError, root: type[BaseModel]) -> str:
     if shown > MAX_ERROR_PARTS:
         lines.append(f"… and {shown - MAX_ERROR_PARTS:,} more problems")
     return "; ".join(lines)
+
+
+def _dotted(loc: tuple) -> str:
+    """An error location as a dotted key (``boomerang.arms[0].length_m``; the root ``config``)."""
+    return "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in loc).lstrip(".") or "config"
 
 
 def _short_key(key: str) -> str:

@@ -187,3 +187,12 @@ def test_a_key_misspelled_in_every_arm_is_said_once_per_arm_without_the_table():
     # said once, then named (each part stands alone in the web API's details)
     assert text.count("root_pitch_deg") == 1 and "(allowed: as in boomerang.arms[0])" in text
     assert "{" not in text  # no table repeated as a value
+
+
+def test_a_list_of_allowed_keys_named_again_names_its_table_printably():
+    """Found by the fuzz test: an unknown top-level key holding a newline and a dot made the
+    second part's "as in" name a raw newline. The table comes from the error's location."""
+    with pytest.raises(ConfigError) as caught:
+        config_from_dict({"\n.": False, "thin": False})
+    text = str(caught.value)
+    assert "\n" not in text and "thin: unknown key (allowed: as in config)" in text
