@@ -97,3 +97,16 @@ def test_bad_input_is_one_clear_line(tmp_path, args, words):
     for word in words:
         assert word in line
     assert "Traceback" not in result.output
+
+
+def test_optimize_scheduler_spelled_as_the_other_studies():
+    """`--scheduler ADDRESS` as montecarlo and sweep spell it; `--dask` (the earlier name) is
+    the same option."""
+    import typer
+
+    commands = typer.main.get_command(app).commands
+    opts = {n: next(p.opts for p in commands[n].params if p.name == "scheduler") for n in commands
+            if any(p.name == "scheduler" for p in commands[n].params)}  # fmt: skip
+    assert opts["optimize"] == ["--scheduler", "--dask"]
+    assert {tuple(v[:1]) for v in opts.values()} == {("--scheduler",)}
+    assert len(opts) >= 3

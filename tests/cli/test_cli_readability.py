@@ -445,3 +445,20 @@ def test_a_throw_too_slow_for_the_polars_names_the_speed(tmp_path):
     assert result.exit_code == 2, result.output
     assert "throw.speed_mps = 0.1: the blades' launch Reynolds number is 271" in result.output
     assert "at least 0.37 m/s" in result.output and "section.name" not in result.output
+
+
+@pytest.mark.parametrize("command", ["tune", "fit"])
+def test_the_free_keys_default_is_the_studies_and_wraps_between_keys(command):
+    """The CLI writes the default free keys without importing the studies: they must be the
+    studies' own, and the help (at a narrow width) must break between keys, never inside one."""
+    from boomsim.cli._common import FIT_FREE, TUNE_FREE
+    from boomsim.studies.fit import DEFAULT_FREE as FIT_DEFAULT
+    from boomsim.studies.tune import DEFAULT_FREE as TUNE_DEFAULT
+
+    default = {"tune": (TUNE_FREE, TUNE_DEFAULT), "fit": (FIT_FREE, FIT_DEFAULT)}
+    cli, studies = default[command]
+    assert tuple(cli.split(",")) == tuple(studies)
+    result = runner.invoke(app, [command, "--help"], env={"COLUMNS": "80"})
+    assert result.exit_code == 0, result.output
+    words = set(re.split(r"[\s,()]+", result.stdout))
+    assert set(studies) <= words, result.stdout

@@ -289,6 +289,19 @@ CatchRadiusOpt = Annotated[
 ]
 
 
+#: The free keys of ``tune`` and ``fit`` by default (``studies.tune.DEFAULT_FREE`` and
+#: ``studies.fit.DEFAULT_FREE``), written here for the same reason
+#: (tests/cli/test_cli_readability.py holds them equal).
+TUNE_FREE = "throw.speed_mps,throw.spin_hz,throw.launch_angle_deg,throw.heading_deg"
+FIT_FREE = "throw.speed_mps,throw.spin_hz,throw.launch_angle_deg"
+
+
+def shown_list(text: str) -> str:
+    """A comma-separated default as ``--help`` shows it: a space after each comma, so that the
+    help wraps between keys, not inside one."""
+    return ", ".join(text.split(","))
+
+
 ReportOpt = Annotated[
     Path | None,
     typer.Option(

@@ -19,6 +19,7 @@ import typer
 from rich.text import Text
 
 from boomsim.cli._common import (
+    FIT_FREE,
     ConfigArg,
     ModelOpt,
     PresetOpt,
@@ -30,6 +31,7 @@ from boomsim.cli._common import (
     note,
     out,
     print_json,
+    shown_list,
     user_errors,
     warn,
     write_report,
@@ -97,9 +99,12 @@ def fit_command(
     free: Annotated[
         str,
         typer.Option(
-            "--free", help="Comma-separated keys to fit, e.g. throw.speed_mps,section.k0."
+            "--free",
+            help="Comma-separated keys to fit, e.g. throw.speed_mps,section.k0 (default: "
+            f"{shown_list(FIT_FREE)}).",
+            show_default=False,
         ),
-    ] = "throw.speed_mps,throw.spin_hz,throw.launch_angle_deg",
+    ] = FIT_FREE,
     model: ModelOpt = None,
     sets: SetOpt = None,
     preset: PresetOpt = None,

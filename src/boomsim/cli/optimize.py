@@ -91,7 +91,11 @@ def optimize_command(
     workers: WorkersOpt = None,
     scheduler: Annotated[
         str | None,
-        typer.Option("--dask", "--scheduler", help="Run on an existing Dask scheduler (ADDRESS)."),
+        typer.Option(
+            "--scheduler",
+            "--dask",
+            help="Run on an existing Dask scheduler (ADDRESS); --dask: the same.",
+        ),
     ] = None,
     out_dir: Annotated[
         Path,

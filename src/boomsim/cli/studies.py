@@ -19,6 +19,7 @@ from boomsim._json import json_ready
 from boomsim.cli._common import (
     EXIT_FAILED,
     EXIT_INTERRUPTED,
+    TUNE_FREE,
     ConfigArg,
     KnownThrowOpt,
     ModelOpt,
@@ -33,6 +34,7 @@ from boomsim.cli._common import (
     note,
     out,
     print_json,
+    shown_list,
     summary_table,
     user_errors,
     warn,
@@ -449,8 +451,12 @@ def tune(
     config_path: ConfigArg = None,
     free: Annotated[
         str,
-        typer.Option("--free", help="Comma-separated keys to tune (default launch conditions)."),
-    ] = "throw.speed_mps,throw.spin_hz,throw.launch_angle_deg,throw.heading_deg",
+        typer.Option(
+            "--free",
+            help=f"Comma-separated keys to tune (default: {shown_list(TUNE_FREE)}).",
+            show_default=False,
+        ),
+    ] = TUNE_FREE,
     bounds: Annotated[
         list[str] | None,
         typer.Option("--bounds", help="key=low:high (default: the paper's Table 1 ranges)."),
