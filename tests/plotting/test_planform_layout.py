@@ -125,3 +125,44 @@ def test_an_arm_that_leaves_its_outline_keeps_its_whole_leading_edge():
     finally:
         plt.close(fig)
     assert "leading edge" in labels and "centre of mass" in legend
+
+
+@pytest.mark.parametrize("preset", CASES)
+def test_the_spin_arrow_crosses_no_arm_dimension_or_label(preset):
+    """The spin arc had been drawn around the centre of mass, across the hub, an arm and a
+    dimension line (the new-user trial). Oracle: the figure's own geometry (shapely in data
+    coordinates): the arc is clear of the outline (or the strips), of every dimension arrow and of
+    every text's box, and lies inside the axes."""
+    from shapely.geometry import LineString, box
+    from shapely.geometry import Polygon as Shape
+
+    changes = {} if preset is None else {"boomerang.preset": preset}
+    report = planform_report(boomsim.override(boomsim.default_config(), changes))
+    fig, ax = plt.subplots(figsize=(7.0, 6.5))
+    try:
+        plot_planform(report, ax=ax)
+        fig.canvas.draw()
+        (arc,) = [line.get_xydata() for line in ax.lines if line.get_color() == "0.25"]
+        to_data = ax.transData.inverted()
+        texts = [
+            box(*to_data.transform([[b.x0, b.y0]])[0], *to_data.transform([[b.x1, b.y1]])[0])
+            for b in (t.get_window_extent() for t in ax.texts)
+        ]
+        # a dimension arrow runs between the outer ends of its two extension lines
+        ends = [line.get_xydata()[1] for line in ax.lines if line.get_color() == "0.6"]
+        arrows = [LineString([a, b]) for a, b in zip(ends[::2], ends[1::2], strict=True)]
+        (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    finally:
+        plt.close(fig)
+    drawn = LineString(arc)
+    if report["outline_m"]:
+        shapes = [Shape(np.array(report["outline_m"][0]) * 1000.0)]
+    else:
+        shapes = [Shape(q) for a in report["arms"] for q in np.array(a["strips_m"]) * 1000.0]
+    for shape in [*shapes, *texts]:
+        assert not drawn.intersects(shape)
+    assert len(arrows) == len(report["arms"])
+    for line in arrows:
+        assert not drawn.intersects(line)
+    assert x0 < arc[:, 0].min() and arc[:, 0].max() < x1
+    assert y0 < arc[:, 1].min() and arc[:, 1].max() < y1

@@ -32,19 +32,41 @@ def _axes(ax):
     return ax
 
 
-def _spin_arrow(ax, com: np.ndarray, radius: float, handedness: str) -> None:
-    """An arc around the centre of mass in the spin direction (counter-clockwise if right)."""
+def _spin_arrow(ax, centre: np.ndarray, radius: float, handedness: str) -> None:
+    """An arc around ``centre`` in the spin direction (counter-clockwise if right)."""
     sign = 1.0 if handedness == "right" else -1.0
     a = np.radians(np.linspace(200.0, 340.0, 40)) * sign
-    xy = com + radius * np.column_stack([np.cos(a), np.sin(a)])
+    xy = centre + radius * np.column_stack([np.cos(a), np.sin(a)])
     ax.plot(xy[:-1, 0], xy[:-1, 1], color="0.25", lw=1.4)
     ax.add_patch(
         FancyArrowPatch(xy[-3], xy[-1], arrowstyle="-|>", mutation_scale=14, color="0.25", lw=1.4)
     )
 
 
-def _dimension(ax, p: np.ndarray, q: np.ndarray, text: str, offset: float) -> None:
-    """A dimension line from ``p`` to ``q`` shifted sideways by ``offset`` [mm]."""
+def _free_corner(ax, drawn: np.ndarray, radius: float) -> np.ndarray:
+    """The centre of a circle of ``radius`` in the corner of the axes farthest from everything
+    drawn (``drawn``: points [mm] along the outline, strips and dimension lines; the texts' boxes
+    are added here), so that the spin arrow crosses no arm, dimension or label."""
+    ax.apply_aspect()
+    to_data = ax.transData.inverted()
+    boxes = [t.get_window_extent() for t in ax.texts]
+    u, v = (g.ravel() for g in np.meshgrid(*2 * [np.linspace(0.0, 1.0, 5)]))
+    texts = [
+        to_data.transform(np.column_stack([b.x0 + u * (b.x1 - b.x0), b.y0 + v * (b.y1 - b.y0)]))
+        for b in boxes
+    ]
+    near = np.concatenate([drawn, *texts]) if texts else drawn
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    inset = 1.5 * radius
+    corners = np.array(
+        [[x, y] for y in (y1 - inset, y0 + inset) for x in (x1 - inset, x0 + inset)]
+    )  # the upper right first: the first of equally free corners
+    clear = [float(np.min(np.hypot(*(near - c).T))) for c in corners]
+    return corners[int(np.argmax(clear))]
+
+
+def _dimension(ax, p: np.ndarray, q: np.ndarray, text: str, offset: float) -> np.ndarray:
+    """A dimension line from ``p`` to ``q`` shifted sideways by ``offset`` [mm]; its ends."""
     d = q - p
     n = np.array([-d[1], d[0]]) / max(float(np.hypot(*d)), 1e-12)
     a, b = p + offset * n, q + offset * n
@@ -70,9 +92,12 @@ def _dimension(ax, p: np.ndarray, q: np.ndarray, text: str, offset: float) -> No
     away = (offset > 0) != flipped
     ax.text(*mid, text, rotation=angle, rotation_mode="anchor", ha="center",
             va="bottom" if away else "top", fontsize=8, color="0.3")  # fmt: skip
+    return np.array([a, b])
 
 
-def _draw_arm(ax, arm: dict[str, Any], index: int, com: np.ndarray) -> None:
+def _draw_arm(ax, arm: dict[str, Any], index: int) -> np.ndarray:
+    """One arm's strips, reference line, leading edge, label and dimension; the dimension
+    line's ends [mm]."""
     for quad in np.array(arm["strips_m"]) * _MM:
         ax.add_patch(Polygon(quad, closed=True, fill=False, ec="0.55", lw=0.4))
     root, tip = np.array(arm["root_m"]) * _MM, np.array(arm["tip_m"]) * _MM
@@ -84,19 +109,21 @@ def _draw_arm(ax, arm: dict[str, Any], index: int, com: np.ndarray) -> None:
         ax.plot(piece[:, 0], piece[:, 1], color=_LEAD, lw=2.6, solid_capstyle="round", label=label)
     outward = tip - root
     outward /= max(float(np.hypot(*outward)), 1e-12)
+    # beyond the tip, its near side toward the tip: centred, a wide label lay over the tip
+    ox, oy = outward
     ax.annotate(
         f"arm {index + 1}\n{_bends(arm)}",
         tip,
-        xytext=tuple(34 * outward),
+        xytext=tuple(16 * outward),
         textcoords="offset points",
-        ha="center",
-        va="center",
+        ha="left" if ox > 0.35 else "right" if ox < -0.35 else "center",
+        va="bottom" if oy > 0.35 else "top" if oy < -0.35 else "center",
         fontsize=9,
         color=_ARM,
     )
     tip_chord = arm.get("tip_chord_m", arm["root_chord_m"])
     chords = f"chord {number(arm['root_chord_m'] * _MM, 3)}→{number(tip_chord * _MM, 3)} mm"
-    _dimension(
+    return _dimension(
         ax,
         root,
         tip,
@@ -130,8 +157,7 @@ def plot_planform(report: dict[str, Any], ax=None):
         for hole in rings[1:]:
             ax.add_patch(Polygon(hole, closed=True, fc="white", ec="0.15", lw=1.0))
     com = np.array(report["com_m"]) * _MM
-    for index, arm in enumerate(report["arms"]):
-        _draw_arm(ax, arm, index, com)
+    dimensions = [_draw_arm(ax, arm, index) for index, arm in enumerate(report["arms"])]
     (ring,) = ax.plot(*com, marker="o", ms=9, mfc="white", mec="k", mew=1.5, ls="none")
     (cross,) = ax.plot(*com, marker="+", ms=9, color="k", mew=1.5, ls="none")
     ax.plot(0, 0, marker="x", ms=6, color=_ARM, ls="none", label="reference point (body origin)")
@@ -145,12 +171,16 @@ def plot_planform(report: dict[str, Any], ax=None):
     points = points * _MM
     lo, hi = points.min(axis=0), points.max(axis=0)
     size = float(np.max(hi - lo))
-    _spin_arrow(ax, com, 0.12 * size, report["handedness"])
     margin = 0.12 * size
     ax.set_xlim(lo[0] - margin, hi[0] + margin)
     ax.set_ylim(lo[1] - margin, hi[1] + margin)
     ax.set_aspect("equal")
     _fit_texts(ax)
+    along = np.linspace(0.0, 1.0, 41)[:, None]
+    lines = [a + along * (b - a) for a, b in dimensions]
+    radius = 0.06 * size
+    _spin_arrow(ax, _free_corner(ax, np.concatenate([points, *lines]), radius), radius,
+                report["handedness"])  # fmt: skip
     ax.set_xlabel("body x [mm], seen from the top")
     ax.set_ylabel("body y [mm]")
     i = np.array(report["inertia_kgm2"])
