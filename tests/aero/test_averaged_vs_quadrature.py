@@ -2,7 +2,8 @@
 
 Oracle: ``boomsim.aero.averaged.quadrature`` integrates the defining integrals of
 docs/paper-equations.md directly.
-Tolerance (issue 2): 1e-10 relative to max(|reference|, 1e-3).
+Tolerance: 3e-13 relative to max(|reference|, 1e-3), five times the measured worst (6.1e-14,
+k = −1); issue 2 asked for 1e-10.
 """
 
 import numpy as np
@@ -29,7 +30,7 @@ def test_exact_forms_match_quadrature(k0, ka):
         ref = quadrature(chi, k0, ka)
         for name, value in ref.items():
             worst = max(worst, _rel_err(coeffs[name][i], value))
-    assert worst <= 1e-10
+    assert worst <= 3e-13  # measured 6.1e-14 at worst (k = −1)
 
 
 def test_simplified_within_three_percent_on_half_to_one():

@@ -18,8 +18,9 @@ CHIS = [0.0, 1e-4, 0.05, SERIES_SWITCH_CHI, 0.5, 0.999, 1.0, 1.001, 2.0, 10.0]
 def test_drag_matches_quadrature(chi):
     c_drag, c_spin = drag_scalar(chi)
     ref = drag_quadrature(chi)
-    assert abs(c_drag - ref["cdrag"]) <= 1e-10 * max(abs(ref["cdrag"]), 1e-3)
-    assert abs(c_spin - ref["cspin"]) <= 1e-10 * max(abs(ref["cspin"]), 1e-3)
+    # measured at worst 6.2e-15 (C_D, χ = 1) and 1.9e-14 (C_Q, χ = 1e-4) relative
+    assert abs(c_drag - ref["cdrag"]) <= 1e-13 * max(abs(ref["cdrag"]), 1e-3)
+    assert abs(c_spin - ref["cspin"]) <= 1e-13 * max(abs(ref["cspin"]), 1e-3)
 
 
 def test_drag_limits():

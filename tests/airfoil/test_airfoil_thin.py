@@ -37,10 +37,11 @@ def test_symmetric_section_has_zero_alpha_l0():
 @pytest.mark.parametrize("h", [0.01, 0.02, 0.04])
 def test_circular_arc_alpha_l0_is_minus_two_h(h):
     # Oracle: Glauert, z' = 4h·cosθ to first order in h: A1 = 4h, A2 = 0, so
-    # α_L0 = −2h [rad] and Cm_c/4 = (π/4)(A2 − A1) = −πh.
+    # α_L0 = −2h [rad] and Cm_c/4 = (π/4)(A2 − A1) = −πh. The exact arc's slope is larger by a
+    # relative 2h² (measured 1.99–2.01 h² at these h): the bound holds the first order to that
     ta = af.thin_airfoil(_arc_section(h))
-    assert ta.alpha_l0_rad == pytest.approx(-2.0 * h, rel=5e-3 + 2 * h * h)
-    assert ta.cm_c4 == pytest.approx(-np.pi * h, rel=5e-3 + 2 * h * h)
+    assert ta.alpha_l0_rad == pytest.approx(-2.0 * h, rel=2.2 * h * h)
+    assert ta.cm_c4 == pytest.approx(-np.pi * h, rel=2.2 * h * h)
 
 
 def test_naca2412_matches_textbook():
@@ -54,7 +55,7 @@ def test_naca2412_matches_textbook():
 def test_fore_aft_symmetric_camber_gives_k0_one_at_zero_pitch():
     c = af.section_constants(_arc_section(0.03), "thin", pitch_deg=0.0)
     assert c.cl0_plus > 0.3
-    assert c.k0 == pytest.approx(1.0, abs=1e-6)
+    assert c.k0 == pytest.approx(1.0, abs=1e-14)  # measured 4.4e-16
     assert c.k_alpha == 1.0
 
 
@@ -83,8 +84,9 @@ def test_pitch_moves_cl0_plus_up_and_cl0_minus_down(section):
     c0 = af.section_constants(section, "thin", pitch_deg=0.0)
     c5 = af.section_constants(section, "thin", pitch_deg=p)
     step = 2 * np.pi * np.deg2rad(p)
-    assert c5.cl0_plus - c0.cl0_plus == pytest.approx(step, rel=1e-9)
-    assert c5.cl0_minus - c0.cl0_minus == pytest.approx(-step, rel=1e-9)
+    # measured 2.2e-16 and 0 relative: a pitch is a rotation of the chord line only
+    assert c5.cl0_plus - c0.cl0_plus == pytest.approx(step, rel=1e-13)
+    assert c5.cl0_minus - c0.cl0_minus == pytest.approx(-step, rel=1e-13)
 
 
 def test_standard_section_reversed_camber_sits_aft():
@@ -97,7 +99,7 @@ def test_standard_section_reversed_camber_sits_aft():
 def test_flat_plate_k0_is_none_at_zero_pitch_and_minus_one_when_pitched():
     assert af.section_constants("flat-plate", "thin", pitch_deg=0.0).k0 is None
     c = af.section_constants("flat-plate", "thin", pitch_deg=5.0)
-    assert c.k0 == pytest.approx(-1.0, abs=1e-9)  # pure pitch reversal
+    assert c.k0 == pytest.approx(-1.0, abs=1e-14)  # pure pitch reversal (measured exactly −1)
     assert c.k_alpha == 1.0
 
 

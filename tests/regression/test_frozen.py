@@ -47,6 +47,10 @@ FIGURES = (13, 22)
 
 #: The studies' rows are paper-model flights near the default throw: they are held to the
 #: default paper flight's tolerances (``paper-default`` in ``tests/data/pin_tolerances.json``).
+#: Measured for these rows (the four sweep rows' launch speeds moved by ±1 to ±8 units in the last
+#: place, a test review of 2026-12-25): the worst key uses a third of its allowance
+#: (``max_misalignment_deg`` 4.5e-12 of 1.32e-11), the keys without an entry a sixth of the 1e-12
+#: relative floor (``miss_distance_m``, ``y_return_m``).
 STUDY_CASE = "paper-default"
 
 #: Figure tables are quadratures of the averaged coefficients (no integration in time): the

@@ -4,10 +4,14 @@ element sums per load evaluation instead of the fixed point's four.
 Oracles: exactness where the loads are linear in the inflow (a linear section without in-plane
 lift on flat radial arms, no gradient: the normal velocity, and with it every load, is linear in
 ``v_0``) against the fixed point iterated to convergence; the error bound on 200 random flight
-states of the default aerodynamics, measured against the converged fixed point (largest 2.2 %
-of the largest force component, median 4e-4; the default three iterations: 7.8 % and 7e-6: the
-secant is worse in the median and better in the worst case); and
-a known return that still comes back.
+states of the default aerodynamics, measured against the converged fixed point (largest 2.7 %
+of the largest force component, median 3e-4 to 7e-4; the three fixed-point iterations: 7.8 % and
+7e-6: the secant is worse in the median and better in the worst case); and a known return that
+still comes back, against the same throw flown with the fixed point.
+
+The secant is the default (``model.inflow_solver``), so every reference here sets
+``inflow_secant=False`` (or ``"fixed-point"``) itself: a reference taken from the default config
+would be the secant compared with itself (the test-quality review found three such).
 """
 
 from __future__ import annotations
@@ -52,41 +56,46 @@ def test_secant_is_exact_when_the_loads_are_linear_in_the_inflow():
         },
     )
     base = _params(config)[0]  # (params, geometry, ...)
-    converged = base._replace(inflow_iterations=60)
+    converged = base._replace(inflow_iterations=60, inflow_secant=False)
     secant = base._replace(inflow_secant=True)
+    assert not converged.inflow_secant and secant.inflow_secant
     for state in _states(20, seed=1):
         ref = np.array(k.body_loads(converged, *state))
         got = np.array(k.body_loads(secant, *state))
         scale = np.abs(ref[:6]).max()
-        # measured 1.4e-15 of the largest load with the secant's 30 scalar steps on its line
-        # (ten steps left 8e-7 at a slowly contracting state); the default model's nonlinear
-        # loads differ by up to 2e-2 (next test)
-        np.testing.assert_allclose(got[:6], ref[:6], rtol=0, atol=1e-12 * scale)
-        assert got[6] == pytest.approx(ref[6], rel=1e-12, abs=1e-15)
+        # measured 1.43e-15 of the largest load, 1.47e-15 of v_i (Newton's root on the line);
+        # the default model's nonlinear loads differ by up to 2.7e-2 (next test)
+        np.testing.assert_allclose(got[:6], ref[:6], rtol=0, atol=1e-14 * scale)
+        assert got[6] == pytest.approx(ref[6], rel=1e-14, abs=1e-15)
 
 
 @pytest.mark.parametrize("preset", ["azuma-120", "triblader-98g"])
 def test_secant_error_on_flight_states_is_bounded(preset):
     config = override(default_config(), {"model.name": "bet", "boomerang.preset": preset})
     base = _params(config)[0]  # (params, geometry, ...)
-    converged = base._replace(inflow_iterations=40)
+    converged = base._replace(inflow_iterations=40, inflow_secant=False)
     secant = base._replace(inflow_secant=True)
+    assert not converged.inflow_secant and secant.inflow_secant
     errors = []
     for state in _states(200):
         ref = np.array(k.body_loads(converged, *state))
         got = np.array(k.body_loads(secant, *state))
         errors.append(np.abs(got[:3] - ref[:3]).max() / np.abs(ref[:3]).max())
-    assert max(errors) < 0.025  # measured 0.012 (azuma-120), 0.022 (triblader-98g)
-    assert np.median(errors) < 1e-3  # measured 1.1e-4, 4.4e-4
+    assert max(errors) < 0.03  # measured 0.0274 (azuma-120), 0.0224 (triblader-98g)
+    assert np.median(errors) < 1e-3  # measured 2.9e-4, 6.7e-4
 
 
 def test_a_known_return_still_comes_back_with_the_secant():
     config = override(default_config(), returning_throw("azuma-120"))
-    fixed = simulate(config).summary()
+    fixed = simulate(override(config, {"model.inflow_solver": "fixed-point"})).summary()
     secant = simulate(override(config, {"model.inflow_solver": "secant"})).summary()
     assert fixed["returned"] and secant["returned"]
-    assert secant["miss_distance_m"] < 0.5  # measured 0.26 (fixed point 0.19, converged 0.03)
-    assert secant["flight_time_s"] == pytest.approx(fixed["flight_time_s"], abs=0.05)
+    # measured 0.076 m (the fixed point 0.016 m); the bound is the error budget's 90th
+    # percentile of the secant's catch point against the converged inflow (docs/bet.md, "The
+    # wobble's tolerance": 0.39 m over 48 thrower's throws)
+    assert secant["miss_distance_m"] < 0.4
+    # measured 0.057 s apart (7.95 against 8.00 s)
+    assert secant["flight_time_s"] == pytest.approx(fixed["flight_time_s"], abs=0.1)
 
 
 def test_an_unknown_solver_is_refused_by_name():

@@ -37,7 +37,8 @@ def test_perpendicular_axis_theorem_for_thin_plates(name):
     )
     thin = Planform(arms=arms, thickness_m=1e-7, mass_kg=0.1)
     inertia = mass_properties(thin).inertia_b
-    assert inertia[0, 0] + inertia[1, 1] == pytest.approx(inertia[2, 2], rel=1e-9)
+    # exact but for the plate's thickness, (h/L)² ≈ 4e-13: measured 2.7e-13 at worst (paper-v120)
+    assert inertia[0, 0] + inertia[1, 1] == pytest.approx(inertia[2, 2], rel=2e-12)
     assert abs(inertia[0, 2]) < 1e-12 and abs(inertia[1, 2]) < 1e-12
 
 
@@ -67,9 +68,10 @@ def test_single_plate_with_offset_com_parallel_axis():
     # I_z = m(L²/3 + C²/12) and I_chord = m(L²/3 + h²/12).
     d = props.com_b - np.array([0.1, -0.2, 0.0])
     about_root = props.inertia_b + mass * (d @ d * np.eye(3) - np.outer(d, d))
-    assert about_root[2, 2] == pytest.approx(mass * (length**2 / 3 + chord**2 / 12), rel=1e-9)
-    assert t @ about_root @ t == pytest.approx(mass * (length**2 / 3 + h**2 / 12), rel=1e-9)
-    assert b @ about_root @ b == pytest.approx(mass * (chord**2 + h**2) / 12, rel=1e-9)
+    # measured 2.2e-16, 2.2e-16 and 6.2e-15 relative (rounding)
+    assert about_root[2, 2] == pytest.approx(mass * (length**2 / 3 + chord**2 / 12), rel=1e-13)
+    assert t @ about_root @ t == pytest.approx(mass * (length**2 / 3 + h**2 / 12), rel=1e-13)
+    assert b @ about_root @ b == pytest.approx(mass * (chord**2 + h**2) / 12, rel=1e-13)
 
 
 def test_preset_masses_and_quoted_inertia():

@@ -4,7 +4,8 @@
 presets moved from Python code to ``boomsim/data/presets/*.toml`` (regression pins of the old
 code): each preset through the old ``--preset`` path (every paper-model key written out) for both
 models, and the known returning 6-DOF throws. The new path sets only ``boomerang.preset`` and
-derives the rest; the summaries must be equal to the last bit.
+derives the rest; when the presets moved, the summaries were equal to the last bit (on the
+machine that recorded them).
 
 The paper-model entries are still the old code's numbers. The 6-DOF entries (``|bet``) were equal
 to the last bit when the presets moved, and were re-recorded once afterwards, when issue 14
@@ -15,8 +16,9 @@ keep flying as they do now. They were re-recorded once more when the inertia inv
 release attitude stopped calling BLAS (docs/testing.md), and once more when each arm's lifting
 line became an induced angle on the tables' lift (``model.induced_angle``, docs/bet.md).
 
-The flights are compared with the per-flight tolerances of ``tests/_pins.py`` (measured by
-``scripts/measure_pin_sensitivity.py``), so that the pins hold on any machine. Re-record the
+Here the flights are compared with the per-flight tolerances of ``tests/_pins.py`` (measured by
+``scripts/measure_pin_sensitivity.py``), not to the last bit, so that the pins hold on any
+machine. Re-record the
 6-DOF entries after an intended physics change with
 ``PYTHONPATH=tests .venv/bin/python tests/models/bet/test_preset_files.py``.
 """

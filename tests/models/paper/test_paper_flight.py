@@ -32,7 +32,8 @@ def test_trim_values_of_the_notes():
 
 
 def test_trimmed_flight_without_pitching_moment_is_the_analytic_circle():
-    """At rtol 1e-8 the path is the circle to 1e-7; at the default 1e-6 to 1e-4 m."""
+    """At rtol 1e-8 the path is the circle to 1e-7; at the default 1e-6 to 1e-4 m. The bounds
+    sit 2–8 times above the errors measured at rtol 1e-8 (in the comments)."""
     default = fly(CIRCLE)
     r0 = default.config.throw.speed_mps**2 / (
         default.config.air.gravity_mps2 * math.tan(default.config.throw.theta_rad)
@@ -49,10 +50,11 @@ def test_trimmed_flight_without_pitching_moment_is_the_analytic_circle():
     dist_from_centre = np.hypot(s["x_m"], s["y_m"] - radius)
     np.testing.assert_allclose(dist_from_centre, radius, rtol=1e-7)
     summary = flight.summary()
-    assert summary["miss_distance_m"] < 1e-5
-    assert summary["flight_time_s"] == pytest.approx(2 * math.pi * radius / 20.0, rel=1e-6)
+    assert summary["miss_distance_m"] < 1e-7  # measured 2.4e-8 m
+    # measured 5.7e-9 and 3.8e-10 relative
+    assert summary["flight_time_s"] == pytest.approx(2 * math.pi * radius / 20.0, rel=3e-8)
     assert summary["max_misalignment_deg"] < 1e-6
-    assert summary["y_max_m"] == pytest.approx(2 * radius, rel=1e-6)
+    assert summary["y_max_m"] == pytest.approx(2 * radius, rel=3e-9)
 
 
 def test_untrimmed_launch_reports_and_warns_about_misalignment():
@@ -134,8 +136,11 @@ def test_left_handed_throw_is_the_mirror_image(heading):
 def test_heading_rotates_the_throw_but_not_the_throw_frame_summary():
     a = fly().summary()
     b = fly({"throw.heading_deg": 40.0}).summary()
-    for key in ("flight_time_s", "miss_distance_m", "x_max_m", "y_max_m", "theta_return_deg"):
-        assert b[key] == pytest.approx(a[key], rel=1e-6, abs=1e-6)
+    # measured at most 3.1e-11 (s and m) and 4.2e-7° (the layover at the return, where θ moves
+    # fastest): a rotation of the frame only, the integrator's steps differ in their last bits
+    for key in ("flight_time_s", "miss_distance_m", "x_max_m", "y_max_m"):
+        assert b[key] == pytest.approx(a[key], rel=0, abs=1e-9)
+    assert b["theta_return_deg"] == pytest.approx(a["theta_return_deg"], rel=0, abs=2e-6)
 
 
 def test_tolerance_refinement_converges():
@@ -149,7 +154,7 @@ def test_tolerance_refinement_converges():
             + abs(s["theta_return_deg"] - ref["theta_return_deg"])
         )
     assert errors[2] < errors[1] < errors[0]
-    assert errors[2] < 1e-6
+    assert errors[2] < 3e-8  # measured 4.9e-5, 2.4e-6, 6.6e-9
 
 
 def test_default_tolerance_is_far_below_what_a_throw_can_resolve():
