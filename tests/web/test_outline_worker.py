@@ -39,10 +39,12 @@ def test_use_bombs_are_refused_and_leave_the_server_free(make_client):
 
 
 def test_an_import_past_its_time_budget_is_killed_and_frees_its_slot(make_client):
-    client = make_client(max_concurrent=1, outline_timeout_s=0.5)
+    # the disc's import takes 2.7 s on the 2-core host: a budget 27 times shorter, so that a
+    # faster machine still runs past it (0.5 s left a margin of 5)
+    client = make_client(max_concurrent=1, outline_timeout_s=0.1)
     response = client.post("/api/outline?filename=disc.csv", content=SLOW_CSV)
     assert response.status_code == 504, response.text
-    assert "within 0.5 s" in _msg(response) and "outline_timeout_s" in _msg(response)
+    assert "within 0.1 s" in _msg(response) and "outline_timeout_s" in _msg(response)
     assert not _worker._live  # killed, not left running
     again = client.post("/api/outline?filename=disc.csv", content=SLOW_CSV)
     assert again.status_code == 504  # the slot came back: not a 429
