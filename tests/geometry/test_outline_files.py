@@ -31,6 +31,64 @@ def test_units_and_scale():
     assert mm2.area == pytest.approx(4 * 0.012, rel=1e-9)
 
 
+@pytest.mark.parametrize(
+    ("units", "factor"), [("mm", 1.0), ("cm", 10.0), ("px", 0.0254 / 96 / 1e-3)]
+)
+def test_units_name_the_drawings_own_unit_on_a_sheet_with_a_physical_size(units, factor):
+    """A drawing made in millimetres on a sheet sized in millimetres (``width="400mm"``,
+    ``viewBox="0 0 400 400"``): ``units`` says what one of its numbers is, so mm reads it at its
+    size, cm ten times larger. It had scaled the CSS pixels that svgelements resolves the sheet
+    to, 3.78 times too large (a new user's trial). Oracle: the rectangle's 300 × 40 numbers."""
+    shape = parse_outline(svg(RECT), "svg", units=units)
+    assert shape.area == pytest.approx(0.300 * 0.040 * factor**2, rel=1e-12)
+    assert shape.bounds == pytest.approx(
+        tuple(factor * v for v in (0.010, -0.050, 0.310, -0.010)), rel=1e-12
+    )
+
+
+def test_units_on_a_sheet_with_an_offset_and_unequal_scales():
+    """The root's viewBox offset and a stretched sheet (``preserveAspectRatio="none"``) are
+    undone too: the numbers of the paths, in millimetres."""
+    doc = (
+        '<svg xmlns="http://www.w3.org/2000/svg" width="800mm" height="200mm" '
+        f'viewBox="5 5 400 400" preserveAspectRatio="none">{RECT}</svg>'
+    ).encode()
+    shape = parse_outline(doc, "svg", units="mm")
+    assert shape.bounds == pytest.approx((0.010, -0.050, 0.310, -0.010), rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    "transform",
+    ["rotate(30 150 150)", "matrix(0.866 0.5 -0.5 0.866 95.1 -54.9)", "skewX(10)"],
+)
+@pytest.mark.parametrize(
+    ("hole", "as_path"),
+    [
+        ('<circle cx="100" cy="30" r="5"/>', "M 95 30 A 5 5 0 1 0 105 30 A 5 5 0 1 0 95 30 Z"),
+        ('<rect x="95" y="25" width="10" height="10"/>', "M 95 25 H 105 V 35 H 95 Z"),
+        (
+            '<ellipse cx="100" cy="30" rx="6" ry="4"/>',
+            "M 94 30 A 6 4 0 1 0 106 30 A 6 4 0 1 0 94 30 Z",
+        ),
+    ],
+)
+def test_a_shape_in_a_transformed_group_is_read_where_the_group_puts_it(transform, hole, as_path):
+    """A <circle>, <rect> or <ellipse> under a rotation or a matrix kept its transform through
+    svgelements' reify and was read untransformed, outside the outline ("2 shapes that are not
+    one piece", a new user's trial). Oracle: the same hole written as a <path> of arcs in the
+    same group, which svgelements reifies: the hole's centre where the path's is, its area that
+    of the path's (the two are flattened from different arcs: 2e-5 of the whole plate)."""
+    from shapely.geometry import Polygon
+
+    group = f'<g transform="{transform}">{RECT}{{}}</g>'
+    shape = parse_outline(svg(group.format(hole)), "svg")
+    reference = parse_outline(svg(group.format(f'<path d="{as_path}"/>')), "svg")
+    assert len(shape.interiors) == len(reference.interiors) == 1
+    assert shape.area == pytest.approx(reference.area, rel=5e-5)
+    centre, expected = (Polygon(p.interiors[0]).centroid for p in (shape, reference))
+    assert centre.distance(expected) < 1e-9  # m
+
+
 def test_svg_hole_is_cut_out():
     hole = '<path d="M 100 20 L 150 20 L 150 40 L 100 40 Z"/>'
     shape = parse_outline(svg(RECT + hole), "svg")
@@ -113,7 +171,7 @@ def test_oversized_and_unknown_files_are_refused(tmp_path):
         load_outline(tmp_path / "missing.svg")
 
 
-@pytest.mark.parametrize(("units", "span"), [("m", "1637 m"), ("in", "41.58 m")])
+@pytest.mark.parametrize(("units", "span"), [("m", "433.2 m"), ("in", "11 m")])
 def test_implausible_span_is_refused(units, span):
     polygon = load_outline(EXAMPLE_SVG, units=units)
     with pytest.raises(OutlineError, match=f"span = {span}.*0.05–2 m"):

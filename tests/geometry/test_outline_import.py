@@ -102,7 +102,8 @@ def test_cli_from_outline_error_writes_nothing(tmp_path):
         app, ["planform", "from-outline", str(EXAMPLE_SVG), "--out", str(out), "--units", "m"]
     )
     assert result.exit_code == 2
-    assert "span = 1637 m" in result.output and "Traceback" not in result.output
+    # the drawing's 433.2 mm read as metres
+    assert "span = 433.2 m" in result.output and "Traceback" not in result.output
     assert list(tmp_path.iterdir()) == []
     bad = tmp_path / "x.svg"
     bad.write_text('<svg xmlns="http://www.w3.org/2000/svg"><path d="M0 0 L9 0 L9 9"/></svg>')

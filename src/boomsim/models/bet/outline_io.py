@@ -21,7 +21,9 @@ work it bounds:
 Units: the outline's numbers are turned into metres by ``units`` (one drawing unit) and then
 multiplied by ``scale`` (a template printed at 50 % is read with ``scale=2``). Defaults: SVG in
 the file's own physical size (svgelements resolves ``width``/``height``/``viewBox`` to CSS pixels
-of 1/96 inch); DXF from its ``$INSUNITS`` header (millimetres when unset); CSV in millimetres.
+of 1/96 inch; with ``units`` given, one drawing unit is one unit of the root's coordinate
+system, the numbers of the paths); DXF from its ``$INSUNITS`` header (millimetres when unset);
+CSV in millimetres.
 The drawing is the boomerang **seen from its top** (the rounded side toward the viewer); SVG's
 ``y`` axis points down and is flipped so that ``y`` points up.
 """
@@ -209,8 +211,17 @@ def _check_svg_size(data: bytes) -> None:
             )
 
 
-def _svg_rings(data: bytes, metres) -> tuple[list[np.ndarray], list[str], str]:
-    """Closed rings [px, y down] and the open subpaths' descriptions of an SVG."""
+def _svg_rings(
+    data: bytes, metres, user_units: bool = False
+) -> tuple[list[np.ndarray], list[str], str]:
+    """Closed rings [px, y down] and the open subpaths' descriptions of an SVG.
+
+    With ``user_units`` the rings are in the drawing's own units (the numbers of its paths, in the
+    root's coordinate system, before its ``width``/``height``/``viewBox`` size it), which
+    ``{units}`` names: a file drawn in millimetres on a sheet sized in millimetres
+    (``width="382.1mm" viewBox="0 0 382.1 290.5"``) read with ``units="mm"`` is read at its size,
+    not 3.78 times larger (a new user's trial).
+    """
     import svgelements as se
 
     if b"\x00" in data[:4096]:
@@ -222,7 +233,7 @@ def _svg_rings(data: bytes, metres) -> tuple[list[np.ndarray], list[str], str]:
     _check_svg_size(data)
     vertices = _Vertices()
     try:
-        doc = se.SVG.parse(io.BytesIO(data), reify=True)
+        doc = se.SVG.parse(io.BytesIO(data), reify=False)  # each transform applied below
     except Exception as exc:  # svgelements raises ElementTree's ParseError and others
         raise OutlineError(f"SVG: cannot be parsed ({type(exc).__name__}: {exc})") from None
     rings: list[np.ndarray] = []
@@ -232,7 +243,7 @@ def _svg_rings(data: bytes, metres) -> tuple[list[np.ndarray], list[str], str]:
         if not isinstance(element, se.Shape) or isinstance(element, se.SVG):
             continue
         n_shapes += 1
-        for sub in se.Path(element).as_subpaths():
+        for sub in _transformed(se, element).as_subpaths():
             ring, closed = _svg_subpath(se, se.Path(sub), vertices)
             if len(ring) < 3:
                 continue
@@ -242,7 +253,34 @@ def _svg_rings(data: bytes, metres) -> tuple[list[np.ndarray], list[str], str]:
                 open_paths.append(f"{getattr(element, 'id', None) or type(element).__name__}")
     if n_shapes == 0:
         raise OutlineError("SVG: no path or shape in the file")
+    if user_units and doc.viewbox_transform:  # px -> the root's user units
+        m = se.Matrix(doc.viewbox_transform)
+        inverse = np.linalg.inv(np.array([[m.a, m.c, m.e], [m.b, m.d, m.f], [0.0, 0.0, 1.0]]))
+        rings = [ring @ inverse[:2, :2].T + inverse[:2, 2] for ring in rings]
     return rings, open_paths, "px"
+
+
+def _transformed(se, element):
+    """The element as a path in px with its transform applied.
+
+    svgelements' own reify left a ``<circle>``, ``<rect>`` or ``<ellipse>`` under a rotation or a
+    matrix with its transform, which the subpaths then dropped (a new user's trial: the hole read
+    outside the outline), and it maps elliptical arcs through a skew or an unequal scale wrongly
+    (a circle's area 1.5 % off under ``skewX(10)``, or a self-intersecting ring). So the arcs are
+    first made cubic Béziers (which an affine map keeps exactly) wherever the transform is not a
+    rotation, reflection and uniform scale, and the transform is then applied to the path.
+    """
+    path = se.Path(element)
+    m = path.transform
+    similar = math.isclose(m.a, m.d, abs_tol=1e-12 * (abs(m.a) + abs(m.b))) and math.isclose(
+        m.b, -m.c, abs_tol=1e-12 * (abs(m.a) + abs(m.b))
+    )
+    mirrored = math.isclose(m.a, -m.d, abs_tol=1e-12 * (abs(m.a) + abs(m.b))) and math.isclose(
+        m.b, m.c, abs_tol=1e-12 * (abs(m.a) + abs(m.b))
+    )
+    if not (similar or mirrored) and any(isinstance(seg, se.Arc) for seg in path):
+        path.approximate_arcs_with_cubics()
+    return abs(path)
 
 
 def _svg_subpath(se, path, vertices: _Vertices) -> tuple[np.ndarray, bool]:
@@ -483,7 +521,10 @@ def parse_outline(data: bytes, kind: str, *, units: str | None = None, scale: fl
     def metres(default_units: str) -> float:  # one drawing unit, scaled [m]
         return UNITS_M[units or default_units] * float(scale)
 
-    rings, open_paths, default_units = readers[kind](data, metres)
+    if kind == "svg":  # a unit given names the drawing's own unit, not a CSS pixel
+        rings, open_paths, default_units = _svg_rings(data, metres, user_units=units is not None)
+    else:
+        rings, open_paths, default_units = readers[kind](data, metres)
     factor = metres(default_units)
     # before GEOS sees them (its validity test overflows past about 1e154) and before the
     # units and scale can overflow them (1e308 × 1e6 would be an infinite polygon)
