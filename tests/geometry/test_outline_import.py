@@ -179,3 +179,31 @@ def test_presets_show_known_throw_writes_a_file_that_flies_the_known_return(name
     refused = runner.invoke(app, ["presets", "--show", "triblader-52g", "--known-throw"])
     assert refused.exit_code == 2 and refused.stdout == ""  # nothing half-written
     assert "no known returning 6-DOF throw" in refused.output
+
+
+@pytest.mark.parametrize("hole_radius", [0.004, 0.008, 0.012])
+def test_a_hole_at_the_hub_moves_no_arm(hole_radius):
+    """A lightening hole at the hub had bent the medial axis: a symmetric tri-blader with an
+    8 mm centre hole got arms of 192/235/235 mm at 0/126/234° and its hub 28 mm off (a new
+    user's trial). Oracle: the same outline without the hole (its arms) and the plate's
+    symmetry (the centre of mass at the hub); the hole still counts in the mass properties
+    (the polygon moments of the outline with the hole, ``plate_properties``)."""
+    from _outline_shapes import tri_blader
+    from shapely.geometry import Point
+    from shapely.ops import unary_union
+
+    solid = unary_union([tri_blader(0.2, 0.04), Point(0, 0).buffer(0.035)])
+    holed = solid.difference(Point(0, 0).buffer(hole_radius))
+    plain = outline_boomerang(solid, mass_kg=0.09)
+    found = outline_boomerang(holed, mass_kg=0.09)
+    for a, b in zip(plain.arms.arms, found.arms.arms, strict=True):
+        assert b.length_m == pytest.approx(a.length_m, abs=1e-9)
+        assert b.azimuth_deg == pytest.approx(a.azimuth_deg, abs=1e-9)
+        assert b.root_chord_m == pytest.approx(a.root_chord_m, abs=1e-9)
+    assert found.arms.hub_m == pytest.approx((0.0, 0.0), abs=1e-9)
+    com = found.config["boomerang"]["com_m"]
+    assert np.hypot(*com) < 1e-6 * 0.2
+    exact = plate_properties(holed, 0.005, mass_kg=0.09)
+    assert found.plate.inertia_kgm2[2][2] == pytest.approx(exact.inertia_kgm2[2][2], rel=1e-12)
+    # the same mass with the centre cut out lies farther out on average: a larger I_z
+    assert found.plate.inertia_kgm2[2][2] > plain.plate.inertia_kgm2[2][2]

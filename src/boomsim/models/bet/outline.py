@@ -3,7 +3,10 @@
 The outline is a shapely Polygon in metres, seen from the top (``+z`` toward the viewer), of the
 **right-handed** boomerang (a left-handed one is given as its mirror image, ``y → −y``).
 
-1. **Medial axis.** The boundary is sampled every ``span/400``; the Voronoi edges of the samples
+Holes are filled first: they count in the plate's mass properties (``from_outline``), not in
+the arms.
+
+1. **Medial axis.** The outside boundary is sampled every ``span/400``; the Voronoi edges of the samples
    that lie inside the shape approximate its medial axis (shapely's ``voronoi_diagram``). The
    short side branches that run into convex corners are pruned: a leaf branch shorter than
    ``2.5×`` the inscribed radius where it joins the rest is removed, round after round, while
@@ -341,6 +344,10 @@ def find_arms(polygon) -> OutlineArms:
     """
     import shapely
 
+    # the arms are the outside's: a hole (a lightening hole at the hub) counts in the plate's
+    # mass properties, not in the centreline, which it had bent (a hub 28 mm off on a
+    # tri-blader with an 8 mm centre hole, a new user's trial), nor in the chords
+    polygon = shapely.Polygon(polygon.exterior)
     span = span_of(polygon)
     nodes, adjacency = _skeleton(polygon, span)
     radius = shapely.distance(polygon.boundary, shapely.points(nodes))
