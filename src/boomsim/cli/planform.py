@@ -20,6 +20,7 @@ from boomsim.cli._common import (
     out,
     print_json,
     user_errors,
+    warn,
     wrote,
 )
 
@@ -222,10 +223,14 @@ def show_command(
     ] = False,
 ) -> None:
     """Look at a planform: drawing (--out) and mass properties (table or --json)."""
+    from boomsim.geometry.elements import arm_layout_faults
+    from boomsim.models.bet.model import planform_of
     from boomsim.models.bet.report import planform_report
 
     config = build_config(config_path, None, sets, preset)
     report = planform_report(config)
+    for fault in arm_layout_faults(planform_of(config)):
+        warn(fault)
     if out_path is not None:
         from boomsim.plotting.planform import save_planform_plot
 

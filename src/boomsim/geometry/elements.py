@@ -8,6 +8,7 @@ element-wise rectangular plates. Frames: ``docs/conventions.md``.
 from __future__ import annotations
 
 import functools
+import itertools
 import math
 from dataclasses import dataclass, replace
 
@@ -290,3 +291,63 @@ def _cached_geometry(
         tip_radius_m=tip_radius,
         spin_sign=-1.0 if planform.handedness == "left" else 1.0,
     )
+
+
+#: Overlap of two arms, as a share of the smaller one's area, past which the layout is said
+#: to count plate twice (arms that meet at a hub overlap by a few per cent near their roots).
+ARM_OVERLAP_SHARE = 0.25
+
+
+@functools.lru_cache(maxsize=64)
+def arm_layout_faults(planform: Planform) -> tuple[str, ...]:
+    """What is wrong with how a planform's arms lie, as sentences (empty when nothing is).
+
+    * arms that do not make one piece of plate (an arm moved off the others by its
+      ``root_offset_m``): each flies, and a template cannot be cut;
+    * two arms that overlap over more than :data:`ARM_OVERLAP_SHARE` of the smaller one (two
+      arms at one azimuth): the overlap counts twice in the lift, and in the mass properties
+      unless they are given.
+
+    The arms' shapes are their strips seen from the top (flattened: coning and pitch left out).
+    Found by a new user's trial: such layouts flew without a word, and only ``planform export``
+    refused them.
+    """
+    from shapely.geometry import Polygon
+    from shapely.ops import unary_union
+
+    g = _cached_geometry(planform, 20, "midpoint", None)
+    shapes = []
+    for index in range(planform.n_arms):
+        sel = g.arm == index
+        r, t, c = g.r_b[sel, :2], g.t_b[sel, :2], g.chord[sel, None]
+        d = np.cross(g.t_b[sel], g.nrm_b[sel])[:, :2] * (0.5 * g.dr[sel, None])
+        lead = np.vstack(
+            [r[0] + 0.5 * c[0] * t[0] - d[0], r + 0.5 * c * t, r[-1] + 0.5 * c[-1] * t[-1] + d[-1]]
+        )
+        trail = np.vstack(
+            [r[0] - 0.5 * c[0] * t[0] - d[0], r - 0.5 * c * t, r[-1] - 0.5 * c[-1] * t[-1] + d[-1]]
+        )
+        shape = Polygon(np.vstack([lead, trail[::-1]]))
+        shapes.append(shape if shape.is_valid else shape.buffer(0))
+    faults = []
+    for i, j in itertools.combinations(range(len(shapes)), 2):
+        share = shapes[i].intersection(shapes[j]).area / min(shapes[i].area, shapes[j].area)
+        if share > ARM_OVERLAP_SHARE:
+            faults.append(
+                f"boomerang.arms[{i}] and boomerang.arms[{j}] overlap over {share:.0%} of the "
+                "smaller one: the overlap counts twice in the lift (and in the mass properties "
+                "unless they are given); give the arms different azimuth_deg or root_offset_m"
+            )
+    pieces = unary_union(shapes)
+    if pieces.geom_type != "Polygon":
+        parts = list(pieces.geoms)
+        main = max(parts, key=lambda p: p.area)
+        apart = [k for k, s in enumerate(shapes) if s.distance(main) > 0.0]
+        gap = min(shapes[k].distance(main) for k in apart)
+        names = ", ".join(f"boomerang.arms[{k}]" for k in apart)
+        faults.append(
+            f"the arms do not make one piece of plate: {names} "
+            f"{'lies' if len(apart) == 1 else 'lie'} {gap * 1000:.3g} mm from the others (move "
+            "root_offset_m so that they meet; planform export refuses such a layout)"
+        )
+    return tuple(faults)

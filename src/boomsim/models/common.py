@@ -138,6 +138,11 @@ class IgnoredInputWarning(UserWarning):
     """A config value the flight's model has no use for was set."""
 
 
+class PlanformWarning(UserWarning):
+    """The arms lie in a way no boomerang is cut (apart, or on top of each other); flown as
+    given."""
+
+
 def unflown_section(config: Config) -> str | None:
     """The warning for a ``section.name`` or ``section.source`` that ``section.mode =
     "constants"`` leaves unflown (both models fly the linear constants then), else None."""

@@ -31,7 +31,7 @@ import numpy as np
 
 from boomsim.config import Config, ConfigError
 from boomsim.flight import Flight
-from boomsim.geometry.elements import MassProperties, discretize
+from boomsim.geometry.elements import MassProperties, arm_layout_faults, discretize
 from boomsim.geometry.planform import Arm, Planform
 from boomsim.models import common
 from boomsim.models.bet import dynamics as dyn
@@ -316,6 +316,20 @@ def _series_numpy(
     }
 
 
+#: The arms' layout faults of the last few ``boomerang`` nodes, by identity (a study's throws
+#: share one node: the shapes are unioned once).
+_FAULTS_CACHE = _IdentityCache(_GEOMETRY_CACHE_SIZE)
+
+
+def _layout_faults(config: Config) -> tuple[str, ...]:
+    """:func:`~boomsim.geometry.elements.arm_layout_faults` of the config's planform."""
+    return _FAULTS_CACHE.get(
+        (id(config.boomerang),),
+        (config.boomerang,),
+        lambda: arm_layout_faults(planform_of(config)),
+    )
+
+
 def _ignored_inputs(config: Config) -> list[str]:
     """Warnings for keys this config sets that its 6-DOF flight does not use."""
     model = config.model
@@ -337,6 +351,9 @@ def simulate_bet(config: Config) -> Flight:
     ignored = _ignored_inputs(config)
     for text in ignored:
         warnings.warn(text, common.IgnoredInputWarning, stacklevel=3)
+    faults = _layout_faults(config)
+    for text in faults:
+        warnings.warn(text, common.PlanformWarning, stacklevel=3)
     params, geometry, cl0 = _params(config)
     y0 = dyn.with_separation(params, _initial_state(config))
     solver = config.solver
@@ -364,7 +381,7 @@ def simulate_bet(config: Config) -> Flight:
         cl0_plus_used=cl0,
         nfev=sol.nfev,
         state_columns=STATE_COLUMNS,
-        warnings=ignored,
+        warnings=(*ignored, *faults),
     )
 
 

@@ -6,11 +6,11 @@ The outline is a shapely Polygon in metres, seen from the top (``+z`` toward the
 Holes are filled first: they count in the plate's mass properties (``from_outline``), not in
 the arms.
 
-1. **Medial axis.** The outside boundary is sampled every ``span/400``; the Voronoi edges of the samples
-   that lie inside the shape approximate its medial axis (shapely's ``voronoi_diagram``). The
-   short side branches that run into convex corners are pruned: a leaf branch shorter than
-   ``2.5×`` the inscribed radius where it joins the rest is removed, round after round, while
-   each junction keeps one branch.
+1. **Medial axis.** The outside boundary is sampled every ``span/400``; the Voronoi edges of the
+   samples that lie inside the shape approximate its medial axis (shapely's
+   ``voronoi_diagram``). The short side branches that run into convex corners are pruned: a
+   leaf branch shorter than ``2.5×`` the inscribed radius where it joins the rest is removed,
+   round after round, while each junction keeps one branch.
 2. **Hub.** The leaves of the pruned axis are the arm tips. Three or more: the hub is the
    junction with the largest inscribed circle. Two (a two-blader): the hub is the elbow, the
    point of the axis path farthest from the tip-to-tip line, or the path's middle when the path
