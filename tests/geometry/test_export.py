@@ -272,3 +272,45 @@ def test_the_example_sheet_names_its_size(tmp_path):
     width = float(re.search(r'width="([\d.]+)mm"', text).group(1))
     height = float(re.search(r'height="([\d.]+)mm"', text).group(1))
     assert f"sheet {width:.0f} × {height:.0f} mm: 4 A4 sheets, tiled" in text
+
+
+@pytest.mark.parametrize("preset", [None, "sport-triblader", "sport-twoblader", "triblader-98g"])
+def test_edge_marks_lie_on_the_plate_beside_their_edges(preset):
+    """The edge marks ran past the cut line (13 mm past a rounded tip, into the other arm's
+    plate: a new user's trial). Oracle: shapely's geometry of the sheet's outline: every mark
+    lies inside the cut line, parallel to its arm's model edge at ``MARK_INSET_M`` toward the
+    arm's middle, and the marks still run most of each edge."""
+    from shapely.geometry import LineString, Point
+
+    import boomsim
+    from boomsim.models.bet.report import planform_report
+    from boomsim.models.bet.template import MARK_INSET_M, _outline_polygon, cutting_template
+
+    config = (
+        boomsim.load_config(EXAMPLE)
+        if preset is None
+        else boomsim.override(boomsim.default_config(), {"boomerang.preset": preset})
+    )
+    report = planform_report(config)
+    template = cutting_template(report, 0.005)
+    plate = _outline_polygon(report)
+    inset_mm = MARK_INSET_M * 1000.0
+    for arm_index, arm in enumerate(report["arms"]):
+        for kind in ("leading", "trailing"):
+            marks = [m for m in template.edges if m.label == f"{arm_index + 1} {kind}"]
+            assert marks, (arm_index, kind)
+            xy = np.asarray(arm[f"{kind}_edge_m"]) * 1000.0
+            edge = LineString(xy)
+            d = xy[-1] - xy[0]
+            n = np.array([-d[1], d[0]])
+            middle = 0.5 * (np.asarray(arm["root_m"]) + np.asarray(arm["tip_m"])) * 1000.0
+            side = np.sign(n @ (middle - xy[0]))
+            for mark in marks:
+                line = LineString([mark.start_mm, mark.end_mm])
+                assert line.within(Polygon(np.asarray(plate.exterior.coords) * 1000.0))
+                for end in (mark.start_mm, mark.end_mm):  # parallel, at the inset, inward
+                    # (the strips' edge points are straight to 1.3e-6 mm)
+                    assert edge.distance(Point(end)) == pytest.approx(inset_mm, abs=1e-5)
+                    assert np.sign(n @ (np.asarray(end) - xy[0])) == side
+            covered = sum(np.hypot(*np.subtract(m.end_mm, m.start_mm)) for m in marks)
+            assert covered > 0.6 * edge.length, (arm_index, kind, covered, edge.length)

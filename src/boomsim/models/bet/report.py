@@ -86,16 +86,18 @@ LEAD_PAST_OUTLINE = 0.05
 LEAD_PIECE_MIN = 0.5
 
 
-def _on_outline(arm: dict[str, Any], outline) -> list:
-    """The parts of ``arm``'s leading edge within :data:`LEAD_PAST_OUTLINE` root chords of the
-    drawn ``outline``'s edge (shapely polygon), none shorter than :data:`LEAD_PIECE_MIN` root
-    chords: the model's straight edge would run on past a rounded tip's drawing, and from the
-    reference point through a hub or the other arm's root. Where those parts are less than half
-    the edge, the arm does not follow the outline, and the whole edge is drawn."""
+def _on_outline(arm: dict[str, Any], outline, kind: str = "leading") -> list:
+    """The parts of ``arm``'s leading (or trailing) edge within :data:`LEAD_PAST_OUTLINE` root
+    chords of the drawn ``outline``'s edge (shapely polygon), none shorter than
+    :data:`LEAD_PIECE_MIN` root chords: the model's straight edge would run on past a rounded
+    tip's drawing, and from the reference point through a hub or the other arm's root. Where
+    those parts are less than half the edge, the arm does not follow the outline, and the whole
+    edge is drawn."""
     from shapely.geometry import LineString
 
     chord = arm["root_chord_m"]
-    edge = LineString(arm["leading_edge_m"])
+    whole = arm[f"{kind}_edge_m"]
+    edge = LineString(whole)
     inside = edge.intersection(outline.boundary.buffer(LEAD_PAST_OUTLINE * chord))
     parts = [
         p
@@ -105,7 +107,7 @@ def _on_outline(arm: dict[str, Any], outline) -> list:
     if sum(p.length for p in parts) < 0.5 * edge.length:
         # the arms do not follow the outline (arms edited after an outline was drawn): the
         # model's whole edge, so that the drawing shows the mismatch instead of hiding the edge
-        return [arm["leading_edge_m"]]
+        return [whole]
     return [_xy(np.array(p.coords), mirror=False) for p in parts]  # (already mirrored)
 
 
@@ -144,7 +146,8 @@ def planform_report(boomerang: dict[str, Any] | Config) -> dict[str, Any]:
         ``mass_kg`` [kg], ``area_m2`` [m²], ``com_m`` ``[x, y]`` [m], ``inertia_kgm2`` (3×3 about
         the centre of mass, body axes) [kg m²], ``span_m`` [m], ``arms`` (each arm's keys plus
         ``root_m``, ``tip_m``, ``leading_edge_m``, ``trailing_edge_m``, ``strips_m``, and with
-        an outline ``leading_edge_drawn_m``: the parts of the leading edge on it), and
+        an outline ``leading_edge_drawn_m`` and ``trailing_edge_drawn_m``: the parts of each
+        edge on it), and
         ``handedness``, ``outline_m`` (or None), ``mass_source`` ("given" or "strips"),
         ``description``, ``paper_model`` (the derived blades, radius, chord, pitch), ``masses``
         (each added mass's ``mass_kg``, ``position_m`` ``[x, y, z]`` and ``label``) and
@@ -181,7 +184,8 @@ def planform_report(boomerang: dict[str, Any] | Config) -> dict[str, Any]:
         outline = [_xy(np.array(ring), mirror) for ring in rings]
         drawn = Polygon(outline[0], outline[1:])
         for arm in arms:
-            arm["leading_edge_drawn_m"] = _on_outline(arm, drawn)
+            for kind in ("leading", "trailing"):
+                arm[f"{kind}_edge_drawn_m"] = _on_outline(arm, drawn, kind)
     else:
         corners = np.concatenate([np.array(a["strips_m"]).reshape(-1, 2) for a in arms])
         area = float(

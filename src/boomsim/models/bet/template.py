@@ -155,6 +155,37 @@ def _outline_polygon(report: dict[str, Any]):
     return orient(shape.simplify(1e-7), sign=1.0)  # the strips' collinear vertices dropped
 
 
+#: How far inside the cut line an edge's mark is drawn [m]: parallel to the model's straight
+#: edge, toward the arm's middle. On the edge itself a mark would lie on the cut line (or up to a
+#: few per cent of a chord outside it, where the straight edge leaves a rounded tip) and read as
+#: part of the outline (a new user's trial: marks 13 mm outside the cut line).
+MARK_INSET_M = 0.003
+
+
+def _on_the_plate(piece, polygon, arm: dict[str, Any]) -> list[tuple[tuple, tuple]]:
+    """The ends [mm] of the mark of the straight edge ``piece`` [m]: moved
+    :data:`MARK_INSET_M` toward the arm's reference line, its parts inside the plate (by a
+    tenth of that) kept where at least half a root chord long."""
+    from shapely import affinity
+    from shapely.geometry import LineString
+
+    xy = np.asarray(piece, dtype=float)
+    direction = xy[-1] - xy[0]
+    normal = np.array([-direction[1], direction[0]]) / max(float(np.hypot(*direction)), 1e-12)
+    root, tip = np.asarray(arm["root_m"], dtype=float), np.asarray(arm["tip_m"], dtype=float)
+    towards = 0.5 * (root + tip) - 0.5 * (xy[0] + xy[-1])
+    shift = MARK_INSET_M * (normal if float(normal @ towards) > 0.0 else -normal)
+    line = affinity.translate(LineString(xy), *shift)
+    inside = line.intersection(polygon.buffer(-0.1 * MARK_INSET_M))
+    ends = []
+    for part in getattr(inside, "geoms", [inside]):
+        if part.geom_type != "LineString" or part.length < 0.5 * arm["root_chord_m"]:
+            continue
+        mm = np.asarray(part.coords, dtype=float) * _MM
+        ends.append(((float(mm[0, 0]), float(mm[0, 1])), (float(mm[-1, 0]), float(mm[-1, 1]))))
+    return ends
+
+
 def _open(coords) -> np.ndarray:
     xy = np.asarray(coords, dtype=float)[:, :2]
     return xy[:-1] if len(xy) > 1 and np.array_equal(xy[0], xy[-1]) else xy
@@ -179,12 +210,11 @@ def cutting_template(report: dict[str, Any], thickness_m: float) -> Template:
     edges = []
     for i, arm in enumerate(report["arms"]):
         for kind in ("leading", "trailing"):
-            line = np.asarray(arm[f"{kind}_edge_m"], dtype=float) * _MM
-            start, end = (
-                (float(line[0, 0]), float(line[0, 1])),
-                (float(line[-1, 0]), float(line[-1, 1])),
-            )
-            edges.append(Mark(kind, f"{i + 1} {kind}", start, end))
+            # on an outline, the parts of the straight edge along it (planform_report): the
+            # whole edge ran past a rounded tip and into the other arm's plate
+            for piece in arm.get(f"{kind}_edge_drawn_m") or [arm[f"{kind}_edge_m"]]:
+                for start, end in _on_the_plate(piece, polygon, arm):
+                    edges.append(Mark(kind, f"{i + 1} {kind}", start, end))
     masses = tuple(
         (
             (float(m["position_m"][0] * _MM), float(m["position_m"][1] * _MM)),
