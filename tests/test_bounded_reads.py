@@ -158,3 +158,68 @@ def test_a_parquet_track_is_refused_by_its_metadata_before_it_is_decompressed(
     monkeypatch.setattr(pd, "read_parquet", refuse)
     with pytest.raises(TrackError, match=r"long\.parquet: 300,000 samples, at most 200,000"):
         load_track(path)
+
+
+def test_a_wide_parquet_track_is_refused_by_its_column_count_before_it_is_decoded(
+    tmp_path, monkeypatch
+):
+    # 2,000 zero columns of 190,000 rows: 2.5 MB of zstd pages that decoded to 3 GB (a
+    # hostile-input trial; the metadata's byte size counts the pages as encoded). Oracle: the
+    # column count the file's schema states, and that pandas is never asked to decode it.
+    import numpy as np
+    import pandas as pd
+
+    n = 1_000
+    columns = {f"c{i}": np.zeros(n) for i in range(65)}
+    frame = pd.DataFrame({"t_s": np.arange(n) * 1e-3, "x_m": np.zeros(n), "y_m": np.zeros(n),
+                          **columns})  # fmt: skip
+    path = tmp_path / "wide.parquet"
+    frame.to_parquet(path)
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("read_parquet was called")
+
+    monkeypatch.setattr(pd, "read_parquet", refuse)
+    with pytest.raises(TrackError, match=r"wide\.parquet: 68 columns, at most 64"):
+        load_track(path)
+
+
+def test_a_parquet_track_reads_only_its_own_columns_and_refuses_text_in_them(tmp_path):
+    # A text column outside the track's (a dictionary-encoded string of any length) is never
+    # read; a text column among them is refused by its schema type, before it is decoded.
+    import numpy as np
+    import pandas as pd
+
+    t = np.linspace(0.0, 2.0, 20)
+    good = pd.DataFrame({"t_s": t, "x_m": np.sin(t), "y_m": np.cos(t), "note": ["x" * 10_000] * 20})
+    path = tmp_path / "noted.parquet"
+    good.to_parquet(path)
+    track = load_track(path)
+    assert track.n_points == 20 and not track.has_z
+    np.testing.assert_array_equal(track.t_s, t)
+    bad = good.assign(t_s=[f"{v}" for v in t])
+    path = tmp_path / "text.parquet"
+    bad.to_parquet(path)
+    with pytest.raises(TrackError, match=r"text\.parquet: column t_s holds \w*string, not numbers"):
+        load_track(path)
+    missing = good.drop(columns="y_m")
+    path = tmp_path / "missing.parquet"
+    missing.to_parquet(path)
+    with pytest.raises(TrackError, match=r"missing column y_m .*found t_s, x_m, note"):
+        load_track(path)
+
+
+def test_a_long_csv_track_is_refused_by_its_line_count_before_it_is_parsed(tmp_path, monkeypatch):
+    # Ten million samples in 60 MB: pandas had parsed them all (951 MB) before the row cap said
+    # so (a hostile-input trial). Oracle: the lines written, and that pandas is never asked.
+    import pandas as pd
+
+    path = tmp_path / "long.csv"
+    path.write_text("t_s,x_m,y_m\n# a comment\n" + "0,0,0\n" * 200_001)
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("read_csv was called")
+
+    monkeypatch.setattr(pd, "read_csv", refuse)
+    with pytest.raises(TrackError, match=r"long\.csv: 200,001 samples, at most 200,000"):
+        load_track(path)

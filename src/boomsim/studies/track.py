@@ -36,6 +36,7 @@ __all__ = [
     "as_track",
     "check_fields",
     "load_track",
+    "sample_lines",
     "track_from_frame",
 ]
 
@@ -243,23 +244,55 @@ def track_from_frame(table: pd.DataFrame, source: str = "table") -> Track:
     return Track(t_s=t, positions_m=positions, sigma_m=sigma, source=source)
 
 
-def _check_parquet(data: io.BytesIO, name: str) -> None:
-    """Refuse, from its metadata alone, a Parquet file of too many rows or one that would grow
-    past :data:`MAX_TRACK_BYTES` × 4 once decompressed (a few bytes of run-length encoding can
-    stand for gigabytes of one repeated number)."""
+#: The columns a track is read from (:func:`track_from_frame`); a Parquet file's others are not
+#: read at all.
+TRACK_COLUMNS = ("t_s", *POSITION_COLUMNS, "sigma_m", *SIGMA_COLUMNS)
+
+
+def _read_parquet(data: io.BytesIO, name: str) -> pd.DataFrame:
+    """The track's columns of a Parquet file, refused from its metadata alone when they could
+    grow large once decoded.
+
+    A Parquet file's metadata sizes its pages as encoded: a few bytes of run-length or dictionary
+    encoding stand for gigabytes (a 2.5 MB file of 2,000 zero columns of 190,000 rows decoded to
+    3 GB, a hostile-input trial). So the file may hold at most :data:`MAX_FIELDS` columns and
+    :data:`MAX_POINTS` rows, only :data:`TRACK_COLUMNS` are read, and each must hold numbers (a
+    text column's values have no bound)."""
+    import pyarrow as pa
     import pyarrow.parquet as pq
 
-    meta = pq.ParquetFile(data).metadata
-    data.seek(0)
+    file = pq.ParquetFile(data)
+    meta, schema = file.metadata, file.schema_arrow
     if meta.num_rows > MAX_POINTS:
         raise TrackError(
             f"track {name}: {meta.num_rows:,} samples, at most {MAX_POINTS:,} (thin the track)"
         )
-    size = sum(meta.row_group(i).total_byte_size for i in range(meta.num_row_groups))
-    if size > 4 * MAX_TRACK_BYTES:
+    if len(schema.names) > MAX_FIELDS:
         raise TrackError(
-            f"track {name}: {size:,} bytes once decompressed, at most {4 * MAX_TRACK_BYTES:,}"
+            f"track {name}: {len(schema.names):,} columns, at most {MAX_FIELDS} (a track's "
+            "columns are t_s, x_m, y_m[, z_m] and their sigma_*)"
         )
+    wanted = [n for n in schema.names if str(n).strip() in TRACK_COLUMNS]
+    for column in wanted:
+        kind = schema.field(column).type
+        if not (pa.types.is_integer(kind) or pa.types.is_floating(kind)):
+            raise TrackError(
+                f"track {name}: column {column} holds {kind}, not numbers (a track's times and "
+                "positions are numbers)"
+            )
+    if not {"t_s", "x_m", "y_m"} <= {str(n).strip() for n in wanted}:
+        return pd.DataFrame(columns=schema.names)  # named as missing by track_from_frame
+    data.seek(0)
+    return pd.read_parquet(data, columns=wanted)
+
+
+def sample_lines(text: str | bytes) -> int:
+    """Samples of a CSV text as pandas reads it here: lines that are neither blank nor a ``#``
+    comment, less the header (counted before parsing, so that the work of refusing a long track
+    is bounded: pandas had grown to 951 MB on a 60 MB file of ten million samples)."""
+    hash_ = b"#" if isinstance(text, bytes) else "#"
+    lines = (line.strip() for line in text.splitlines())
+    return max(sum(1 for line in lines if line and not line.startswith(hash_)) - 1, 0)
 
 
 def check_fields(text: str | bytes, where: str) -> None:
@@ -296,10 +329,14 @@ def load_track(path: str | Path) -> Track:
     )
     try:
         if suffix == ".parquet":
-            _check_parquet(data, name)
-            table = pd.read_parquet(data)
+            table = _read_parquet(data, name)
         else:
             check_fields(data.getvalue(), f"track {name}")
+            n = sample_lines(data.getvalue())
+            if n > MAX_POINTS:  # as track_from_frame says it, before pandas parses them all
+                raise TrackError(
+                    f"track {name}: {n:,} samples, at most {MAX_POINTS:,} (thin the track)"
+                )
             # whole, not in chunks: a column of text in one chunk and numbers in another would be
             # a DtypeWarning (the size is bounded by MAX_TRACK_BYTES)
             table = pd.read_csv(data, comment="#", skipinitialspace=True, low_memory=False)

@@ -67,12 +67,12 @@ async def _request_data(request: Request, limits: FitLimits) -> dict[str, Any]:
 def _track(data: dict[str, Any], limits: FitLimits):
     import pandas as pd
 
-    from boomsim.studies.track import TrackError, check_fields, track_from_frame
+    from boomsim.studies.track import TrackError, check_fields, sample_lines, track_from_frame
 
     text = data.get("track_csv")
     if not isinstance(text, str) or not text.strip():
         raise ApiError.one(422, "track", "track_csv: give the track's CSV text (t_s,x_m,y_m[,z_m])")
-    _check_samples(_sample_lines(text), limits)  # before parsing: bounded work
+    _check_samples(sample_lines(text), limits)  # before parsing: bounded work
     try:
         check_fields(text, "track")
         table = pd.read_csv(io.StringIO(text), comment="#", skipinitialspace=True, low_memory=False)
@@ -85,13 +85,6 @@ def _track(data: dict[str, Any], limits: FitLimits):
     except Exception as exc:  # pandas' parser errors: one line, as JSON (never a class name)
         line = str(exc).splitlines()[0][:200] if str(exc).strip() else "unreadable"
         raise ApiError.one(422, "track", f"track: not a CSV table ({line})") from None
-
-
-def _sample_lines(text: str) -> int:
-    """Samples of a CSV text as pandas reads it here: lines that are neither blank nor a
-    ``#`` comment, less the header."""
-    lines = (line.strip() for line in text.splitlines())
-    return max(sum(1 for line in lines if line and not line.startswith("#")) - 1, 0)
 
 
 def _check_samples(n: int, limits: FitLimits) -> None:
