@@ -112,6 +112,11 @@ def test_the_limits_name_the_caps_and_the_objectives(client):
         ({"colour": 1}, "body.colour", "colour: unknown key"),
         ({"config": {"throw": {"speed_mps": -1}}}, "throw.speed_mps", "throw.speed_mps = -1"),
         ({"config": {"solver": {"max_time_s": 100}}}, "solver.max_time_s", "server's cap"),
+        # varied, the capped keys went past the caps (a hostile-input trial: 200 elements,
+        # 10 million steps, a server blocked for minutes)
+        ({"vary": {"model.elements_per_blade": [100, 200]}}, "vary", "not varied on this server"),
+        ({"vary": {"solver.max_steps": [5e6, 1e7]}}, "vary", "not varied on this server"),
+        ({"vary": {"solver.output_step_s": [2e-5, 3e-5]}}, "vary", "the boomerang, the throw"),
     ],
 )
 def test_bad_input_is_json_naming_the_problem(client, change, loc, words):

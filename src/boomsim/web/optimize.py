@@ -92,6 +92,10 @@ def _whole(data: dict[str, Any], key: str, default: int, low: int, high: int) ->
     return value
 
 
+#: The tables whose keys the page's optimisation does not vary (this server caps some of them).
+_NOT_VARIED = ("solver", "model")
+
+
 def _vary(value: Any, limits: OptimizeLimits) -> dict[str, tuple[float, float]]:
     shape = 'an object {KEY: [LO, HI]}, e.g. {"throw.spin_hz": [8, 14]}'
     if not isinstance(value, dict) or not value:
@@ -112,6 +116,15 @@ def _vary(value: Any, limits: OptimizeLimits) -> dict[str, tuple[float, float]]:
         if not ok:
             shown = f"vary[{short_repr(key)}] = {short_repr(bounds)}"
             raise ApiError.one(422, "vary", f"{shown}: need [LO, HI], two finite numbers")
+        if key.split(".")[0] in _NOT_VARIED:
+            # their caps (the flight's duration, steps, elements, samples) hold the config, not
+            # the designs the search draws: varied, they went past them (a hostile-input trial)
+            raise ApiError.one(
+                422,
+                "vary",
+                f"vary[{short_repr(key)}]: the solver's and the model's settings are not varied on "
+                "this server (vary the boomerang, the throw, the section or the air)",
+            )
         box[key] = (float(bounds[0]), float(bounds[1]))
     return box
 
