@@ -179,3 +179,23 @@ def test_implausible_span_is_refused(units, span):
     tiny = box(0, 0, 0.04, 0.004)
     with pytest.raises(OutlineError, match=r"span = 0\.0402 m"):
         outline_boomerang(tiny)
+
+
+@pytest.mark.parametrize(
+    ("document", "words"),
+    [
+        # svgelements took any root: it had failed later, on a missing method, as an internal
+        # error (a 500 on the page; a hostile-input trial)
+        (b'<html><path d="M10 10 L200 10 L200 50 L10 50 Z"/></html>', "the root element is <html>"),
+        (b'<g xmlns="http://www.w3.org/2000/svg"><path d="M10 10 L200 10 Z"/></g>', "is <g>, not"),
+        # svgelements' own exceptions had reached the user by their class names
+        (svg('<path transform="matrix(1 0 0 1 0)" d="M10 10 L200 10 L200 50 Z"/>'), "transforms"),
+        (svg('<path d="M0 0 A 10 10 0 7 9 100 100Z"/>'), "an arc's flags 0 or 1"),
+    ],
+)
+def test_an_svg_svgelements_cannot_read_is_named_in_words(document, words):
+    with pytest.raises(OutlineError) as caught:
+        parse_outline(document, "svg")
+    message = str(caught.value)
+    assert words in message
+    assert not any(name in message for name in ("Error", "SVGElement", "NoneType", "attribute"))

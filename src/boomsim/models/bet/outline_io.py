@@ -235,7 +235,10 @@ def _svg_rings(
     try:
         doc = se.SVG.parse(io.BytesIO(data), reify=False)  # each transform applied below
     except Exception as exc:  # svgelements raises ElementTree's ParseError and others
-        raise OutlineError(f"SVG: cannot be parsed ({type(exc).__name__}: {exc})") from None
+        raise OutlineError(f"SVG: cannot be parsed{_why(exc)}{_SVG_HINT}") from None
+    if not isinstance(doc, se.SVG):  # svgelements takes any root: <html>, a bare <g>
+        tag = getattr(doc, "values", {}).get("tag") or type(doc).__name__.lower()
+        raise OutlineError(f"SVG: the root element is <{str(tag)[:40]}>, not <svg>")
     rings: list[np.ndarray] = []
     open_paths: list[str] = []
     n_shapes = 0
@@ -243,14 +246,23 @@ def _svg_rings(
         if not isinstance(element, se.Shape) or isinstance(element, se.SVG):
             continue
         n_shapes += 1
-        for sub in _transformed(se, element).as_subpaths():
-            ring, closed = _svg_subpath(se, se.Path(sub), vertices)
+        name = getattr(element, "id", None) or type(element).__name__.lower()
+        try:
+            pieces = [_svg_subpath(se, se.Path(sub), vertices)
+                      for sub in _transformed(se, element).as_subpaths()]  # fmt: skip
+        except OutlineError:
+            raise
+        except Exception as exc:  # svgelements' arithmetic on odd numbers (a huge arc)
+            raise OutlineError(
+                f"SVG: <{str(name)[:40]}> cannot be read ({_why(exc)}){_SVG_HINT}"
+            ) from None
+        for ring, closed in pieces:
             if len(ring) < 3:
                 continue
             if closed:
                 rings.append(ring)
             else:
-                open_paths.append(f"{getattr(element, 'id', None) or type(element).__name__}")
+                open_paths.append(str(name))
     if n_shapes == 0:
         raise OutlineError("SVG: no path or shape in the file")
     if user_units and doc.viewbox_transform:  # px -> the root's user units
@@ -258,6 +270,24 @@ def _svg_rings(
         inverse = np.linalg.inv(np.array([[m.a, m.c, m.e], [m.b, m.d, m.f], [0.0, 0.0, 1.0]]))
         rings = [ring @ inverse[:2, :2].T + inverse[:2, 2] for ring in rings]
     return rings, open_paths, "px"
+
+
+_SVG_HINT = (
+    ": check its transforms (six numbers to a matrix, finite angles) and its path data (an arc's "
+    "flags 0 or 1, radii of a drawing's size)"
+)
+
+
+def _why(exc: BaseException) -> str:
+    """A library's exception in words: an XML syntax error's message (where the file is broken),
+    else none: svgelements' arithmetic fails on odd numbers with Python's own messages ("tuple
+    index out of range", "must be real number, not NoneType"), which say nothing of the file."""
+    import xml.etree.ElementTree as ET
+
+    text = str(exc).splitlines()[0].strip() if str(exc).strip() else ""
+    if isinstance(exc, ET.ParseError) and text:
+        return f" ({text[:160]})"
+    return ""
 
 
 def _transformed(se, element):
