@@ -107,3 +107,19 @@ def test_markup_in_the_keys_is_text_not_a_crash(tmp_path):
     )
     assert result.exit_code == 2, result.output
     assert result.stderr.startswith("error: [/x]: keys are <table>.<key>")
+
+
+def test_a_failure_while_writing_leaves_no_file(tmp_path, monkeypatch):
+    """A full disk had left fit.json cut short beside a whole fitted.toml (a hostile-input
+    trial): the files are staged and moved in together, or none is."""
+    from boomsim.studies._fit_result import FitResult
+
+    def full_disk(self, out_dir):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(FitResult, "plot", full_disk)
+    out = tmp_path / "fit"
+    result = runner.invoke(app, ["fit", str(EXAMPLE), "--out", str(out)])
+    assert result.exit_code != 0
+    assert "no space left on device" in result.output and "Traceback" not in result.output
+    assert not out.exists() or list(out.iterdir()) == []

@@ -81,14 +81,20 @@ def _table(result):
 
 
 def _write(result, out_dir: Path, plots: bool) -> list[Path]:
-    out_dir.mkdir(parents=True, exist_ok=True)
-    written = [out_dir / "fitted.toml", out_dir / "fit.json", out_dir / "fit_residuals.csv"]
-    written[0].write_text(result.to_toml())
-    written[1].write_text(json.dumps(result.to_dict(), indent=2, allow_nan=False) + "\n")
-    result.to_pandas().to_csv(written[2], index=False)
-    if plots:
-        written += result.plot(out_dir)
-    return written
+    """The fit's files, all or none (staged, then moved in: a full disk had left fit.json cut
+    short beside a whole fitted.toml, a hostile-input trial)."""
+    from boomsim._io import StagedOutputs
+
+    with StagedOutputs(out_dir) as staged:
+        folder = staged.folder
+        (folder / "fitted.toml").write_text(result.to_toml(), encoding="utf-8")
+        text = json.dumps(result.to_dict(), indent=2, allow_nan=False) + "\n"
+        (folder / "fit.json").write_text(text, encoding="utf-8")
+        result.to_pandas().to_csv(folder / "fit_residuals.csv", index=False)
+        if plots:
+            result.plot(folder)
+    first = ("fitted.toml", "fit.json", "fit_residuals.csv")  # the results, then the plots
+    return sorted(staged.written, key=lambda p: (*first, p.name).index(p.name))
 
 
 def fit_command(

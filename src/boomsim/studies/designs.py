@@ -222,22 +222,20 @@ def compare_designs(
 
 
 def write_designs(result: DesignComparison, out_dir: str | Path) -> list[Path]:
-    """Write ``compare.csv`` and ``compare.png`` (the overlaid tracks) into ``out_dir``."""
+    """Write ``compare.csv`` and ``compare.png`` (the overlaid tracks) into ``out_dir``: both or
+    neither (staged, then moved in together: a full disk had left the table without its plot)."""
     import matplotlib.pyplot as plt
 
-    from boomsim._io import atomic_file
+    from boomsim._io import StagedOutputs
 
     out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
-    csv, png = out_dir / "compare.csv", out_dir / "compare.png"
-    with atomic_file(csv) as tmp:
-        result.table.to_csv(tmp, index=False)
-    top, _ = result.plot()
-    fig = top.figure
-    try:
-        fig.tight_layout()
-        with atomic_file(png) as tmp:
-            fig.savefig(tmp, dpi=110)
-    finally:
-        plt.close(fig)
-    return [png, csv]
+    with StagedOutputs(out_dir) as staged:
+        result.table.to_csv(staged.folder / "compare.csv", index=False)
+        top, _ = result.plot()
+        fig = top.figure
+        try:
+            fig.tight_layout()
+            fig.savefig(staged.folder / "compare.png", dpi=110)
+        finally:
+            plt.close(fig)
+    return [out_dir / "compare.png", out_dir / "compare.csv"]
