@@ -245,8 +245,13 @@ def test_bad_vary_ranges_budgets_objectives_and_constraints():
         optimize(BASE, {ANGLE: (70, 80)}, "distance")
     with pytest.raises(ConfigError, match="unknown key height_m"):
         optimize(BASE, {ANGLE: (70, 80)}, "mass", ["height_m<3"])
-    with pytest.raises(ConfigError, match="at least one population"):
+    # one key: SciPy's fewest, 5, not "4 per varied key" (a new user's trial found "5 designs
+    # (4 per varied key, ...)"); two keys: 4 each
+    with pytest.raises(ConfigError, match=r"population of 5 designs \(SciPy's fewest; raise"):
         optimize(BASE, {ANGLE: (70, 80)}, "mass", budget=3)
+    two = {ANGLE: (70, 80), "throw.spin_hz": (8.0, 14.0)}
+    with pytest.raises(ConfigError, match=r"of 8 designs \(4 per varied key, the fewest; raise"):
+        optimize(BASE, two, "mass", budget=3)
     for text in ("throw.spin_hz=8", "throw.spin_hz", "throw.spin_hz=a:b"):
         with pytest.raises(ConfigError, match="--vary"):
             parse_bounds(text)

@@ -220,15 +220,15 @@ def _budgeted(n_keys: int, budget: int, popsize: int | None) -> tuple[int, int]:
         raise ConfigError(f"--popsize {popsize!r}: a whole number, allowed [1, inf)")
     population = max(popsize * n_keys, 5)
     if budget < population:
-        # without --popsize (the API has none) its default is already the fewest, 4 per key
-        fix = (
-            "lower --popsize or raise --budget"
-            if chosen
-            else f"the fewest; raise --budget to {population} or vary fewer keys"
-        )
+        if population > popsize * n_keys:  # SciPy's population is never smaller than 5
+            why = f"SciPy's fewest; raise --budget to {population}"
+        elif chosen:
+            why = f"{popsize} per varied key; lower --popsize or raise --budget"
+        else:  # without --popsize (the API has none) its default is already the fewest
+            why = f"{popsize} per varied key, the fewest; raise --budget to {population}"
+            why += " or vary fewer keys" if n_keys > 1 else ""
         raise ConfigError(
-            f"--budget {budget}: at least one population of {population} designs "
-            f"({popsize} per varied key, {fix})"
+            f"--budget {budget}: at least one population of {population} designs ({why})"
         )
     return popsize, budget // population - 1
 
