@@ -68,3 +68,42 @@ def test_fly_refuses_an_out_that_is_a_file_before_it_flies(tmp_path, inside):
     words = f"is inside {blocker}, a file" if inside else "is a file"
     assert result.stderr == f"error: --out {target}: {words}, not a folder\n"  # nothing flown
     assert sorted(p.name for p in tmp_path.iterdir()) == ["notes.md"]
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["planform", "show", "--out", "{d}/p.png"],
+        ["planform", "export", "examples/classic-two-blader.toml", "--out", "{d}/p.svg"],
+        ["planform", "from-outline", "examples/classic-two-blader.svg", "--out", "{d}/m.toml"],
+        ["fly", "--no-plots", "--out", "{d}"],
+    ],
+)
+def test_every_command_makes_the_folders_of_what_it_writes(tmp_path, monkeypatch, args):
+    """``planform show``, ``export`` and ``from-outline`` refused a missing folder, each in its
+    own words, where ``fly``, ``assess`` and the studies made it (a new user's trial). Oracle:
+    the files on disk."""
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    monkeypatch.chdir(root)
+    folder = tmp_path / "new" / "deeper"
+    argv = [a.format(d=folder) for a in args]
+    result = runner.invoke(app, argv)
+    assert result.exit_code == 0, result.output
+    assert folder.is_dir() and any(folder.iterdir())
+
+
+def test_a_folder_that_cannot_be_made_is_refused_by_its_option_before_the_flight(monkeypatch):
+    """``fly --out /proc/x`` flew the whole throw and then said "/proc/x: no such file or
+    directory" without its option (a new user's trial)."""
+    import importlib
+
+    def never(*args, **kwargs):
+        raise AssertionError("flown")
+
+    module = importlib.import_module("boomsim.simulate")  # the package's name is the function
+    monkeypatch.setattr(module, "simulate", never)  # fly imports it when it runs
+    result = runner.invoke(app, ["fly", "--no-plots", "--out", "/proc/boomsim-x/y"])
+    assert result.exit_code == 2
+    assert "--out /proc/boomsim-x/y: cannot be made" in result.output

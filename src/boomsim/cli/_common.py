@@ -344,6 +344,25 @@ def check_output_file(path: Path, flag: str) -> None:
     check_out_dir(path.parent, flag)
 
 
+def make_out_dir(path: Path, option: str = "--out") -> None:
+    """:func:`check_out_dir`, then make the folder (and those above it), before anything is
+    flown or drawn: a folder that cannot be made (``--out /proc/x``) was found only after the
+    flight, and said without its option. Every command that writes into a folder makes it."""
+    check_out_dir(path, option)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise ValueError(f"{option} {path}: cannot be made ({_os_message(exc)})") from None
+
+
+def make_parent(path: Path, option: str = "--out") -> None:
+    """:func:`check_output_file`, then make the file's folder: every command makes the folders
+    of the files it writes (``planform show``, ``export`` and ``from-outline`` had refused a
+    missing one, each in its own words)."""
+    check_output_file(path, option)
+    make_out_dir(path.parent if str(path.parent) else Path("."), option)
+
+
 def write_report(report, path: Path) -> Path:
     """Write a :class:`boomsim.plotting.report.Report` to ``path`` (its folder made if missing)."""
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -18,10 +18,10 @@ from boomsim.cli._common import (
     ReportOpt,
     SetOpt,
     build_config,
-    check_out_dir,
     check_report,
     ending,
     fail,
+    make_out_dir,
     note,
     out,
     parse_int_list,
@@ -99,7 +99,7 @@ def fly(
     if animate is not None:
         _check_animate(animate)
     check_report(report)
-    check_out_dir(out_dir)
+    make_out_dir(out_dir)
     config = build_config(config_path, model, sets, preset, known_throw)
     if not json_out:
         note(f"flying ({config.model.name} model) …")

@@ -17,6 +17,8 @@ from boomsim.cli._common import (
     PresetOpt,
     build_config,
     fail,
+    make_out_dir,
+    make_parent,
     out,
     print_json,
     user_errors,
@@ -40,9 +42,7 @@ _HEADER = """# boomsim config of a boomerang imported from a drawn outline ({sou
 def _write_atomic(path: Path, text: str) -> None:
     """Write ``text`` to ``path`` through a temporary file in the same folder (all or nothing),
     with the permissions of any new file (``0o666`` less the umask), as every output has."""
-    folder = path.parent if str(path.parent) else Path(".")
-    if not folder.is_dir():
-        raise OSError(f"--out {path}: folder {folder} does not exist")
+    make_parent(path)
     with atomic_file(path) as tmp:
         tmp.write_text(text, encoding="utf-8")
 
@@ -253,7 +253,9 @@ def show_command(
             )
         made = folder and not target.exists()
         if folder:
-            target.mkdir(parents=True, exist_ok=True)
+            make_out_dir(target)
+        else:
+            make_parent(path)
         try:
             save_planform_plot(report, path)
         except BaseException:
@@ -305,6 +307,7 @@ def export_command(
     config = build_config(config_path, None, [*(sets or []), *changes], preset)
     template = cutting_template(planform_report(config), config.boomerang.thickness_m)
     data = template_bytes(template, kind)
+    make_parent(out_path)
     with atomic_file(out_path) as tmp:
         tmp.write_bytes(data)
     wrote([out_path])
