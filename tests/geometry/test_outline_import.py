@@ -207,3 +207,19 @@ def test_a_hole_at_the_hub_moves_no_arm(hole_radius):
     assert found.plate.inertia_kgm2[2][2] == pytest.approx(exact.inertia_kgm2[2][2], rel=1e-12)
     # the same mass with the centre cut out lies farther out on average: a larger I_z
     assert found.plate.inertia_kgm2[2][2] > plain.plate.inertia_kgm2[2][2]
+
+
+@pytest.mark.parametrize("handedness", ["right", "left"])
+def test_the_arm_table_is_as_held_like_the_drawing(tmp_path, handedness):
+    """A left-handed import listed the stored right-handed twin's azimuths (250°) beside a
+    drawing and a centre of mass as held (110°; a new user's trial). Oracle: the outline as
+    drawn, whose arms lie at 110° and 0° for either hand (the file is the drawing)."""
+    out = tmp_path / "b.toml"
+    args = ["planform", "from-outline", str(EXAMPLE_SVG), "--out", str(out)]
+    result = runner.invoke(app, [*args, "--handedness", handedness], env={"COLUMNS": "120"})
+    assert result.exit_code == 0, result.output
+    shown = runner.invoke(app, ["planform", "show", str(out)], env={"COLUMNS": "120"})
+    for text in (result.stdout, shown.stdout):
+        rows = [line for line in text.splitlines() if line.startswith(("│   1 ", "│   2 "))]
+        assert sorted(row.split("│")[3].strip() for row in rows) == ["-0.001", "110"], text
+        assert ("as held (left-handed)" in text) == (handedness == "left")

@@ -138,7 +138,12 @@ def _print_report(report: dict, title: str) -> None:
 
     from boomsim._format import number
 
-    table = Table(title=title, header_style="bold")
+    # a left-handed boomerang as held, like its drawing and its centre of mass: the file keeps
+    # its right-handed twin, whose azimuths are the mirror's (a new user's trial: the table
+    # listed 250° for the arm drawn at 110°)
+    held = report.get("handedness") == "left"
+    caption = "as held (left-handed): the mirror of the file's right-handed arms" if held else None
+    table = Table(title=title, header_style="bold", caption=caption)
     columns = (
         "arm",
         "length\n[mm]",
@@ -157,7 +162,7 @@ def _print_report(report: dict, title: str) -> None:
         table.add_row(
             str(i + 1),
             number(arm["length_m"] * 1000),
-            _azimuth_text(arm["azimuth_deg"]),
+            _azimuth_text((-arm["azimuth_deg"]) % 360.0 if held else arm["azimuth_deg"]),
             number(arm.get("sweep_deg", 0.0)),
             number(arm.get("coning_deg", 0.0)),
             f"{number(arm['root_chord_m'] * 1000)} → {number(tip * 1000)}",
