@@ -120,8 +120,11 @@ def test_the_paper_model_is_used_when_asked_and_skips_what_it_ignores(two_blader
     assert result.model == "paper" and result.model_note == ""
     assert {a.kind for a in result.advice} == {"tip-weight"}  # coning, elevation: 6-DOF only
     assert "ignores coning, twist and elevation" in result.note
-    high = advise(boomsim.default_config(), "too-high", kinds=("speed",))
-    assert "flies level" in high.note
+    # asked about height, the paper model is refused before it flies (it had flown a table of
+    # "no real change", the reason only in its last note)
+    for symptom in ("too-high", "too-low", "hits-ground"):
+        with pytest.raises(ValueError, match=f"flies level .* cannot answer {symptom}"):
+            advise(boomsim.default_config(), symptom, kinds=("speed",))
 
 
 def test_the_note_says_when_the_throw_does_not_show_the_symptom(paper):
@@ -211,3 +214,13 @@ def test_the_distance_along_the_throw_is_worded_as_distance_to_you():
     assert _along_words(ended(3.0, False), ended(1.0, False)) == (
         "it lands 2.0 m nearer to you along the line of the throw (1.0 m short)"
     )
+
+
+def test_a_caught_base_throw_is_said_to_land_neither_short_nor_long():
+    """The example two-blader comes back 0.1 m from the thrower: asked why it lands short, the
+    advice had said nothing of it (a new user's trial). Oracle: the base flight's own miss."""
+    config = boomsim.load_config("examples/classic-two-blader.toml")
+    result = advise(config, "lands-short", kinds=("spin",))
+    assert result.base.caught
+    assert f"comes back {result.base.miss_m:.1f} m from you" in result.note
+    assert "catch radius: caught, not short." in result.note

@@ -250,6 +250,12 @@ SYMPTOMS: dict[str | None, Goal] = {
 
 def symptom_check(symptom: str | None, base: Outcome) -> str:
     """A note when the base flight does not show the symptom named (the ranking stands)."""
+    if symptom is not None and symptom.startswith("lands-") and base.caught:
+        # caught 0.1 m away it lands neither short nor long (a new user's trial: no note)
+        return (
+            f"The base throw comes back {base.miss_m:.1f} m from you, inside the "
+            f"{base.catch_radius_m:g} m catch radius: caught, not {symptom[6:]}."
+        )
     if symptom == "lands-short" and base.end_x_m < 0:
         return f"The base throw lands {_along(base.end_x_m)}, not short."
     if symptom == "lands-long" and base.end_x_m > 0:
@@ -263,11 +269,15 @@ def symptom_check(symptom: str | None, base: Outcome) -> str:
     return ""
 
 
+#: The symptoms of height, which the paper model (it flies level) cannot answer.
+LEVEL_BLIND = ("too-high", "too-low", "hits-ground")
+
+
 def model_check(symptom: str | None, model: str, planform: bool = False) -> str:
     """A note when the paper model is asked about height (it flies level), and when it flies a
     planform (it ignores coning and twist, so they are not tried)."""
     notes = []
-    if model == "paper" and symptom in ("too-high", "too-low", "hits-ground"):
+    if model == "paper" and symptom in LEVEL_BLIND:
         notes.append(
             "The paper model flies level (its height never changes), so it cannot answer "
             f"{symptom}: use the 6-DOF model (model bet)."

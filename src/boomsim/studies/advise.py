@@ -38,6 +38,7 @@ from boomsim.studies._advise_adjust import (
     with_arms,
 )
 from boomsim.studies._advise_goals import (
+    LEVEL_BLIND,
     SYMPTOMS,
     Goal,
     Outcome,
@@ -394,6 +395,10 @@ def advise(
     throws, seed = check_throws(throws, seed)
     radius = check_catch_radius(catch_radius_m)
     name, model_note = choose_model(config, model)
+    if name == "paper" and symptom in LEVEL_BLIND:
+        # refused before anything flies: a table of "no real change" had answered it (a new
+        # user's trial), the note saying why only at its end
+        raise ValueError(model_check(symptom, name))
     base_config = override(config, {"model.name": name}) if name != config.model.name else config
     goal = SYMPTOMS[symptom]
     todo = adjustments(base_config, name, kinds, steps)
