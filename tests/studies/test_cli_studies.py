@@ -50,6 +50,15 @@ def test_montecarlo_table_json_and_plot(tmp_path):
     assert "24 throws (0 computed, 24 resumed): 24 returned" in table.stdout  # the --json run's
 
 
+def test_one_throw_is_counted_as_one(tmp_path):
+    """"1 throws" (a new user's trial): the counts as a sentence writes them."""
+    args = ["montecarlo", "--disperse", "throw.speed_mps=normal(20,1)", "--n", "1"]
+    result = runner.invoke(app, [*args, "--out", str(tmp_path / "mc.csv"), "--no-progress"])
+    assert result.exit_code == 0, result.output
+    assert "boomsim montecarlo: 1 throw, seed 0" in result.stdout
+    assert "1 throw (1 computed, 0 resumed)" in result.stdout and "throws" not in result.stdout
+
+
 def test_tune_json_has_the_summary_and_the_tuned_values():
     result = runner.invoke(
         app, ["tune", "--set", "throw.speed_mps=30", "--set", "throw.spin_hz=20", "--json"]

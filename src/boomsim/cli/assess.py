@@ -8,6 +8,7 @@ from typing import Annotated
 import typer
 
 from boomsim._config_text import SEED_MAX
+from boomsim._format import counted
 from boomsim.cli._common import (
     CATCH_RADIUS,
     EXIT_FAILED,
@@ -65,7 +66,8 @@ def assess_command(
     config = build_config(config_path, model, sets, preset)
     if not json_out:
         err.print(
-            f"assessing ({config.model.name} model): searching the envelope, then {n} throws …",
+            f"assessing ({config.model.name} model): searching the envelope, then "
+            f"{counted(n, 'throw')} …",
             highlight=False,
         )
     with _progress_bar("assess", not no_progress, "flights") as progress:

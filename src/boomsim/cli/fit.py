@@ -10,6 +10,7 @@ fitting (numpy's, the fit's) are held back and shown, once each, only with a res
 
 from __future__ import annotations
 
+import contextlib
 import json
 import warnings
 from pathlib import Path
@@ -37,6 +38,7 @@ from boomsim.cli._common import (
     write_report,
     wrote,
 )
+from boomsim.cli.studies import NoProgressOpt
 
 
 def parse_frame(text: str | None) -> str | dict[str, float] | None:
@@ -142,6 +144,7 @@ def fit_command(
     ] = False,
     no_plots: Annotated[bool, typer.Option("--no-plots", help="Do not draw the plots.")] = False,
     report: ReportOpt = None,
+    no_progress: NoProgressOpt = False,
 ) -> None:
     """Fit launch conditions and section numbers to a measured track, with error bars."""
     from boomsim.studies.fit import fit
@@ -155,7 +158,8 @@ def fit_command(
         # a Text, not a str: rich's status spinner parses markup in a str, and the keys and the
         # file name are the user's
         status = Text(f"fitting {free} to {track_path.name} ({config.model.name} model) …")
-        with err.status(status):
+        # --no-progress as the other studies take it (a new user's trial: fit had none)
+        with contextlib.nullcontext() if no_progress else err.status(status):
             result = fit(
                 track,
                 config,

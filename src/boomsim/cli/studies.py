@@ -15,6 +15,7 @@ from typing import Annotated, Any
 import typer
 
 from boomsim._config_text import SEED_MAX, split_list
+from boomsim._format import counted
 from boomsim._json import json_ready
 from boomsim.cli._common import (
     EXIT_FAILED,
@@ -396,14 +397,14 @@ def montecarlo(
     ellipse = result.ellipse
     if ellipse is not None:
         out.print(
-            f"catch ellipse ({ellipse.coverage:.0%}, {ellipse.n_points} throws): centre "
+            f"catch ellipse ({ellipse.coverage:.0%}, {counted(ellipse.n_points, 'throw')}): centre "
             f"({ellipse.center_m[0]:.2f}, {ellipse.center_m[1]:.2f}) m, semi-axes "
             f"{ellipse.semi_axes_m[0]:.2f} × {ellipse.semi_axes_m[1]:.2f} m at "
             f"{ellipse.angle_deg:.0f}°",
             soft_wrap=True,  # one line, however narrow the terminal (no lone "at 76°")
         )
     out.print(  # the result, on stdout as sweep's (README: results to stdout)
-        f"{result.n} throws ({result.computed} computed, {result.resumed} resumed): "
+        f"{counted(result.n, 'throw')} ({result.computed} computed, {result.resumed} resumed): "
         f"{result.n_returned} returned, {_failed_words(result)}",
         soft_wrap=True,
     )
@@ -419,7 +420,7 @@ def _percentile_table(result):
 
     pct = result.percentiles
     table = Table(
-        title=f"boomsim montecarlo: {result.n} throws, seed {result.seed}",
+        title=f"boomsim montecarlo: {counted(result.n, 'throw')}, seed {result.seed}",
         box=box.SIMPLE_HEAD,
         pad_edge=False,
     )

@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from boomsim._format import number
+from boomsim._format import counted, number
 from boomsim._html import html_table, view
 
 __all__ = ["assess_view", "fit_view", "montecarlo_view", "sweep_view", "tune_view"]
@@ -54,7 +54,7 @@ def montecarlo_view(result) -> str:
             f"catch ellipse ({e.coverage:.0%}): centre ({e.center_m[0]:.2f}, "
             f"{e.center_m[1]:.2f}) m, semi-axes {e.semi_axes_m[0]:.2f} × {e.semi_axes_m[1]:.2f} m"
         )
-    title = f"MonteCarloResult ({result.base.model.name} model): {result.n:,} throws"
+    title = f"MonteCarloResult ({result.base.model.name} model): {counted(result.n, 'throw')}"
     return view(title, *blocks, note=note)
 
 

@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 import plotly.graph_objects as go
 
-from boomsim._format import key_label, layover_deg
+from boomsim._format import counted, key_label, layover_deg
 from boomsim.plotting.report import Report
 
 __all__ = ["assess_report", "fit_report", "montecarlo_report", "records", "sweep_report"]
@@ -135,7 +135,7 @@ def sweep_report(result, *, metric: str = "miss_distance_m") -> Report:
 def montecarlo_report(result) -> Report:
     """The page of a :class:`~boomsim.studies.MonteCarloResult`: catch points and ellipse,
     percentiles, the nominal flight. Its JSON block has ``study``: ``result.to_dict()``."""
-    report = Report(f"boomsim montecarlo: {result.n:,} throws, seed {result.seed}")
+    report = Report(f"boomsim montecarlo: {counted(result.n, 'throw')}, seed {result.seed}")
     report.heading("Catch points").figure(
         _catch_figure(result.table, result.ellipse, "Where the returned throws came back")
     )
@@ -143,7 +143,8 @@ def montecarlo_report(result) -> Report:
     rows = [(key, *row) for key, row in zip(pct.index, pct.to_numpy().tolist(), strict=True)]
     report.table(rows, ("key", *pct.columns), "Percentiles", table_id="boomsim-percentiles")
     report.text(
-        f"{result.n_returned:,} of {result.n:,} throws returned, {result.n_failed:,} failed; "
+        f"{result.n_returned:,} of {counted(result.n, 'throw')} returned, "
+        f"{result.n_failed:,} failed; "
         "dispersed: " + ", ".join(f"{k} = {d.text()}" for k, d in result.disperse.items())
     )
     report.data["study"] = {"kind": "montecarlo", **result.to_dict()}
