@@ -51,3 +51,12 @@ def test_a_value_that_is_not_finite_is_shown_as_written(tmp_path, cell, shown):
         load_track(path)
     assert f"x_m in row 2 is not a finite number {shown};" in str(info.value)
     assert "np." not in str(info.value)
+
+
+def test_a_column_given_twice_is_refused(tmp_path):
+    """pandas had renamed the second x_m to x_m.1 and the track was read from the first, without
+    a word (a hostile-input trial)."""
+    path = tmp_path / "twice.csv"
+    path.write_text("t_s,x_m,y_m,x_m\n" + "".join(f"{i * 0.1},{i},{i},{-i}\n" for i in range(10)))
+    with pytest.raises(TrackError, match=r"twice\.csv: column x_m is given twice"):
+        load_track(path)

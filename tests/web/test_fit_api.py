@@ -59,6 +59,12 @@ def _csv(rows):
         ),
         ({"track_csv": EXAMPLE.read_text(), "free": "speed"}, "free", "non-empty list"),
         ({"track_csv": EXAMPLE.read_text(), "free": ["throw.speed_mps"] * 9}, "free", "at most 8"),
+        # merged without a word, where /api/tune refused them (a hostile-input trial)
+        (
+            {"track_csv": EXAMPLE.read_text(), "free": ["throw.speed_mps"] * 2},
+            "free",
+            "'throw.speed_mps' is given twice",
+        ),
         ({"track_csv": EXAMPLE.read_text(), "loss": "l9"}, "loss", "loss = 'l9'"),
         ({"track_csv": EXAMPLE.read_text(), "frame": {"heading_deg": "x"}}, "body.frame", "frame"),
         (

@@ -305,6 +305,22 @@ def check_fields(text: str | bytes, where: str) -> None:
             f"{where}: a line has {widest:,} fields, at most {MAX_FIELDS} (a track's columns are "
             "t_s, x_m, y_m[, z_m] and their sigma_*)"
         )
+    _check_header(text if isinstance(text, str) else text.decode("utf-8", "replace"), where)
+
+
+def _check_header(text: str, where: str) -> None:
+    """Refuse a header that names a column twice: pandas renames the second ``x_m`` to
+    ``x_m.1``, and the track was read from the first without a word (a hostile-input trial)."""
+    header = next(
+        (line for line in text.lstrip("\ufeff").splitlines() if line.strip() and not
+         line.strip().startswith("#")), "",
+    )  # fmt: skip
+    names = [name.strip().strip('"').strip() for name in header.split(",")]
+    seen: set[str] = set()
+    for name in names:
+        if name in TRACK_COLUMNS and name in seen:
+            raise TrackError(f"{where}: column {name} is given twice (each column once)")
+        seen.add(name)
 
 
 def load_track(path: str | Path) -> Track:

@@ -24,6 +24,7 @@ __all__ = [
     "handle_http_error",
     "handle_unexpected_error",
     "internal_error",
+    "refuse_twice",
 ]
 
 _LOG = logging.getLogger("boomsim.web")
@@ -57,6 +58,18 @@ class ApiError(Exception):
     def one(cls, status_code: int, loc: str, msg: str, **kwargs: Any) -> ApiError:
         """An error with a single ``detail`` entry."""
         return cls(status_code, [{"loc": loc, "msg": msg}], **kwargs)
+
+
+def refuse_twice(keys: list[str], loc: str) -> None:
+    """A 422 on ``loc`` naming the first key given twice in ``keys`` (``/api/fit`` had merged
+    them without a word where ``/api/tune`` refused them: a hostile-input trial)."""
+    from boomsim._config_text import short_repr
+
+    seen: set[str] = set()
+    for key in keys:
+        if key in seen:
+            raise ApiError.one(422, loc, f"{loc}: {short_repr(key)} is given twice")
+        seen.add(key)
 
 
 def config_error_details(message: str) -> list[dict[str, str]]:

@@ -41,6 +41,7 @@ from boomsim.web._errors import (
     handle_api_error,
     handle_http_error,
     handle_unexpected_error,
+    refuse_twice,
 )
 from boomsim.web._limits import Limits, section_names
 from boomsim.web._requests import only_keys, read_body, read_json_object, validated_config
@@ -100,9 +101,7 @@ def _free_keys(free: Any) -> list[str]:
         )
     if len(free) > MAX_TUNE_FREE:
         raise ApiError.one(422, "free", f"free: {len(free)} keys, at most {MAX_TUNE_FREE}")
-    if len(set(free)) < len(free):
-        twice = next(k for k in free if free.count(k) > 1)
-        raise ApiError.one(422, "free", f"free: {short_repr(twice)} is given twice")
+    refuse_twice(free, "free")
     for key in free:
         table, _, name = key.partition(".")
         node = Config.model_fields.get(table)

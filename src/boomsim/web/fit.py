@@ -22,7 +22,7 @@ from fastapi import FastAPI, Request
 from boomsim._config_text import short_repr
 from boomsim._json import finite_list
 from boomsim.config import Config, ConfigError
-from boomsim.web._errors import ApiError, config_error_details
+from boomsim.web._errors import ApiError, config_error_details, refuse_twice
 from boomsim.web._requests import only_keys, parse_json_body, read_body
 
 __all__ = ["FitLimits", "add_fit_routes"]
@@ -108,6 +108,7 @@ def _options(data: dict[str, Any], limits: FitLimits) -> dict[str, Any]:
             raise ApiError.one(
                 422, "free", f"free: {len(free)} keys, at most {limits.max_free} on this server"
             )
+        refuse_twice(free, "free")
     frame = data.get("frame")
     if frame is not None and frame != "throw":
         ok = isinstance(frame, dict) and all(
