@@ -51,7 +51,7 @@ def test_montecarlo_table_json_and_plot(tmp_path):
 
 
 def test_one_throw_is_counted_as_one(tmp_path):
-    """"1 throws" (a new user's trial): the counts as a sentence writes them."""
+    """The counts as a sentence writes them ("1 throws": a new user's trial)."""
     args = ["montecarlo", "--disperse", "throw.speed_mps=normal(20,1)", "--n", "1"]
     result = runner.invoke(app, [*args, "--out", str(tmp_path / "mc.csv"), "--no-progress"])
     assert result.exit_code == 0, result.output
