@@ -123,7 +123,11 @@ def split_list(text: str) -> list[str]:
 
 
 def short_repr(value: Any, limit: int = 60) -> str:
-    """``repr(value)`` cut to ``limit`` characters (a pasted megabyte is not repeated back)."""
+    """``repr(value)`` cut to ``limit`` characters (a pasted megabyte is not repeated back); a
+    boolean as TOML and JSON spell it, ``true``/``false`` (``n = True`` read as Python, not as
+    the file the user wrote: a hostile-input trial)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
     text = reprlib_repr(value)
     return text if len(text) <= limit else text[: limit - 3] + "..."
 

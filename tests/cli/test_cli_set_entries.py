@@ -46,7 +46,7 @@ def test_every_arm_and_a_plain_key_together():
         ("boomerang.arms[5].coning_deg=3", r"the config has 2 arms \(index 0 to 1"),
         ("boomerang.arms[1].coning=3", r"unknown key of boomerang.arms \(allowed: length_m"),
         ("boomerang.arms[1].coning_deg=abc", r"= 'abc': expected a number"),
-        ("boomerang.arms[1].coning_deg=true", r"= True: expected a number"),
+        ("boomerang.arms[1].coning_deg=true", r"= true: expected a number"),
         ("boomerang.arms[1].coning_deg=89", r"allowed range \[-45, 45\]"),
     ],
 )

@@ -40,7 +40,7 @@ def test_override_with_a_non_dict_is_a_type_error_naming_changes(changes):
 def test_a_boolean_for_a_choice_names_the_choices(key, wanted):
     """A text field of fixed choices (a Literal) lists them, not "a number" (the fresh-user
     trial of 2026-12-24)."""
-    with pytest.raises(ConfigError, match=rf"^{key} = True: expected {wanted}, not true/false"):
+    with pytest.raises(ConfigError, match=rf"^{key} = true: expected {wanted}, not true/false"):
         boomsim.override(boomsim.default_config(), {key: True})
 
 

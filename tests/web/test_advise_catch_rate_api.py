@@ -36,7 +36,7 @@ def test_the_catch_rate_advice_is_the_librarys(client):
         ({"throws": "5"}, "throws", "throws = '5': a whole number"),
         ({"throws": 2.5}, "throws", "throws = 2.5"),
         ({"seed": -1}, "seed", "seed = -1: a whole number, allowed [0, 4294967295]"),
-        ({"seed": True}, "seed", "seed = True"),
+        ({"seed": True}, "seed", "seed = true"),  # as JSON spells it
     ],
 )
 def test_bad_throws_or_seed_is_json_naming_the_field(client, body, loc, words):

@@ -25,6 +25,7 @@ import annotated_types
 import numpy as np
 
 from boomsim._config_boomerang import AddedMass, Arm
+from boomsim._config_text import short_repr
 from boomsim._format import ITEMS
 from boomsim.config import Config, ConfigError, override
 from boomsim.studies._study import check_key
@@ -336,7 +337,7 @@ def changes_for(config: Config, values: Mapping[str, Any], specs: Mapping[str, K
         if spec.text:
             pass  # as given: the schema names a bad one
         elif not is_real(value):
-            raise ConfigError(f"{spec.shown} = {value!r}: expected a number")
+            raise ConfigError(f"{spec.shown} = {short_repr(value)}: expected a number")
         else:
             value = round(value) if spec.integer else float(value)
         if spec.entries is None:

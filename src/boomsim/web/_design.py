@@ -29,6 +29,7 @@ from fastapi import FastAPI, Request
 from fastapi.responses import Response
 from starlette.concurrency import run_in_threadpool
 
+from boomsim._config_text import short_repr
 from boomsim.web._errors import ApiError
 from boomsim.web._limits import Limits, section_name_errors
 from boomsim.web._requests import (
@@ -75,7 +76,9 @@ def _report(boomerang: Any, handedness: str, density_kgpm3: float | None) -> dic
 
     if not isinstance(boomerang, dict):
         raise ApiError.one(
-            422, "boomerang", f"the boomerang table must be a JSON object, got {boomerang!r}"
+            422,
+            "boomerang",
+            f"the boomerang table must be a JSON object, got {short_repr(boomerang)}",
         )
     if density_kgpm3 is not None:
         boomerang = {**boomerang, "mass_kg": 0.05}  # a stand-in: the area does not depend on it
@@ -118,7 +121,9 @@ def _density(request: Request) -> float | None:
         value = math.nan
     if not lo <= value <= hi:
         raise ApiError.one(
-            422, "density_kgpm3", f"density_kgpm3 = {text!r}: allowed range [{lo:g}, {hi:g}] kg/m³"
+            422,
+            "density_kgpm3",
+            f"density_kgpm3 = {short_repr(text)}: allowed range [{lo:g}, {hi:g}] kg/m³",
         )
     return value
 
@@ -126,7 +131,9 @@ def _density(request: Request) -> float | None:
 def _handedness(request: Request) -> str:
     value = request.query_params.get("handedness", "right")
     if value not in ("right", "left"):
-        raise ApiError.one(422, "handedness", f"handedness = {value!r}: allowed right or left")
+        raise ApiError.one(
+            422, "handedness", f"handedness = {short_repr(value)}: allowed right or left"
+        )
     return value
 
 
@@ -154,7 +161,9 @@ def _outline_options(request: Request) -> dict[str, Any]:
     kind = filename.rsplit(".", 1)[-1].lower() if "." in filename else ""
     if kind not in ("svg", "dxf", "csv"):
         raise ApiError.one(
-            422, "filename", f"filename = {filename!r}: outline files are .svg, .dxf or .csv"
+            422,
+            "filename",
+            f"filename = {short_repr(filename)}: outline files are .svg, .dxf or .csv",
         )
     options.update(kind=kind, units=params.get("units") or None)
     options["handedness"] = params.get("handedness", "right")
@@ -210,7 +219,9 @@ def _template_format(request: Request) -> str:
         raise ApiError.one(422, unknown[0], f"{unknown[0]}: unknown parameter (allowed: {allowed})")
     fmt = request.query_params.get("format", "svg")
     if fmt not in EXPORT_FORMATS:
-        raise ApiError.one(422, "format", f"format = {fmt!r}: allowed {', '.join(EXPORT_FORMATS)}")
+        raise ApiError.one(
+            422, "format", f"format = {short_repr(fmt)}: allowed {', '.join(EXPORT_FORMATS)}"
+        )
     return fmt
 
 
@@ -237,7 +248,9 @@ def _assess_n(value: Any, limits: Limits) -> int:
         return cap
     if isinstance(value, bool) or not isinstance(value, int) or not 1 <= value <= cap:
         raise ApiError.one(
-            422, "n", f"n = {value!r}: dispersed throws, an integer in [1, {cap}] on this server"
+            422,
+            "n",
+            f"n = {short_repr(value)}: dispersed throws, an integer in [1, {cap}] on this server",
         )
     return value
 

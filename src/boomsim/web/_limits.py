@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from boomsim._config_text import short_repr
 from boomsim.config import Config
 
 __all__ = ["Limits", "limit_errors", "section_names", "server_caps"]
@@ -171,8 +172,8 @@ def section_name_errors(config: Config) -> list[tuple[str, str]]:
             errors.append(
                 (
                     key,
-                    f"{key} = {name!r}: not a section this server knows (it reads no airfoil "
-                    f"file; allowed: {allowed})",
+                    f"{key} = {short_repr(name)}: not a section this server knows (it reads no "
+                    f"airfoil file; allowed: {allowed})",
                 )
             )
     return errors

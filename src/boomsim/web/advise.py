@@ -115,7 +115,9 @@ def _scatter(data: dict[str, Any], symptom: str | None) -> dict[str, int]:
         value = data.get(key, default)
         if key in data and symptom != "low-catch-rate":
             raise ApiError.one(
-                422, key, f"{key}: only with symptom low-catch-rate (got symptom {symptom!r})"
+                422,
+                key,
+                f"{key}: only with symptom low-catch-rate (got symptom {short_repr(symptom)})",
             )
         if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
             raise ApiError.one(
