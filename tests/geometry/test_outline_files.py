@@ -125,6 +125,26 @@ def test_dxf_closed_polyline_in_its_insunits(tmp_path):
     assert load_outline(path).area == pytest.approx(0.012, rel=1e-9)
 
 
+@pytest.mark.parametrize(("zs", "flat"), [((5.0, 5.0, 5.0, 5.0), True), ((0, 0, 7.0, 0), False)])
+def test_a_dxf_polyline_in_space_is_refused_and_a_raised_flat_one_read(tmp_path, zs, flat):
+    """A 3D POLYLINE's z was dropped without a word (a hostile-input trial): its top view is not
+    the outline drawn. A flat one at any height is read. Oracle: the rectangle's 300 × 40 mm."""
+    import ezdxf
+
+    doc = ezdxf.new()
+    doc.header["$INSUNITS"] = 4  # millimetres
+    corners = [(0, 0), (300, 0), (300, 40), (0, 40)]
+    doc.modelspace().add_polyline3d([(x, y, z) for (x, y), z in zip(corners, zs, strict=True)],
+                                    close=True)  # fmt: skip
+    path = tmp_path / "space.dxf"
+    doc.saveas(path)
+    if flat:
+        assert load_outline(path).area == pytest.approx(0.012, rel=1e-9)
+    else:
+        with pytest.raises(OutlineError, match=r"POLYLINE is not flat \(its z runs from 0 to 7\)"):
+            load_outline(path)
+
+
 def test_dxf_open_polyline_is_refused(tmp_path):
     import ezdxf
 
@@ -189,7 +209,10 @@ def test_implausible_span_is_refused(units, span):
         (b'<html><path d="M10 10 L200 10 L200 50 L10 50 Z"/></html>', "the root element is <html>"),
         (b'<g xmlns="http://www.w3.org/2000/svg"><path d="M10 10 L200 10 Z"/></g>', "is <g>, not"),
         # svgelements' own exceptions had reached the user by their class names
-        (svg('<path transform="matrix(1 0 0 1 0)" d="M10 10 L200 10 L200 50 Z"/>'), "transforms"),
+        (
+            svg('<path transform="matrix(1 0 0 1 0)" d="M10 10 L200 10 L200 50 Z"/>'),
+            "not a transform",
+        ),
         (svg('<path d="M0 0 A 10 10 0 7 9 100 100Z"/>'), "an arc's flags 0 or 1"),
     ],
 )
@@ -199,3 +222,25 @@ def test_an_svg_svgelements_cannot_read_is_named_in_words(document, words):
     message = str(caught.value)
     assert words in message
     assert not any(name in message for name in ("Error", "SVGElement", "NoneType", "attribute"))
+
+
+@pytest.mark.parametrize(
+    "transform", ["foo(1,2", "rotate(30,1)", "matrix(1 0 0 1 0)", "scale(nan)", "translate(1)x"]
+)
+def test_a_transform_that_is_not_one_is_refused_by_name(transform):
+    """svgelements dropped an unknown transform without a word (``foo(1,2``: the outline read
+    untransformed, a hostile-input trial) and failed on a wrong count of numbers with Python's
+    messages. Oracle: SVG's grammar of transform lists (six functions, their counts of
+    numbers)."""
+    document = svg(f'<g transform="{transform}">{RECT}</g>')
+    with pytest.raises(OutlineError, match=r"<g> transform=.* is not a transform this reader"):
+        parse_outline(document, "svg")
+
+
+@pytest.mark.parametrize(
+    "transform",
+    ["translate(10) scale(2,2)", " matrix(1,0,0,1,0,0),rotate(5) ", "skewY(3)", "scale(1e0)"],
+)
+def test_transform_lists_as_svg_writes_them_are_read(transform):
+    shape = parse_outline(svg(f'<g transform="{transform}">{RECT}</g>'), "svg")
+    assert shape.area > 0.0

@@ -80,7 +80,7 @@ def _read_tree(data: bytes, error: type[Exception]) -> ElementTree.Element:
             if depth > MAX_SVG_DEPTH:
                 raise error(f"SVG: elements nested deeper than {MAX_SVG_DEPTH} levels")
     except ElementTree.ParseError as exc:
-        raise error(f"SVG: cannot be parsed (ParseError: {exc})") from None
+        raise error(f"SVG: cannot be parsed (not well-formed XML: {exc})") from None
     if root is None:
         raise error("SVG: no element in the file")
     return root
@@ -99,6 +99,7 @@ def check_svg_expansion(data: bytes, error: type[Exception] = ValueError) -> Non
     root = _read_tree(data, error)
     by_id: dict[str, ElementTree.Element] = {}
     for element in root.iter():
+        _check_transform(element, error)
         if "id" in element.attrib:
             by_id[element.attrib["id"]] = element
     done: dict[int, tuple[int, int, int]] = {}  # id(element) -> (elements, numbers, depth)
@@ -132,6 +133,49 @@ def check_svg_expansion(data: bytes, error: type[Exception] = ValueError) -> Non
             elements, numbers, depth = elements + e, numbers + n, max(depth, d + 1)
         done[key] = (elements, numbers, depth)
         _check_totals(elements, numbers, depth, error)
+
+
+#: SVG's transform functions and the counts of numbers each takes.
+_TRANSFORM_ARGS = {
+    "matrix": (6,),
+    "translate": (1, 2),
+    "scale": (1, 2),
+    "rotate": (1, 3),
+    "skewX": (1,),
+    "skewY": (1,),
+}
+_TRANSFORM_FN = re.compile(r"\s*,?\s*([A-Za-z]+)\s*\(([^()]*)\)")
+
+
+def _check_transform(element: ElementTree.Element, error: type[Exception]) -> None:
+    """Refuse a ``transform`` that is not SVG's list of functions: svgelements drops an unknown
+    one without a word (``foo(1,2``: the outline read untransformed, a hostile-input trial) and
+    fails on a wrong count of numbers with Python's own messages (``matrix(1 0 0 1 0)``)."""
+    text = element.get("transform")
+    if text is None:
+        return
+    pos, fine = 0, True
+    while fine and text[pos:].strip(" \t\r\n,"):
+        match = _TRANSFORM_FN.match(text, pos)
+        if match is None or match.group(1) not in _TRANSFORM_ARGS:
+            fine = False
+            break
+        args = [a for a in re.split(r"[\s,]+", match.group(2).strip()) if a]
+        try:
+            numbers = [float(a) for a in args]
+        except ValueError:
+            numbers = []
+        fine = len(numbers) == len(args) and len(args) in _TRANSFORM_ARGS[match.group(1)]
+        fine = fine and all(v == v and abs(v) != float("inf") for v in numbers)
+        pos = match.end()
+    if not fine:
+        tag = _local(element.tag) or "element"
+        name = f" id={element.get('id')[:40]!r}" if element.get("id") else ""
+        raise error(
+            f"SVG: <{tag}{name}> transform={text[:60]!r} is not a transform this reader takes "
+            "(matrix(a,b,c,d,e,f), translate(x[,y]), scale(s[,t]), rotate(a[,x,y]), skewX(a), "
+            "skewY(a), each with finite numbers)"
+        )
 
 
 def _href(element: ElementTree.Element) -> str | None:

@@ -387,11 +387,20 @@ def _dxf_rings(data: bytes, metres) -> tuple[list[np.ndarray], list[str], str]:
             raise OutlineError(f"DXF: more than {MAX_VERTICES:,} curves in the model space")
         try:
             p = ezpath.make_path(entity)  # Bézier curves: a curve lies inside its control points
-            control = np.array([(v.x, v.y) for v in p.control_vertices()], dtype=float)
+            spatial = np.array([(v.x, v.y, v.z) for v in p.control_vertices()], dtype=float)
         except Exception as exc:
             raise OutlineError(f"DXF: {kind} cannot be read ({exc})") from None
-        if not np.all(np.isfinite(control)):
+        spatial = spatial.reshape(-1, 3)
+        if not np.all(np.isfinite(spatial)):
             raise OutlineError(f"DXF: {kind} has a coordinate that is not a finite number")
+        control = spatial[:, :2]
+        if len(spatial) and np.ptp(spatial[:, 2]) > 1e-9 * max(float(np.ptp(control)), 1.0):
+            # its z was dropped without a word (a hostile-input trial): the top view of a
+            # curve in space is not the outline drawn
+            raise OutlineError(
+                f"DXF: {kind} is not flat (its z runs from {spatial[:, 2].min():.4g} to "
+                f"{spatial[:, 2].max():.4g}); draw the outline in one plane, seen from the top"
+            )
         closed = bool(p.is_closed) or kind == "CIRCLE" or bool(getattr(entity, "closed", False))
         closed = closed or (len(control) > 1 and np.allclose(control[0], control[-1]))
         if not closed:  # refused as open (when it is more than a line): never flattened
