@@ -54,3 +54,25 @@ def test_staged_outputs_move_all_or_none(tmp_path):
         (staged.folder / "a.csv").write_text("1")
     assert staged.written == [tmp_path / "new" / "a.csv"]
     assert [p.name for p in (tmp_path / "new").iterdir()] == ["a.csv"]
+
+
+def test_an_error_names_the_output_not_its_temporary_file(tmp_path):
+    """A full disk said only "file too large", and a folder that cannot hold the file named the
+    temporary ``.x.578095ee9804.tmp.toml`` (a hostile-input trial). Oracle: the paths given."""
+    import errno
+
+    target = tmp_path / "x.toml"
+    with pytest.raises(OSError) as caught, atomic_file(target) as tmp:
+        raise OSError(errno.EFBIG, "File too large")  # as write() raises it: no file name
+    assert caught.value.filename == str(target) and caught.value.errno == errno.EFBIG
+    with pytest.raises(OSError) as caught, atomic_file(target) as tmp:
+        raise FileNotFoundError(errno.ENOENT, "No such file or directory", str(tmp))
+    assert caught.value.filename == str(target)
+    assert isinstance(caught.value, FileNotFoundError)  # the errno's own class
+    with pytest.raises(OSError) as caught, StagedOutputs(tmp_path / "out") as staged:
+        raise OSError(errno.ENOSPC, "No space left", str(staged.folder / "sub" / "a.csv"))
+    assert caught.value.filename == str(tmp_path / "out" / "sub" / "a.csv")
+    with pytest.raises(OSError, match=r"^boomsim's own$"), atomic_file(target):
+        raise OSError("boomsim's own")  # no errno: kept as it is
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+    assert list((tmp_path / "out").iterdir()) == []

@@ -160,9 +160,41 @@ def atomic_file(path: str | Path) -> Iterator[Path]:
         yield tmp
         _check_target(target)
         os.replace(tmp, target)
+    except OSError as exc:
+        raise _named(exc, {tmp: target}) from None
     finally:
         with contextlib.suppress(FileNotFoundError):
             tmp.unlink()
+
+
+def _named(
+    exc: OSError,
+    names: dict[Path, Path],
+    staging: Path | None = None,
+    out_dir: Path | None = None,
+) -> OSError:
+    """``exc`` naming the output, not its temporary file: a full disk said only "file too
+    large", and a folder that cannot hold the file named ``.x.578095ee9804.tmp.toml`` (a
+    hostile-input trial). ``names`` maps a temporary path to its target; a path inside
+    ``staging`` is named as the same place in ``out_dir``; an error that names no file is given
+    the target (or ``out_dir``). Errors of boomsim's own (no errno) are kept."""
+    if exc.errno is None or not exc.strerror:
+        return exc
+    given = None if exc.filename is None else Path(os.fsdecode(exc.filename))
+    if given is not None and given in names:
+        shown = names[given]
+    elif given is not None and staging is not None and out_dir is not None:
+        try:
+            shown = out_dir / given.relative_to(staging)
+        except ValueError:
+            return exc
+    elif given is None:
+        shown = next(iter(names.values()), out_dir)
+        if shown is None:
+            return exc
+    else:
+        return exc
+    return OSError(exc.errno, exc.strerror, str(shown))
 
 
 class StagedOutputs:
@@ -195,6 +227,10 @@ class StagedOutputs:
         try:
             if exc_type is None:
                 self._move_in()
+            elif isinstance(exc, OSError):
+                named = _named(exc, {}, self.folder, self.out_dir)
+                if named is not exc:
+                    raise named from None
         finally:
             shutil.rmtree(self.folder, ignore_errors=True)
 
