@@ -172,3 +172,14 @@ def test_arms_of_their_own_sections_show_each():
     arms[1]["section"] = "standard"
     same = config_from_dict({"boomerang": boomerang, "model": {"name": "bet"}})
     assert _section(same) == "standard"
+
+
+def test_a_bad_design_file_is_named(tmp_path):
+    """Of several files, a bare "boomerang.mass_kg = 5: ..." did not say which (a hostile-input
+    trial): the file is named once, before its fault."""
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[boomerang]\nmass_kg = 5\n")
+    result = runner.invoke(app, ["compare", str(bad), "examples/classic-two-blader.toml"])
+    assert result.exit_code == 2
+    assert f"error: {bad}: boomerang.mass_kg = 5" in result.output
+    assert result.output.count(str(bad)) == 1

@@ -8,7 +8,7 @@ of :func:`boomsim.cli.bet.compare_command`, unchanged.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
@@ -101,7 +101,7 @@ def _designs(files, presets, sets, known_throw, model, out_dir, json_out, report
     check_report(report)
     if known_throw and not presets:
         raise ValueError("--known-throw: give --preset names (it sets each preset's known throw)")
-    designs = [(p.stem, build_config(p, None, sets)) for p in files]
+    designs = [(p.stem, _file_config(p, sets)) for p in files]
     designs += [(n, build_config(None, None, sets, n, known_throw)) for n in presets]
     names = _unique([n for n, _ in designs])
     if not json_out:
@@ -123,6 +123,20 @@ def _designs(files, presets, sets, known_throw, model, out_dir, json_out, report
     else:
         out.print(_table(result))
     wrote(written)
+
+
+def _file_config(path: Path, sets) -> Any:
+    """One design's config, its faults named with its file: of several files, a bare
+    ``boomerang.mass_kg = 5: ...`` did not say which (a hostile-input trial)."""
+    from boomsim.config import ConfigError
+
+    try:
+        return build_config(path, None, sets)
+    except ConfigError as exc:
+        text = str(getattr(exc, "brief", exc))
+        if text.startswith((str(path), path.name)):
+            raise
+        raise ConfigError(f"{path}: {text}") from None
 
 
 def _unique(names: list[str]) -> list[str]:
