@@ -601,6 +601,11 @@ def _part(error: dict, root: type[BaseModel], said_allowed: dict[str, str]) -> s
             allowed = f"as in {said_allowed[allowed]}"
         else:
             said_allowed[allowed] = table
+        name = str(error["loc"][-1])
+        if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name):
+            # a key no table could have ("a b", "x]", ""): named after its table, quoted, so
+            # that the dotted key is not misread (the web's loc had been "throw.a" for "a b")
+            return f"{table or 'config'}: unknown key {short_repr(name)} (allowed: {allowed})"
         return f"{_short_key(key)}: unknown key (allowed: {allowed})"
     if error["type"] == "missing":  # its input is the table it is missing from: not repeated
         allowed_range = _field_range(root, loc)

@@ -141,3 +141,23 @@ def test_tune_refuses_free_keys_it_cannot_search_at_free(quiet_client, free, wor
     assert response.status_code == 422, response.text[:300]
     detail = response.json()["detail"][0]
     assert detail["loc"] == "free" and words in detail["msg"], detail
+
+
+@pytest.mark.parametrize(
+    ("body", "loc", "words"),
+    [
+        ({"throw": {"a b": 1}}, "throw", "throw: unknown key 'a b' (allowed: speed_mps"),
+        ({"throw": {"x]": 1}}, "throw", "throw: unknown key 'x]'"),
+        ({"throw": {"": 1}}, "throw", "throw: unknown key ''"),
+        ({"": 1}, "config", "config: unknown key '' (allowed: boomerang"),
+        ({"throw": {"foo": 1}}, "throw.foo", "throw.foo: unknown key (allowed: speed_mps"),
+    ],
+)
+def test_an_unknown_key_no_table_could_hold_is_quoted_under_its_table(quiet_client, body, loc,
+                                                                       words):  # fmt: skip
+    """A key with a space, a bracket or nothing in it was read back out of the message as the
+    dotted key: ``loc`` "throw.a" for "a b", "config" for "x]" (a hostile-input trial)."""
+    response = quiet_client.post("/api/fly", json=body)
+    assert response.status_code == 422, response.text
+    (detail,) = response.json()["detail"]
+    assert detail["loc"] == loc and detail["msg"].startswith(words), detail
