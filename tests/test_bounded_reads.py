@@ -223,3 +223,28 @@ def test_a_long_csv_track_is_refused_by_its_line_count_before_it_is_parsed(tmp_p
     monkeypatch.setattr(pd, "read_csv", refuse)
     with pytest.raises(TrackError, match=r"long\.csv: 200,001 samples, at most 200,000"):
         load_track(path)
+
+
+def test_a_parquet_tracks_text_index_is_not_read(tmp_path, monkeypatch):
+    # pandas reads the index its metadata names, whatever the columns asked for: a text index
+    # of 200,000 rows grew the process by a gigabyte (a review). Oracle: the columns read.
+    import numpy as np
+    import pandas as pd
+    import pyarrow.parquet as pq
+
+    t = np.linspace(0.0, 2.0, 20)
+    frame = pd.DataFrame({"t_s": t, "x_m": np.sin(t), "y_m": np.cos(t)})
+    frame.index = pd.Index([f"row{i}" * 100 for i in range(20)], name="junk")
+    path = tmp_path / "indexed.parquet"
+    frame.to_parquet(path)
+    asked = []
+    real = pq.read_table
+
+    def read_table(*args, **kwargs):
+        asked.append((kwargs.get("columns"), kwargs.get("use_pandas_metadata")))
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(pq, "read_table", read_table)
+    track = load_track(path)
+    assert track.n_points == 20
+    assert asked == [(["t_s", "x_m", "y_m"], False)]

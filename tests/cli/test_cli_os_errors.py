@@ -107,3 +107,14 @@ def test_a_folder_that_cannot_be_made_is_refused_by_its_option_before_the_flight
     result = runner.invoke(app, ["fly", "--no-plots", "--out", "/proc/boomsim-x/y"])
     assert result.exit_code == 2
     assert "--out /proc/boomsim-x/y: cannot be made" in result.output
+
+
+def test_a_bad_config_leaves_no_folder(tmp_path):
+    """``fly`` made its --out before it read the config, so a bad one left empty folders (a
+    review)."""
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[throw]\nspeed_mps = "fast"\n')
+    folder = tmp_path / "flyout" / "a"
+    result = runner.invoke(app, ["fly", str(bad), "--no-plots", "--out", str(folder)])
+    assert result.exit_code == 2 and "speed_mps" in result.output
+    assert not (tmp_path / "flyout").exists()

@@ -101,3 +101,17 @@ def test_planform_show_says_the_fault(tmp_path):
     result = CliRunner().invoke(app, ["planform", "show", str(path)])
     assert result.exit_code == 0, result.output
     assert "do not make one piece of plate" in result.output
+
+
+def test_arms_that_touch_at_a_corner_only_are_said_and_still_fly():
+    """Two arms whose strips share one corner: their union has no common area, and the check
+    had crashed every flight of the design (a review). Oracle: shapely's touching rectangles."""
+    first = box(0.0, -CHORD / 2, LENGTH, CHORD / 2)
+    offset = (-CHORD / 2, CHORD / 2)
+    second = affinity.translate(affinity.rotate(first, 90.0, origin=(0.0, 0.0)), *offset)
+    assert first.touches(second) and first.intersection(second).area == 0.0
+    config = _config({"azimuth_deg": 90.0, "root_offset_m": list(offset)})
+    faults = arm_layout_faults(planform_of(config))
+    assert len(faults) == 1 and "touches the others at a point" in faults[0]
+    with pytest.warns(PlanformWarning, match="at a point"):
+        assert boomsim.simulate(config).t.size > 1

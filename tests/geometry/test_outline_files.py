@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 from _outline_shapes import EXAMPLE_SVG, svg
 from shapely.geometry import box
@@ -225,8 +227,13 @@ def test_an_svg_svgelements_cannot_read_is_named_in_words(document, words):
 
 
 @pytest.mark.parametrize(
-    "transform", ["foo(1,2", "rotate(30,1)", "matrix(1 0 0 1 0)", "scale(nan)", "translate(1)x"]
-)
+    "transform",
+    [
+        "foo(1,2", "rotate(30,1)", "matrix(1 0 0 1 0)", "scale(nan)", "translate(1)x",
+        # numbers Python's float takes and SVG does not (svgelements read 1_00 as 1: a review)
+        "translate(1_00 0)", "scale(\uff12)",
+    ],
+)  # fmt: skip
 def test_a_transform_that_is_not_one_is_refused_by_name(transform):
     """svgelements dropped an unknown transform without a word (``foo(1,2``: the outline read
     untransformed, a hostile-input trial) and failed on a wrong count of numbers with Python's
@@ -238,9 +245,33 @@ def test_a_transform_that_is_not_one_is_refused_by_name(transform):
 
 
 @pytest.mark.parametrize(
-    "transform",
-    ["translate(10) scale(2,2)", " matrix(1,0,0,1,0,0),rotate(5) ", "skewY(3)", "scale(1e0)"],
+    ("transform", "factor"),
+    [
+        ("translate(10) scale(2,2)", 4.0), (" matrix(1,0,0,1,0,0),rotate(5) ", 1.0),
+        ("skewY(3)", 1.0), ("scale(1e0)", 1.0),
+        # the compact forms minifiers write (no separator before a sign or a point): refused
+        # by the first grammar check (a review)
+        ("translate(100-20)", 1.0), ("matrix(.5 0 0 .5-10 20)", 0.25), ("scale(.5.5)", 0.25),
+    ],
+)  # fmt: skip
+def test_transform_lists_as_svg_writes_them_are_read(transform, factor):
+    shape = parse_outline(svg(f'<g transform="{transform}">{RECT}</g>'), "svg", units="mm")
+    assert shape.area == pytest.approx(0.012 * factor, rel=1e-9)
+
+
+@pytest.mark.parametrize(
+    ("markup", "words"),
+    [
+        ('<g style="transform:foo(1,2">{}</g>', "<g> style transform='foo(1,2'"),
+        ("<style>.a{{transform:foo(1}}</style><g class='a'>{}</g>", "<style> style transform="),
+    ],
 )
-def test_transform_lists_as_svg_writes_them_are_read(transform):
-    shape = parse_outline(svg(f'<g transform="{transform}">{RECT}</g>'), "svg")
-    assert shape.area > 0.0
+def test_a_css_transform_that_is_not_one_is_refused_too(markup, words):
+    """svgelements applies CSS transforms as well, and dropped a bad one without a word (a
+    review)."""
+    with pytest.raises(OutlineError, match=re.escape(words)):
+        parse_outline(svg(markup.format(RECT)), "svg")
+    css = parse_outline(
+        svg(f'<g style="fill:red; transform: scale(2)">{RECT}</g>'), "svg", units="mm"
+    )
+    assert css.area == pytest.approx(4 * 0.012, rel=1e-9)

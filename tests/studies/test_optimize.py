@@ -18,7 +18,7 @@ from boomsim.config import Arm, ConfigError, dump_toml
 from boomsim.studies import _engine
 from boomsim.studies._engine import case_rows
 from boomsim.studies._keys import expanded_boomerang, key_spec, set_keys
-from boomsim.studies.optimize import optimize, parse_bounds, start_of
+from boomsim.studies.optimize import check_inputs, optimize, parse_bounds, start_of
 
 BASE = boomsim.default_config()
 ANGLE = "throw.launch_angle_deg"
@@ -249,6 +249,9 @@ def test_bad_vary_ranges_budgets_objectives_and_constraints():
     # (4 per varied key, ...)"); two keys: 4 each
     with pytest.raises(ConfigError, match=r"population of 5 designs \(SciPy's fewest; raise"):
         optimize(BASE, {ANGLE: (70, 80)}, "mass", budget=3)
+    # a key with spaces around it is the key (it had been a KeyError: a review)
+    spaced = check_inputs(BASE, {f" {ANGLE} ": (70, 80)}, "mass", budget=10)
+    assert list(spaced.specs) == [ANGLE] and spaced.box == {ANGLE: (70.0, 80.0)}
     two = {ANGLE: (70, 80), "throw.spin_hz": (8.0, 14.0)}
     with pytest.raises(ConfigError, match=r"of 8 designs \(4 per varied key, the fewest; raise"):
         optimize(BASE, two, "mass", budget=3)

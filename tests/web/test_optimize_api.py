@@ -117,6 +117,9 @@ def test_the_limits_name_the_caps_and_the_objectives(client):
         ({"vary": {"model.elements_per_blade": [100, 200]}}, "vary", "not varied on this server"),
         ({"vary": {"solver.max_steps": [5e6, 1e7]}}, "vary", "not varied on this server"),
         ({"vary": {"solver.output_step_s": [2e-5, 3e-5]}}, "vary", "the boomerang, the throw"),
+        # a space before the key passed that check, and a spaced key was an internal error
+        ({"vary": {" model.elements_per_blade": [150, 200]}}, "vary", "not varied on this"),
+        ({"vary": {" throw.spin_hz": [8, 9], "throw.spin_hz": [8, 9]}}, "vary", "given twice"),
     ],
 )
 def test_bad_input_is_json_naming_the_problem(client, change, loc, words):

@@ -18,6 +18,7 @@ from boomsim.cli._common import (
     ReportOpt,
     SetOpt,
     build_config,
+    check_out_dir,
     check_report,
     ending,
     fail,
@@ -99,8 +100,9 @@ def fly(
     if animate is not None:
         _check_animate(animate)
     check_report(report)
-    make_out_dir(out_dir)
+    check_out_dir(out_dir)  # a file in the way, before the config is read
     config = build_config(config_path, model, sets, preset, known_throw)
+    make_out_dir(out_dir)  # before the flight, not before a bad config (a review)
     if not json_out:
         note(f"flying ({config.model.name} model) …")
     _note_beyond_thrower(config)  # on stderr, so with --json too (README: warnings to stderr)

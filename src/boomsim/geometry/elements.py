@@ -340,14 +340,19 @@ def arm_layout_faults(planform: Planform) -> tuple[str, ...]:
             )
     pieces = unary_union(shapes)
     if pieces.geom_type != "Polygon":
-        parts = list(pieces.geoms)
-        main = max(parts, key=lambda p: p.area)
-        apart = [k for k, s in enumerate(shapes) if s.distance(main) > 0.0]
-        gap = min(shapes[k].distance(main) for k in apart)
-        names = ", ".join(f"boomerang.arms[{k}]" for k in apart)
-        faults.append(
-            f"the arms do not make one piece of plate: {names} "
-            f"{'lies' if len(apart) == 1 else 'lie'} {gap * 1000:.3g} mm from the others (move "
-            "root_offset_m so that they meet; planform export refuses such a layout)"
-        )
+        main = max(getattr(pieces, "geoms", [pieces]), key=lambda p: p.area)
+        # an arm lies in the largest piece or apart from it; arms that touch it at a corner
+        # only are apart as well (their union had no common area: a review's crash)
+        apart = [k for k, s in enumerate(shapes) if s.intersection(main).area < 0.5 * s.area]
+        if apart:
+            gap = min(shapes[k].distance(main) for k in apart)
+            off = gap > 1e-9  # a nanometre: the strips' corners are rounded to about 1e-17 m
+            where = f"{gap * 1000:.3g} mm from the others" if off else "the others at a point"
+            names = ", ".join(f"boomerang.arms[{k}]" for k in apart)
+            verb = ("lies" if off else "touches") if len(apart) == 1 else (
+                "lie" if off else "touch")  # fmt: skip
+            faults.append(
+                f"the arms do not make one piece of plate: {names} {verb} {where} (move "
+                "root_offset_m so that they meet; planform export refuses such a layout)"
+            )
     return tuple(faults)

@@ -186,6 +186,21 @@ def _draws(config: Config, n: int, seed: int) -> tuple[np.ndarray, tuple[str, ..
     return np.random.default_rng(seed).standard_normal((n, len(keys))), keys
 
 
+def _stripped(vary: Any) -> Any:
+    """``vary`` keyed by its keys as the schema reads them, without the spaces around them
+    (``" throw.speed_mps"`` had been a KeyError, an internal error on the page: a review), each
+    once."""
+    if not isinstance(vary, Mapping):
+        return vary
+    out: dict[Any, Any] = {}
+    for key, bounds in vary.items():
+        name = key.strip() if isinstance(key, str) else key
+        if name in out:
+            raise ConfigError(f"--vary {name}: given twice")
+        out[name] = bounds
+    return out
+
+
 def _specs(config: Config, vary: Mapping[str, Sequence[float]]) -> dict[str, KeySpec]:
     if not isinstance(vary, Mapping) or not vary:
         raise ConfigError("--vary: give at least one KEY=LO:HI (e.g. throw.spin_hz=8:14)")
@@ -345,6 +360,7 @@ def check_inputs(
         radius = check_catch_radius(catch_radius_m)
     except ValueError as exc:
         raise ConfigError(str(exc)) from None
+    vary = _stripped(vary)
     specs = _specs(config, vary)
     dispersed = goal.needs_dispersion or any(c.metric == "catch_rate" for c in rules)
     if dispersed and (isinstance(n_throws, bool) or not isinstance(n_throws, int) or n_throws < 1):

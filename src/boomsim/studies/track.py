@@ -283,7 +283,9 @@ def _read_parquet(data: io.BytesIO, name: str) -> pd.DataFrame:
     if not {"t_s", "x_m", "y_m"} <= {str(n).strip() for n in wanted}:
         return pd.DataFrame(columns=schema.names)  # named as missing by track_from_frame
     data.seek(0)
-    return pd.read_parquet(data, columns=wanted)
+    # without the pandas metadata: pandas reads the index it names as well, whatever its
+    # type (a text index of 200,000 rows grew the process by a gigabyte: a review)
+    return pq.read_table(data, columns=wanted, use_pandas_metadata=False).to_pandas()
 
 
 def sample_lines(text: str | bytes) -> int:

@@ -105,7 +105,8 @@ def _vary(value: Any, limits: OptimizeLimits) -> dict[str, tuple[float, float]]:
             422, "vary", f"vary: {len(value)} keys, at most {limits.max_keys} on this server"
         )
     box: dict[str, tuple[float, float]] = {}
-    for key, bounds in value.items():
+    for given, bounds in value.items():
+        key = given.strip()  # as the schema reads it (" model.x" passed the check below)
         ok = (
             len(key) <= _MAX_TEXT
             and isinstance(bounds, list)
@@ -125,6 +126,8 @@ def _vary(value: Any, limits: OptimizeLimits) -> dict[str, tuple[float, float]]:
                 f"vary[{short_repr(key)}]: the solver's and the model's settings are not varied on "
                 "this server (vary the boomerang, the throw, the section or the air)",
             )
+        if key in box:
+            raise ApiError.one(422, "vary", f"vary: {short_repr(key)} is given twice")
         box[key] = (float(bounds[0]), float(bounds[1]))
     return box
 

@@ -144,38 +144,71 @@ _TRANSFORM_ARGS = {
     "skewX": (1,),
     "skewY": (1,),
 }
-_TRANSFORM_FN = re.compile(r"\s*,?\s*([A-Za-z]+)\s*\(([^()]*)\)")
+_TRANSFORM_FN = re.compile(r"[\s,]*([A-Za-z]+)\s*\(([^()]*)\)")
+#: An SVG number (ASCII digits only: Python's float also takes "1_00" and "２", which svgelements
+#: reads otherwise), then, in CSS, an optional unit.
+_SVG_NUMBER = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
+_CSS_UNIT = re.compile(r"(?:deg|grad|rad|turn|px)?")
+_SEPARATOR = re.compile(r"\s*,?\s*")
+#: A ``transform:`` declaration of CSS, in a ``style`` attribute or a ``<style>`` sheet.
+_CSS_TRANSFORM = re.compile(r"(?<![-\w])transform\s*:\s*([^;}]*)")
+
+
+def _numbers_of(text: str, units: bool) -> int | None:
+    """How many numbers ``text`` (a function's arguments) holds, separated by a comma and/or
+    spaces or by nothing where the next one starts with a sign or a point (``100-20``,
+    ``.5.5``, as SVG's grammar allows); None where it holds anything else."""
+    pos, count, text = 0, 0, text.strip()
+    while pos < len(text):
+        if count:
+            pos = _SEPARATOR.match(text, pos).end()
+        number = _SVG_NUMBER.match(text, pos)
+        if number is None:
+            return None
+        pos = number.end()
+        if units:
+            pos = _CSS_UNIT.match(text, pos).end()
+        count += 1
+    return count
+
+
+def _is_transform(text: str, units: bool = False) -> bool:
+    """``text`` is a list of SVG's transform functions, each with its count of numbers."""
+    pos = 0
+    while text[pos:].strip(" \t\r\n,"):
+        match = _TRANSFORM_FN.match(text, pos)
+        if match is None or match.group(1) not in _TRANSFORM_ARGS:
+            return False
+        if _numbers_of(match.group(2), units) not in _TRANSFORM_ARGS[match.group(1)]:
+            return False
+        pos = match.end()
+    return True
 
 
 def _check_transform(element: ElementTree.Element, error: type[Exception]) -> None:
-    """Refuse a ``transform`` that is not SVG's list of functions: svgelements drops an unknown
-    one without a word (``foo(1,2``: the outline read untransformed, a hostile-input trial) and
-    fails on a wrong count of numbers with Python's own messages (``matrix(1 0 0 1 0)``)."""
-    text = element.get("transform")
-    if text is None:
-        return
-    pos, fine = 0, True
-    while fine and text[pos:].strip(" \t\r\n,"):
-        match = _TRANSFORM_FN.match(text, pos)
-        if match is None or match.group(1) not in _TRANSFORM_ARGS:
-            fine = False
-            break
-        args = [a for a in re.split(r"[\s,]+", match.group(2).strip()) if a]
-        try:
-            numbers = [float(a) for a in args]
-        except ValueError:
-            numbers = []
-        fine = len(numbers) == len(args) and len(args) in _TRANSFORM_ARGS[match.group(1)]
-        fine = fine and all(v == v and abs(v) != float("inf") for v in numbers)
-        pos = match.end()
-    if not fine:
-        tag = _local(element.tag) or "element"
-        name = f" id={element.get('id')[:40]!r}" if element.get("id") else ""
-        raise error(
-            f"SVG: <{tag}{name}> transform={text[:60]!r} is not a transform this reader takes "
-            "(matrix(a,b,c,d,e,f), translate(x[,y]), scale(s[,t]), rotate(a[,x,y]), skewX(a), "
-            "skewY(a), each with finite numbers)"
-        )
+    """Refuse a transform that is not SVG's list of functions, in a ``transform`` attribute, a
+    ``style`` attribute or a ``<style>`` sheet: svgelements drops an unknown one without a word
+    (``foo(1,2``: the outline read untransformed, a hostile-input trial), reads ``1_00`` as 1
+    and fails on a wrong count of numbers with Python's own messages (``matrix(1 0 0 1 0)``)."""
+    found = []
+    if element.get("transform") is not None:
+        found.append(("transform", element.get("transform"), False))
+    css = [element.get("style") or ""]
+    if _local(element.tag) == "style":
+        css.append(element.text or "")
+    for sheet in css:
+        found += [("style transform", m.group(1), True) for m in _CSS_TRANSFORM.finditer(sheet)]
+    for where, text, units in found:
+        if text.strip().lower() == "none" and units:
+            continue
+        if not _is_transform(text, units):
+            tag = _local(element.tag) or "element"
+            name = f" id={element.get('id')[:40]!r}" if element.get("id") else ""
+            raise error(
+                f"SVG: <{tag}{name}> {where}={text[:60]!r} is not a transform this reader "
+                "takes (matrix(a,b,c,d,e,f), translate(x[,y]), scale(s[,t]), rotate(a[,x,y]), "
+                "skewX(a), skewY(a), each with its numbers)"
+            )
 
 
 def _href(element: ElementTree.Element) -> str | None:
