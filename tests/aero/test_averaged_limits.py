@@ -47,6 +47,24 @@ def test_continuous_across_branch_switches(switch, k0, ka):
     np.testing.assert_allclose(below, above, rtol=0, atol=5e-14)
 
 
+@pytest.mark.parametrize("k", [1.0, 0.0, -1.0])
+def test_no_kink_at_chi_one(k):
+    """The χ < 1 and χ ≥ 1 forms join with the same slope (docs/paper-equations.md, "χ ≥ 1":
+    earlier docs claimed a kink in C_Lα and C_MXα). Oracle: one-sided differences of the closed
+    forms, h = 1e-6 (their truncation error is about h times the curvature, ≤ 1e-6), and for
+    k = −1 the exact C_Lα = χ/2, C_MXα = ¼ on both sides."""
+    h = 1e-6
+    at = np.array(coefficients_scalar(1.0, k, k))
+    left = (at - np.array(coefficients_scalar(1.0 - h, k, k))) / h
+    right = (np.array(coefficients_scalar(1.0 + h, k, k)) - at) / h
+    np.testing.assert_allclose(left, right, rtol=0, atol=3e-6)
+    if k == -1.0:
+        for chi in (0.5, 0.999, 1.0, 1.001, 2.0):
+            cla, cmxa = (coefficients_scalar(chi, k, k)[i] for i in (1, 3))
+            assert cla == pytest.approx(chi / 2, abs=1e-15)
+            assert cmxa == pytest.approx(0.25, abs=1e-15)
+
+
 def test_linear_in_k():
     """The forms are linear in k0 and kα: C(k) = C(0) + k·(C(1) − C(0))."""
     chi = np.linspace(0, 3, 31)

@@ -301,3 +301,34 @@ def test_the_paper_model_says_it_ignores_a_section_name(changes):
     with pytest.warns(IgnoredInputWarning, match=r"ignores section\.name"):
         named = fly(changes)
     assert named.summary() == fly().summary()  # nothing in the flight changed
+
+
+def test_a_cl0_plus_the_trim_replaces_is_said():
+    """``section.cl0_plus = 0.8`` flew unchanged and unwarned under the trim (a researcher's
+    trial). Oracle: the flight equal to the default's, to the bit (the trim ignores it)."""
+    from boomsim.models.common import IgnoredInputWarning
+
+    with pytest.warns(IgnoredInputWarning, match=r"section.cl0_plus = 0.8 is not flown with"):
+        given = fly({"section.cl0_plus": 0.8}).summary()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", IgnoredInputWarning)  # the default value: nothing said
+        assert fly().summary() == given
+        fly({"section.cl0_plus": 0.8, "model.trim": False})  # flown: nothing said
+
+
+def test_the_lift_the_blades_make_at_zero_incidence():
+    """The docs' "about 0.34 N" against the 1.9 N Eq. 21 demands (a researcher's trial found
+    "0.5 N"). A regression pin of ``averaged_loads`` at the trimmed Cl0+, the typical throw."""
+    from boomsim import averaged_loads
+
+    config = default_config()
+    b = config.boomerang
+    loads = averaged_loads(
+        density_kgpm3=config.air.density_kgpm3, speed_mps=20.0, omega_radps=2 * math.pi * 10,
+        radius_m=b.radius_m, chord_m=b.chord_m, lift_offset_m=b.offset_m,
+        cl0_plus=trim_cl0(config), cla_plus_per_rad=5.5, disk_aoa_rad=0.0, blades=b.blades,
+        k0=-1.0, ka=-1.0,
+    )  # fmt: skip
+    assert loads.lift_n == pytest.approx(0.342, abs=0.001)
+    weight = b.total_mass_kg * config.air.gravity_mps2 / math.cos(math.radians(75.0))
+    assert weight == pytest.approx(1.9, abs=0.01)
