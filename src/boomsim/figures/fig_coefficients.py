@@ -59,16 +59,19 @@ def _coefficient_figure(number: int, out_dir: Path) -> Path:
 
 
 def fig17_table() -> pd.DataFrame:
-    """Percentage difference of each coefficient between k = −1 and k = +1 (exact forms)."""
+    """Percentage difference of each coefficient between k = −1 and k = +1 (exact forms); NaN
+    (an empty CSV cell) where the k = +1 value is 0 and the share is undefined (C_MX0 and C_MXα
+    at χ = 0: the CSV had held ``inf``, a researcher's trial), the mean over the rest."""
     plus = averaged_coefficients(CHI, 1.0, 1.0).as_dict()
     minus = averaged_coefficients(CHI, -1.0, -1.0).as_dict()
     data = {"chi": CHI}
     with np.errstate(divide="ignore", invalid="ignore"):
         for name in plus:
-            data[f"{name}_pct"] = 100.0 * (minus[name] - plus[name]) / np.abs(plus[name])
+            share = 100.0 * (minus[name] - plus[name]) / np.abs(plus[name])
+            data[f"{name}_pct"] = np.where(plus[name] == 0.0, np.nan, share)
     table = pd.DataFrame(data)
     pct = table.drop(columns="chi")
-    table["mean_abs_pct"] = pct.abs().mean(axis=1)
+    table["mean_abs_pct"] = pct.abs().mean(axis=1)  # pandas skips the NaN
     return table
 
 
