@@ -65,3 +65,32 @@ def test_a_shared_temp_folder_of_another_owner_is_not_used(tmp_path):
     shared.mkdir(mode=0o777)
     os.chmod(shared, 0o777)  # writable by everyone: someone else's code could be planted there
     assert not jit._private(shared)
+
+
+def test_old_caches_are_pruned_past_the_newest_once_unused(tmp_path):
+    """Every source change starts a new cache folder; a developer's machine had gathered 316 of
+    them, 2.5 GB (a researcher's trial). Oracle: the folders on disk, their times set by hand:
+    the one in use, the newest others up to KEEP_CACHES, and any used within a day are kept;
+    older ones beyond them go; a folder whose name is not a digest is never touched."""
+    import time
+
+    now = time.time()
+    names = [f"{i:016x}" for i in range(8)]
+    for age_days, name in zip(range(8), names, strict=True):
+        folder = tmp_path / name
+        folder.mkdir()
+        (folder / "x.nbi").write_bytes(b"")
+        os.utime(folder, (now - age_days * 2 * 86_400.0,) * 2)
+    recent = tmp_path / f"{99:016x}"
+    recent.mkdir()
+    os.utime(recent, (now - 3600.0,) * 2)  # an hour ago: another version may be running
+    mine = tmp_path / "notadigest"
+    mine.mkdir()
+    os.utime(mine, (now - 100 * 86_400.0,) * 2)
+    target = tmp_path / names[7]  # the oldest, now in use
+    jit._prune(tmp_path, target)
+    left = sorted(p.name for p in tmp_path.iterdir())
+    # kept: the target, the recent one, and the newest others up to KEEP_CACHES in all others
+    expected = {target.name, recent.name, mine.name, *names[: jit.KEEP_CACHES - 2]}
+    assert set(left) == expected, left
+    assert target.stat().st_mtime >= now - 1.0  # marked as used

@@ -11,15 +11,19 @@ private folder of this user in the temporary directory (``boomsim-numba-UID``, m
 only when this user owns it and no one else can write it: cached machine code is loaded and
 run) that can be written. Without one (no writable home, no temporary directory) nothing is
 cached: each run compiles again, and one warning says so — never numba's "no locator available"
-error at import.
+error at import. Old caches (of other sources) are removed from that folder past the four
+newest, once unused for a day (:func:`_prune`).
 """
 
 from __future__ import annotations
 
 import hashlib
 import os
+import re
+import shutil
 import stat
 import tempfile
+import time
 import warnings
 from pathlib import Path
 
@@ -59,6 +63,31 @@ def _private(folder: Path) -> bool:
     return info.st_uid == os.getuid() and not info.st_mode & (stat.S_IWGRP | stat.S_IWOTH)
 
 
+#: Caches of other sources kept beside the one in use, and how long one must have gone unused
+#: before it is removed: every source change starts a new cache, and a developer's machine had
+#: gathered 316 of them, 2.5 GB (a researcher's trial).
+KEEP_CACHES = 4
+UNUSED_FOR_S = 86_400.0
+_DIGEST = re.compile(r"[0-9a-f]{16}")
+
+
+def _prune(base: Path, target: Path) -> None:
+    """Mark ``target`` as used now and remove the caches of other sources in ``base`` past the
+    :data:`KEEP_CACHES` newest, each only when unused for :data:`UNUSED_FOR_S` (another
+    process of another version may still be using a recent one). Never fails the import."""
+    try:
+        os.utime(target)
+        others = [p for p in base.iterdir() if p != target and _DIGEST.fullmatch(p.name)]
+        others = [p for p in others if p.is_dir() and not p.is_symlink()]
+        others.sort(key=lambda p: p.stat().st_mtime, reverse=True)
+        now = time.time()
+        for old in others[KEEP_CACHES - 1 :]:
+            if now - old.stat().st_mtime > UNUSED_FOR_S:
+                shutil.rmtree(old, ignore_errors=True)
+    except OSError:
+        pass
+
+
 def _first_usable(bases: list[Path], digest: str) -> Path | None:
     """``base / digest`` of the first base where it can be made and written, else None."""
     for base in bases:
@@ -71,6 +100,7 @@ def _first_usable(bases: list[Path], digest: str) -> Path | None:
             tempfile.TemporaryFile(dir=target).close()  # writable, as numba will check
         except OSError:
             continue
+        _prune(base, target)
         return target
     return None
 
