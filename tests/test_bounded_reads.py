@@ -139,6 +139,16 @@ def test_an_arm_section_that_is_a_device_or_fifo_exits_2(tmp_path, section):
     assert "not a regular file" in result.stderr
 
 
+def _never_decoded(monkeypatch) -> None:
+    """pandas is never asked to read the Parquet file (the refusal comes from its metadata)."""
+    import pandas as pd
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("read_parquet was called")
+
+    monkeypatch.setattr(pd, "read_parquet", refuse)
+
+
 def test_a_parquet_track_is_refused_by_its_metadata_before_it_is_decompressed(
     tmp_path, monkeypatch
 ):
@@ -152,10 +162,7 @@ def test_a_parquet_track_is_refused_by_its_metadata_before_it_is_decompressed(
     path = tmp_path / "long.parquet"
     frame.to_parquet(path)
 
-    def refuse(*args, **kwargs):
-        raise AssertionError("read_parquet was called")
-
-    monkeypatch.setattr(pd, "read_parquet", refuse)
+    _never_decoded(monkeypatch)
     with pytest.raises(TrackError, match=r"long\.parquet: 300,000 samples, at most 200,000"):
         load_track(path)
 
@@ -176,10 +183,7 @@ def test_a_wide_parquet_track_is_refused_by_its_column_count_before_it_is_decode
     path = tmp_path / "wide.parquet"
     frame.to_parquet(path)
 
-    def refuse(*args, **kwargs):
-        raise AssertionError("read_parquet was called")
-
-    monkeypatch.setattr(pd, "read_parquet", refuse)
+    _never_decoded(monkeypatch)
     with pytest.raises(TrackError, match=r"wide\.parquet: 68 columns, at most 64"):
         load_track(path)
 

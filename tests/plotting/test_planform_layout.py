@@ -14,10 +14,15 @@ from boomsim.plotting.planform import plot_planform
 CASES = [None, "sport-triblader", "sport-twoblader", "triblader-98g"]
 
 
+def _report(preset: str | None) -> dict:
+    """The planform report of a preset (None: the default radial two-blader)."""
+    changes = {} if preset is None else {"boomerang.preset": preset}
+    return planform_report(boomsim.override(boomsim.default_config(), changes))
+
+
 @pytest.mark.parametrize("preset", CASES)
 def test_texts_lie_inside_the_axes_and_clear_of_the_legend(preset):
-    changes = {} if preset is None else {"boomerang.preset": preset}
-    report = planform_report(boomsim.override(boomsim.default_config(), changes))
+    report = _report(preset)
     fig, ax = plt.subplots(figsize=(7.0, 6.5))
     try:
         plot_planform(report, ax=ax)
@@ -72,8 +77,7 @@ def test_the_leading_edges_stay_on_the_outline_past_a_rounded_tip(preset):
     from shapely.geometry import LineString
     from shapely.geometry import Polygon as Shape
 
-    changes = {} if preset is None else {"boomerang.preset": preset}
-    report = planform_report(boomsim.override(boomsim.default_config(), changes))
+    report = _report(preset)
     fig, ax = plt.subplots(figsize=(7.0, 6.5))
     try:
         plot_planform(report, ax=ax)
@@ -136,8 +140,7 @@ def test_the_spin_arrow_crosses_no_arm_dimension_or_label(preset):
     from shapely.geometry import LineString, box
     from shapely.geometry import Polygon as Shape
 
-    changes = {} if preset is None else {"boomerang.preset": preset}
-    report = planform_report(boomsim.override(boomsim.default_config(), changes))
+    report = _report(preset)
     fig, ax = plt.subplots(figsize=(7.0, 6.5))
     try:
         plot_planform(report, ax=ax)
