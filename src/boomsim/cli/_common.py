@@ -360,7 +360,7 @@ def make_parent(path: Path, option: str = "--out") -> None:
     of the files it writes (``planform show``, ``export`` and ``from-outline`` had refused a
     missing one, each in its own words)."""
     check_output_file(path, option)
-    make_out_dir(path.parent if str(path.parent) else Path("."), option)
+    make_out_dir(path.parent, option)  # (the parent of a bare name is ".")
 
 
 def write_report(report, path: Path) -> Path:

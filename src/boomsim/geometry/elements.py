@@ -293,6 +293,21 @@ def _cached_geometry(
     )
 
 
+def arm_edges(
+    r: np.ndarray, t: np.ndarray, nrm: np.ndarray, chord: np.ndarray, dr: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """One arm's leading and trailing edge through its strips (the elements' mid-chord points
+    ``r``, chordwise ``t`` and normal ``nrm`` unit vectors, chords and span lengths, root to
+    tip), each from the root's end of the first strip to the tip's end of the last, in the frame
+    of ``r``."""
+    half = 0.5 * dr[:, None] * np.cross(t, nrm)  # t = nrm × d  ⇒  d = t × nrm
+    lead, trail = r + 0.5 * chord[:, None] * t, r - 0.5 * chord[:, None] * t
+    return (
+        np.vstack([lead[0] - half[0], lead, lead[-1] + half[-1]]),
+        np.vstack([trail[0] - half[0], trail, trail[-1] + half[-1]]),
+    )
+
+
 #: Overlap of two arms, as a share of the smaller one's area, past which the layout is said
 #: to count plate twice (arms that meet at a hub overlap by a few per cent near their roots).
 ARM_OVERLAP_SHARE = 0.25
@@ -319,15 +334,8 @@ def arm_layout_faults(planform: Planform) -> tuple[str, ...]:
     shapes = []
     for index in range(planform.n_arms):
         sel = g.arm == index
-        r, t, c = g.r_b[sel, :2], g.t_b[sel, :2], g.chord[sel, None]
-        d = np.cross(g.t_b[sel], g.nrm_b[sel])[:, :2] * (0.5 * g.dr[sel, None])
-        lead = np.vstack(
-            [r[0] + 0.5 * c[0] * t[0] - d[0], r + 0.5 * c * t, r[-1] + 0.5 * c[-1] * t[-1] + d[-1]]
-        )
-        trail = np.vstack(
-            [r[0] - 0.5 * c[0] * t[0] - d[0], r - 0.5 * c * t, r[-1] - 0.5 * c[-1] * t[-1] + d[-1]]
-        )
-        shape = Polygon(np.vstack([lead, trail[::-1]]))
+        lead, trail = arm_edges(g.r_b[sel], g.t_b[sel], g.nrm_b[sel], g.chord[sel], g.dr[sel])
+        shape = Polygon(np.vstack([lead, trail[::-1]])[:, :2])
         shapes.append(shape if shape.is_valid else shape.buffer(0))
     faults = []
     for i, j in itertools.combinations(range(len(shapes)), 2):

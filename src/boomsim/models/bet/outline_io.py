@@ -302,12 +302,13 @@ def _transformed(se, element):
     """
     path = se.Path(element)
     m = path.transform
-    similar = math.isclose(m.a, m.d, abs_tol=1e-12 * (abs(m.a) + abs(m.b))) and math.isclose(
-        m.b, -m.c, abs_tol=1e-12 * (abs(m.a) + abs(m.b))
-    )
-    mirrored = math.isclose(m.a, -m.d, abs_tol=1e-12 * (abs(m.a) + abs(m.b))) and math.isclose(
-        m.b, m.c, abs_tol=1e-12 * (abs(m.a) + abs(m.b))
-    )
+    tol = 1e-12 * (abs(m.a) + abs(m.b))  # of the transform's scale
+
+    def near(a: float, b: float) -> bool:
+        return math.isclose(a, b, abs_tol=tol)
+
+    similar = near(m.a, m.d) and near(m.b, -m.c)  # a rotation and a uniform scale
+    mirrored = near(m.a, -m.d) and near(m.b, m.c)  # the same with a reflection
     if not (similar or mirrored) and any(isinstance(seg, se.Arc) for seg in path):
         path.approximate_arcs_with_cubics()
     return abs(path)

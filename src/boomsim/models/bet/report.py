@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 
 from boomsim.config import Config, config_from_dict
-from boomsim.geometry.elements import discretize
+from boomsim.geometry.elements import arm_edges, discretize
 
 __all__ = ["REPORT_KEYS", "planform_report"]
 
@@ -56,8 +56,8 @@ def _arm_rows(config: Config, planform, com_b: np.ndarray, mirror: bool) -> list
         d = np.cross(ti, geometry.nrm_b[sel])  # t = nrm × d  ⇒  d = t × nrm
         span_dir[sel] = d
         half = 0.5 * dri[:, None] * d
-        lead = ri + 0.5 * ci[:, None] * ti
-        trail = ri - 0.5 * ci[:, None] * ti
+        lead_edge, trail_edge = arm_edges(ri, ti, geometry.nrm_b[sel], ci, dri)
+        lead, trail = lead_edge[1:-1], trail_edge[1:-1]
         root, tip = ri[0] - half[0], ri[-1] + half[-1]
         corners = np.stack([lead - half, lead + half, trail + half, trail - half], axis=1)
         rows.append(
@@ -65,12 +65,8 @@ def _arm_rows(config: Config, planform, com_b: np.ndarray, mirror: bool) -> list
                 **table,
                 "root_m": _xy(root, mirror),
                 "tip_m": _xy(tip, mirror),
-                "leading_edge_m": _xy(
-                    np.vstack([lead[0] - half[0], lead, lead[-1] + half[-1]]), mirror
-                ),
-                "trailing_edge_m": _xy(
-                    np.vstack([trail[0] - half[0], trail, trail[-1] + half[-1]]), mirror
-                ),
+                "leading_edge_m": _xy(lead_edge, mirror),
+                "trailing_edge_m": _xy(trail_edge, mirror),
                 "strips_m": _xy(corners, mirror),
             }
         )
