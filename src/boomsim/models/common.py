@@ -9,6 +9,7 @@ NumPy from Python (arrays) and compiled inside the paper model's batch kernel (s
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 from numba.extending import register_jitable
@@ -136,6 +137,12 @@ def throw_frame(x_e, y_e, cos_heading, sin_heading, sign):
 
 class IgnoredInputWarning(UserWarning):
     """A config value the flight's model has no use for was set."""
+
+
+def changed(node: Any, name: str) -> bool:
+    """Whether a config node's field ``name`` differs from its schema's default (a value the
+    user set: the warnings of an unused input say only those)."""
+    return getattr(node, name) != type(node).model_fields[name].default
 
 
 class PlanformWarning(UserWarning):

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import io
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -233,8 +234,7 @@ def track_from_frame(table: pd.DataFrame, source: str = "table") -> Track:
     n = len(table)
     if n < MIN_POINTS:
         raise TrackError(f"{where}: {n} samples, a fit needs at least {MIN_POINTS}")
-    if n > MAX_POINTS:
-        raise TrackError(f"{where}: {n:,} samples, at most {MAX_POINTS:,} (thin the track)")
+    _check_count(n, where)
     t = _numeric(table, "t_s", where)
     d = 3 if "z_m" in columns else 2
     positions = np.column_stack([_numeric(table, c, where) for c in POSITION_COLUMNS[:d]])
@@ -263,10 +263,7 @@ def _read_parquet(data: io.BytesIO, name: str) -> pd.DataFrame:
 
     file = pq.ParquetFile(data)
     meta, schema = file.metadata, file.schema_arrow
-    if meta.num_rows > MAX_POINTS:
-        raise TrackError(
-            f"track {name}: {meta.num_rows:,} samples, at most {MAX_POINTS:,} (thin the track)"
-        )
+    _check_count(meta.num_rows, f"track {name}")
     if len(schema.names) > MAX_FIELDS:
         raise TrackError(
             f"track {name}: {len(schema.names):,} columns, at most {MAX_FIELDS} (a track's "
@@ -288,13 +285,24 @@ def _read_parquet(data: io.BytesIO, name: str) -> pd.DataFrame:
     return pq.read_table(data, columns=wanted, use_pandas_metadata=False).to_pandas()
 
 
-def sample_lines(text: str | bytes) -> int:
-    """Samples of a CSV text as pandas reads it here: lines that are neither blank nor a ``#``
-    comment, less the header (counted before parsing, so that the work of refusing a long track
-    is bounded: pandas had grown to 951 MB on a 60 MB file of ten million samples)."""
+def _check_count(n: int, where: str) -> None:
+    if n > MAX_POINTS:
+        raise TrackError(f"{where}: {n:,} samples, at most {MAX_POINTS:,} (thin the track)")
+
+
+def _table_lines(text: str | bytes) -> Iterator[str | bytes]:
+    """The lines of a CSV text that pandas reads here: neither blank nor a ``#`` comment, the
+    header first (stripped)."""
     hash_ = b"#" if isinstance(text, bytes) else "#"
     lines = (line.strip() for line in text.splitlines())
-    return max(sum(1 for line in lines if line and not line.startswith(hash_)) - 1, 0)
+    return (line for line in lines if line and not line.startswith(hash_))
+
+
+def sample_lines(text: str | bytes) -> int:
+    """Samples of a CSV text as pandas reads it here, the header not counted (before parsing,
+    so that the work of refusing a long track is bounded: pandas had grown to 951 MB on a 60 MB
+    file of ten million samples)."""
+    return max(sum(1 for _ in _table_lines(text)) - 1, 0)
 
 
 def check_fields(text: str | bytes, where: str) -> None:
@@ -307,17 +315,19 @@ def check_fields(text: str | bytes, where: str) -> None:
             f"{where}: a line has {widest:,} fields, at most {MAX_FIELDS} (a track's columns are "
             "t_s, x_m, y_m[, z_m] and their sigma_*)"
         )
-    _check_header(text if isinstance(text, str) else text.decode("utf-8", "replace"), where)
+    _check_header(text, where)
 
 
-def _check_header(text: str, where: str) -> None:
+def _check_header(text: str | bytes, where: str) -> None:
     """Refuse a header that names a column twice: pandas renames the second ``x_m`` to
     ``x_m.1``, and the track was read from the first without a word (a hostile-input trial)."""
-    header = next(
-        (line for line in text.lstrip("\ufeff").splitlines() if line.strip() and not
-         line.strip().startswith("#")), "",
-    )  # fmt: skip
-    names = [name.strip().strip('"').strip() for name in header.split(",")]
+    # its first lines, not the whole text again (check_fields split it once already)
+    header = next(_table_lines(text[: 1 << 16]), None)
+    if header is None:  # 64 kB of comments before it
+        header = next(_table_lines(text), "")
+    if isinstance(header, bytes):  # only the header decoded
+        header = header.decode("utf-8", "replace")
+    names = [name.strip().strip('"').strip() for name in header.lstrip("\ufeff").split(",")]
     seen: set[str] = set()
     for name in names:
         if name in TRACK_COLUMNS and name in seen:
@@ -350,11 +360,7 @@ def load_track(path: str | Path) -> Track:
             table = _read_parquet(data, name)
         else:
             check_fields(data.getvalue(), f"track {name}")
-            n = sample_lines(data.getvalue())
-            if n > MAX_POINTS:  # as track_from_frame says it, before pandas parses them all
-                raise TrackError(
-                    f"track {name}: {n:,} samples, at most {MAX_POINTS:,} (thin the track)"
-                )
+            _check_count(sample_lines(data.getvalue()), f"track {name}")  # before pandas
             # whole, not in chunks: a column of text in one chunk and numbers in another would be
             # a DtypeWarning (the size is bounded by MAX_TRACK_BYTES)
             table = pd.read_csv(data, comment="#", skipinitialspace=True, low_memory=False)

@@ -27,7 +27,7 @@ from fastapi import FastAPI, Request
 
 from boomsim._config_text import SEED_MAX, short_repr
 from boomsim.config import Config, ConfigError
-from boomsim.web._errors import ApiError
+from boomsim.web._errors import ApiError, refuse_twice
 from boomsim.web._requests import catch_radius, only_keys, read_json_object
 
 __all__ = ["TABLE_COLUMNS", "OptimizeLimits", "add_optimize_routes"]
@@ -104,6 +104,7 @@ def _vary(value: Any, limits: OptimizeLimits) -> dict[str, tuple[float, float]]:
         raise ApiError.one(
             422, "vary", f"vary: {len(value)} keys, at most {limits.max_keys} on this server"
         )
+    refuse_twice([str(key).strip() for key in value], "vary")  # as the schema reads them
     box: dict[str, tuple[float, float]] = {}
     for given, bounds in value.items():
         key = given.strip()  # as the schema reads it (" model.x" passed the check below)
@@ -126,8 +127,6 @@ def _vary(value: Any, limits: OptimizeLimits) -> dict[str, tuple[float, float]]:
                 f"vary[{short_repr(key)}]: the solver's and the model's settings are not varied on "
                 "this server (vary the boomerang, the throw, the section or the air)",
             )
-        if key in box:
-            raise ApiError.one(422, "vary", f"vary: {short_repr(key)} is given twice")
         box[key] = (float(bounds[0]), float(bounds[1]))
     return box
 

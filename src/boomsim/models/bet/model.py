@@ -334,8 +334,7 @@ def _ignored_inputs(config: Config) -> list[str]:
     """Warnings for keys this config sets that its 6-DOF flight does not use."""
     model = config.model
     found = []
-    default = type(model).model_fields["separation_lag_chords"].default
-    if model.dynamic_stall == "none" and model.separation_lag_chords != default:
+    if model.dynamic_stall == "none" and common.changed(model, "separation_lag_chords"):
         found.append(
             f"model.separation_lag_chords = {model.separation_lag_chords:g} is not used with "
             "model.dynamic_stall = 'none' (set model.dynamic_stall = 'separation-lag')"

@@ -300,13 +300,12 @@ def flight_warnings(
     unflown = common.unflown_section(config)  # both models' warning: no advice to use 'bet'
     if unflown is not None:
         found.append((unflown, IgnoredInputWarning))
-    given = config.section.cl0_plus
-    if config.model.trim and given != type(config.section).model_fields["cl0_plus"].default:
+    if config.model.trim and common.changed(config.section, "cl0_plus"):
         # a researcher's trial: section.cl0_plus = 0.8 flew unchanged and unwarned
         text = (
-            f"section.cl0_plus = {given:g} is not flown with model.trim = true: the trim sets "
-            f"Cl0+ so that the disc precesses as fast as its path turns (Eq. 25; {cl0:.3g} "
-            "here); set model.trim = false to fly it"
+            f"section.cl0_plus = {config.section.cl0_plus:g} is not flown with model.trim = "
+            "true: the trim sets Cl0+ so that the disc precesses as fast as its path turns "
+            f"(Eq. 25; {cl0:.3g} here); set model.trim = false to fly it"
         )
         found.append((text, IgnoredInputWarning))
     if not math.isnan(passed_s):
