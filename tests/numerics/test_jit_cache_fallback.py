@@ -94,3 +94,39 @@ def test_old_caches_are_pruned_past_the_newest_once_unused(tmp_path):
     expected = {target.name, recent.name, mine.name, *names[: jit.KEEP_CACHES - 2]}
     assert set(left) == expected, left
     assert target.stat().st_mtime >= now - 1.0  # marked as used
+
+
+def _plus_one(x):
+    return x + 1
+
+
+def _full_disk(monkeypatch, tmp_path):
+    """numba's cache in ``tmp_path``, whose every data write fails as on a full disk."""
+    import errno
+
+    import numba
+    import numba.core.caching as caching
+
+    def no_space(self, name, data):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(numba.config, "CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(caching.IndexDataCacheFile, "_save_data", no_space)
+    monkeypatch.setattr(jit, "_UNSAVED_SAID", False)
+
+
+def test_a_cache_that_cannot_be_written_fails_the_call_in_plain_numba(tmp_path, monkeypatch):
+    """The premise of the next test: numba raises from the call that compiled."""
+    import numba
+
+    _full_disk(monkeypatch, tmp_path)
+    with pytest.raises(OSError, match="No space left"):
+        numba.njit(cache=True)(_plus_one)(1)
+
+
+def test_a_cache_that_cannot_be_written_warns_once_and_the_call_runs(tmp_path, monkeypatch):
+    _full_disk(monkeypatch, tmp_path)
+    with pytest.warns(RuntimeWarning, match="cache could not be written .No space left") as said:
+        assert jit.jit(cache=True)(_plus_one)(1) == 2
+        assert jit.jit(_plus_one, cache=True)(2.5) == 3.5  # the other form; said once
+    assert len([w for w in said if "could not be written" in str(w.message)]) == 1

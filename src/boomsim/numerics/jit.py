@@ -12,7 +12,9 @@ only when this user owns it and no one else can write it: cached machine code is
 run) that can be written. Without one (no writable home, no temporary directory) nothing is
 cached: each run compiles again, and one warning says so — never numba's "no locator available"
 error at import. Old caches (of other sources) are removed from that folder past the four
-newest, once unused for a day (:func:`_prune`).
+newest, once unused for a day (:func:`_prune`). A cache that cannot be written when a function
+is compiled (a full disk, a folder made read-only since) does not fail the call: the compiled
+code runs, and one warning says it was not kept (:func:`_kept_or_said`).
 """
 
 from __future__ import annotations
@@ -28,6 +30,7 @@ import warnings
 from pathlib import Path
 
 import numba
+from numba.core.caching import NullCache
 
 from boomsim._version import __version__
 
@@ -129,10 +132,41 @@ def _configure_cache() -> None:
 _configure_cache()
 
 
+#: Whether a failed write of numba's cache has been said in this process (said once).
+_UNSAVED_SAID = False
+
+
+def _kept_or_said(dispatcher):
+    """``dispatcher`` whose cache writes, when they fail with an ``OSError`` (numba raises it from
+    the call that compiled), warn once instead: the function is compiled and runs, it is only
+    not kept for the next run."""
+    cache = getattr(dispatcher, "_cache", None)
+    save = getattr(cache, "save_overload", None)
+    if save is None or isinstance(cache, NullCache):
+        return dispatcher
+
+    def save_overload(sig, data):
+        global _UNSAVED_SAID
+        try:
+            save(sig, data)
+        except OSError as exc:
+            if not _UNSAVED_SAID:
+                _UNSAVED_SAID = True
+                warnings.warn(
+                    f"numba's cache could not be written ({exc.strerror or exc}, in "
+                    f"{cache.cache_path}): boomsim goes on, and compiles again in the next run",
+                    RuntimeWarning,
+                    stacklevel=2,
+                )
+
+    cache.save_overload = save_overload
+    return dispatcher
+
+
 def jit(func=None, **options):
     """``numba.njit`` with boomsim's defaults (``cache=True`` where a cache folder could be
-    written, ``fastmath=False``)."""
+    written, ``fastmath=False``); a cache that cannot be written warns (:func:`_kept_or_said`)."""
     options.setdefault("cache", CACHE)
     if func is None:
-        return numba.njit(**options)
-    return numba.njit(**options)(func)
+        return lambda f: _kept_or_said(numba.njit(**options)(f))
+    return _kept_or_said(numba.njit(**options)(func))
