@@ -73,11 +73,12 @@ def test_the_title_says_how_the_flight_ended_in_words(tmp_path):
     """The table's title: a catch, a far turn, and any other end in words, not its code (the
     new-user trial: ``boomsim fly: time_limit``); the "how it ended" row keeps the code. Oracle:
     each model's end reasons, every one of which has its words."""
-    from boomsim.cli._common import _ENDINGS, ending
+    from boomsim.cli._common import ending
+    from boomsim.models.common import END_WORDS
     from boomsim.models.bet.model import MESSAGES as BET
     from boomsim.models.paper.model import MESSAGES as PAPER
 
-    assert set(BET) | set(PAPER) <= set(_ENDINGS)  # no end is left as its code
+    assert set(BET) | set(PAPER) <= set(END_WORDS)  # no end is left as its code
     base = {"end_reason": "returned", "miss_distance_m": 0.26}
     assert ending(base) == "came back to 0.26 m"
     assert ending({**base, "miss_distance_m": 11.3}) == "turned back, 11.3 m from the thrower"

@@ -224,3 +224,31 @@ def test_a_caught_base_throw_is_said_to_land_neither_short_nor_long():
     assert result.base.caught
     assert f"comes back {result.base.miss_m:.1f} m from you" in result.note
     assert "catch radius: caught, not short." in result.note
+
+
+def _ends(reason: str, z: float, t: float, returned: bool = False):
+    from boomsim.studies._advise_goals import Outcome
+
+    return Outcome(returned, False, 5.0, 1.0, 1.0, z, 10.0, 20.0, t, reason)
+
+
+def test_hits_ground_ranks_flights_that_end_first_by_their_time_aloft():
+    """A thrower's trial: a throw that turned upside down 22.7 m up ranked first with a gain of
+    +22.7 m, though it came down sooner. Oracle: the ranking docs/advise.md states (the
+    height where it comes back, and two flights that both end first by their time aloft),
+    wherever in the air an end happens."""
+    from boomsim.studies.advise import _gain
+
+    goal = SYMPTOMS["hits-ground"]
+    base = _ends("ground", 0.0, 4.9)
+    high_sooner = _ends("upside_down", 22.7, 2.4)
+    later = _ends("ground", 0.0, 6.3)
+    back = _ends("returned", 1.5, 5.0, returned=True)
+    ranked = sorted([high_sooner, later, back], key=goal.score, reverse=True)
+    assert ranked == [back, later, high_sooner]
+    assert _gain(goal, base, high_sooner) == 0.0
+    assert _gain(goal, base, back) == 1.5
+    words = goal.words(base, high_sooner)
+    assert words == "it still ends first (the disc turned upside down), 2.5 s sooner"
+    assert goal.words(base, later) == "it still hits the ground, 1.4 s later"
+    assert "upside_down" not in words

@@ -375,27 +375,15 @@ _THETA_KEYS = {"theta_launch_deg": "layover at launch", "theta_return_deg": "lay
 
 #: A flight's end in the words of a title (the table's "how it ended" row keeps the code, as
 #: the JSON and the study tables have it).
-_ENDINGS = {
-    "time_limit": "still flying at the time limit (solver.max_time_s)",
-    "max_steps": "stopped at solver.max_steps",
-    "solver_failure": "the integrator failed",
-    "ground": "hit the ground before it came back",
-    "speed_too_low": "too slow before it came back",
-    "spin_stopped": "its spin stopped",
-    "upside_down": "the disc turned upside down",
-    "disc_flat": "the disc laid over flat",
-}
-
-
 def ending(summary: dict) -> str:
     """How the flight of ``summary`` ended, for a table's title: a return said as the catch it
     is or is not (``returned`` counts any closest approach after a 180° turn), any other end in
-    words (:data:`_ENDINGS`)."""
-    from boomsim.models.common import at_thrower, came_back_to, said_miss
+    words (``models.common.END_WORDS``)."""
+    from boomsim.models.common import END_WORDS, at_thrower, came_back_to, said_miss
 
     reason, miss = summary["end_reason"], summary["miss_distance_m"]
     if reason != "returned" or miss is None:
-        return _ENDINGS.get(reason, str(reason))
+        return END_WORDS.get(reason, str(reason))
     if at_thrower(miss):
         return f"came back {came_back_to(miss)}"
     return f"turned back, {said_miss(miss)} from the thrower"

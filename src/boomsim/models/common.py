@@ -21,6 +21,7 @@ from boomsim.numerics.dopri5 import STATUS_EVENT, STATUS_MAX_STEPS, STATUS_T_END
 __all__ = [
     "CATCH_RADIUS_M",
     "GAVE_UP",
+    "END_WORDS",
     "MESSAGES",
     "end_reason",
     "flight_of",
@@ -36,6 +37,19 @@ MESSAGES: dict[str, str] = {
     "time_limit": "The time limit (solver.max_time_s) was reached before the boomerang came back.",
     "max_steps": "The integrator hit solver.max_steps.",
     "solver_failure": "The integrator failed (non-finite state or step-size underflow).",
+}
+
+#: Every end but a return in a few words, for titles and sentences (``boomsim fly``'s title,
+#: ``advise``'s effects): never the reason's code.
+END_WORDS: dict[str, str] = {
+    "time_limit": "still flying at the time limit (solver.max_time_s)",
+    "max_steps": "stopped at solver.max_steps",
+    "solver_failure": "the integrator failed",
+    "ground": "hit the ground before it came back",
+    "speed_too_low": "too slow before it came back",
+    "spin_stopped": "its spin stopped",
+    "upside_down": "the disc turned upside down",
+    "disc_flat": "the disc laid over flat",
 }
 
 

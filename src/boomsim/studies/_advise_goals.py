@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from boomsim.flight import Flight
+from boomsim.models.common import END_WORDS
 from boomsim.studies.assess import CATCH_RADIUS_M
 
 __all__ = [
@@ -113,7 +114,9 @@ def _verb(o: Outcome) -> str:
         return "comes back"
     if o.end_reason == "time_limit":
         return "is still flying at the time limit"
-    return "lands" if o.end_reason == "ground" else f"ends ({o.end_reason})"
+    if o.end_reason == "ground":
+        return "lands"
+    return f"ends ({END_WORDS.get(o.end_reason, o.end_reason)})"
 
 
 def as_thrown(o: Outcome) -> str:
@@ -168,10 +171,13 @@ def _ground_words(a: Outcome, b: Outcome) -> str:
     if b.returned:
         instead = " instead of hitting the ground" if not a.returned else ""
         return f"it comes back {b.end_z_m:.1f} m above the ground{instead}"
+    how = "it still hits the ground" if b.end_reason == "ground" else "it still ends first"
+    if b.end_reason != "ground":
+        how += f" ({END_WORDS.get(b.end_reason, b.end_reason)})"
     d = b.time_s - a.time_s
     if abs(d) < RESOLUTION:
-        return f"it still comes down ({b.end_reason}), no real change in when"
-    return f"it still comes down ({b.end_reason}), {abs(d):.1f} s {'later' if d > 0 else 'sooner'}"
+        return f"{how}, no real change in when"
+    return f"{how}, {abs(d):.1f} s {'later' if d > 0 else 'sooner'}"
 
 
 def _loop_words(a: Outcome, b: Outcome) -> str:
@@ -229,7 +235,9 @@ SYMPTOMS: dict[str | None, Goal] = {
     ),
     "hits-ground": Goal(
         "whether it stays up until it comes back, then its height there",
-        lambda o: (float(o.returned), o.end_z_m, o.time_s),
+        # a flight that ends before it comes back ranks by its time aloft, wherever it ended
+        # (one that turned upside down ends in the air, not at a height it came back at)
+        lambda o: (float(o.returned), o.end_z_m if o.returned else 0.0, o.time_s),
         _ground_words,
     ),
     "too-big-loop": Goal(
