@@ -375,18 +375,25 @@ _THETA_KEYS = {"theta_launch_deg": "layover at launch", "theta_return_deg": "lay
 
 #: A flight's end in the words of a title (the table's "how it ended" row keeps the code, as
 #: the JSON and the study tables have it).
-def ending(summary: dict) -> str:
+def ending(summary: dict, height_m: float | None = None) -> str:
     """How the flight of ``summary`` ended, for a table's title: a return said as the catch it
-    is or is not (``returned`` counts any closest approach after a 180° turn), any other end in
-    words (``models.common.END_WORDS``)."""
-    from boomsim.models.common import END_WORDS, at_thrower, came_back_to, said_miss
+    is or is not (``returned`` counts any closest approach after a 180° turn), with its height
+    ``height_m`` where that is above a thrower's reach, any other end in words
+    (``models.common.END_WORDS``)."""
+    from boomsim.models.common import END_WORDS, above_reach, at_thrower, came_back_to, said_miss
 
     reason, miss = summary["end_reason"], summary["miss_distance_m"]
     if reason != "returned" or miss is None:
         return END_WORDS.get(reason, str(reason))
     if at_thrower(miss):
-        return f"came back {came_back_to(miss)}"
+        return f"came back {came_back_to(miss)}{above_reach(height_m)}"
     return f"turned back, {said_miss(miss)} from the thrower"
+
+
+def return_height(flight) -> float | None:
+    """The height of a flight's return [m] (None when it did not come back)."""
+    i = flight.returned_index
+    return None if i is None else float(flight.series["z_m"][i])
 
 
 def summary_table(summary: dict, title: str, *others: dict, columns: tuple[str, ...] = ()):

@@ -27,6 +27,7 @@ from boomsim.cli._common import (
     out,
     parse_int_list,
     print_json,
+    return_height,
     summary_table,
     user_errors,
     warn,
@@ -125,7 +126,7 @@ def fly(
     if json_out:
         print_json(summary)
     else:
-        out.print(summary_table(summary, f"boomsim fly: {ending(summary)}"))
+        out.print(summary_table(summary, f"boomsim fly: {ending(summary, return_height(flight))}"))
         out.print(flight.message, soft_wrap=True)  # a result: stdout (README)
     gave_up = flight.status in GAVE_UP  # where the solver stopped, not where it flew
     if gave_up:

@@ -35,6 +35,7 @@ from boomsim.cli._common import (
     note,
     out,
     print_json,
+    return_height,
     shown_list,
     summary_table,
     user_errors,
@@ -493,7 +494,9 @@ def tune(
     else:
         out.print(_tuned_table(result))
         summary = result.flight.summary()
-        out.print(summary_table(summary, f"boomsim tune: {ending(summary)}"))
+        out.print(
+            summary_table(summary, f"boomsim tune: {ending(summary, return_height(result.flight))}")
+        )
         out.print(result.message, soft_wrap=True)  # a result: stdout (README)
     if not result.success:
         raise typer.Exit(code=EXIT_FAILED)

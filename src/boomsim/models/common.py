@@ -20,9 +20,10 @@ from boomsim.numerics.dopri5 import STATUS_EVENT, STATUS_MAX_STEPS, STATUS_T_END
 
 __all__ = [
     "CATCH_RADIUS_M",
-    "GAVE_UP",
     "END_WORDS",
+    "GAVE_UP",
     "MESSAGES",
+    "REACH_M",
     "end_reason",
     "flight_of",
     "handedness_sign",
@@ -76,13 +77,33 @@ def at_thrower(miss_m: float) -> bool:
     return miss_m <= CATCH_RADIUS_M
 
 
-def returned_message(miss_m: float) -> str:
+#: Above this height a return at the thrower passes out of a standing thrower's reach [m] (an
+#: adult reaches about 2.2–2.4 m with raised arms): the return is horizontal (the closest
+#: approach after the turn, at whatever height), and its message says the height above this.
+REACH_M = 2.5
+
+
+def above_reach(height_m: float | None) -> str:
+    """ ", 4.7 m up" for a return above :data:`REACH_M`, else ""."""
+    if height_m is None or not height_m > REACH_M:
+        return ""
+    return f", {height_m:.1f} m up"
+
+
+def returned_message(miss_m: float, height_m: float | None = None) -> str:
     """The message of a flight that came back: its closest approach after the 180° turn, and
-    whether that is at the thrower (a return 51 m off had been "came back")."""
+    whether that is at the thrower (a return 51 m off had been "came back"); a return at the
+    thrower above :data:`REACH_M` says its height (the flight ends at that pass)."""
     if at_thrower(miss_m):
+        high = ""
+        if above_reach(height_m):
+            high = (
+                f" It passes {height_m:.1f} m up, above a thrower's reach; the flight ends at "
+                "that pass and does not follow it down."
+            )
         return (
             f"The boomerang came back {came_back_to(miss_m)} of the thrower: its closest "
-            "approach after a 180° turn."
+            f"approach after a 180° turn.{high}"
         )
     return (
         f"The boomerang turned back, but its closest approach after the 180° turn was "
@@ -201,7 +222,8 @@ def flight_of(
     """The :class:`Flight` of a finished integration (events: the release and the end)."""
     returned = reason == "returned"
     if returned:  # how near it came: the last sample is the closest approach
-        message = returned_message(float(np.hypot(series["x_m"][-1], series["y_m"][-1])))
+        miss = float(np.hypot(series["x_m"][-1], series["y_m"][-1]))
+        message = returned_message(miss, float(series["z_m"][-1]))
     else:
         message = messages[reason]
     return Flight(

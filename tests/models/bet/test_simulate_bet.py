@@ -239,3 +239,23 @@ def test_a_miss_is_said_to_the_centimetre_near_the_catch_radius():
     assert came_back_to(0.003) == "within 0.01 m" and came_back_to(0.26) == "to 0.26 m"
     assert "was 2.03 m from the thrower, beyond the 2 m catch radius" in returned_message(2.03)
     assert "came back within 0.01 m of the thrower" in returned_message(0.003)
+
+
+def test_a_return_above_a_throwers_reach_says_its_height(tmp_path):
+    """A thrower's trial: "came back to 0.02 m" of a boomerang passing 4.7 m overhead read as a
+    catch. The return stays horizontal (its definition); its height is said above REACH_M.
+    Oracle: the flight's own height at its last sample, which is the return."""
+    from boomsim.cli._common import ending, return_height
+    from boomsim.models.common import REACH_M, returned_message
+
+    assert "m up" not in returned_message(0.3, REACH_M)  # at the reach: nothing said
+    assert "It passes 3.1 m up, above a thrower's reach" in returned_message(0.3, 3.1)
+    assert "m up" not in returned_message(5.0, 9.0)  # not at the thrower: not a catch anyway
+    flight = boomsim.simulate(
+        boomsim.override(boomsim.default_config(), returning_throw("paper-v120"))
+    )
+    height = return_height(flight)
+    assert height == flight.series["z_m"][-1] and height > REACH_M  # it passes 4.7 m up
+    summary = flight.summary()
+    assert ending(summary, height).endswith(f", {height:.1f} m up")
+    assert f"It passes {height:.1f} m up" in flight.message
