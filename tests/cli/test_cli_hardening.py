@@ -182,12 +182,15 @@ def test_a_sweep_counts_a_case_the_solver_gave_up_on_as_failed_everywhere(tmp_pa
 def test_a_study_refused_before_its_first_case_leaves_no_empty_progress_bar(tmp_path, monkeypatch):
     """A different study on an existing --out drew "0/?" before its refusal (the new-user trial
     of 2026-12-25)."""
+    import boomsim
+    from boomsim.studies._store import PartStore, fingerprint
+
     monkeypatch.chdir(tmp_path)
-    first = run("sweep", "--vary", "throw.speed_mps=20,22", "--no-progress", *SHORT)
-    assert first.exit_code == 0, first.output
+    base = boomsim.default_config().to_dict()
+    PartStore("sweep.parquet", fingerprint("sweep", base, [{}]), "sweep", 1).open()  # unfinished
     result = run("sweep", "--vary", "throw.spin_hz=9,10", *SHORT)
     assert result.exit_code == 2
-    assert "holds a different study" in result.stderr
+    assert "holds the parts of a different, unfinished study" in result.stderr
     assert "0/?" not in result.stderr
 
 

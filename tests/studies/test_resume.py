@@ -41,11 +41,47 @@ def test_resume_after_interruption_computes_only_the_rest(tmp_path):
     assert (again.resumed, again.computed) == (20, 0)
 
 
-def test_a_different_study_on_the_same_output_is_refused(tmp_path):
+def _unfinished(out, vary):
+    """A sweep into ``out`` interrupted after its first chunk (its parts left, no table)."""
+    calls = []
+
+    def killer(done, total):
+        calls.append(done)
+        if len(calls) == 2:
+            raise Stop
+
+    with pytest.raises(Stop):
+        sweep(BASE, vary, backend="serial", chunk_size=1, out=out, progress=killer)
+    assert not out.exists()
+
+
+TWO = {"throw.speed_mps": [18.0, 20.0]}
+
+
+def test_a_different_study_on_the_parts_of_an_unfinished_one_is_refused(tmp_path):
     out = tmp_path / "r.parquet"
-    sweep(BASE, {"throw.speed_mps": [18.0, 20.0]}, out=out)
-    with pytest.raises(ValueError, match="different study"):
+    _unfinished(out, TWO)
+    with pytest.raises(ValueError, match="different, unfinished study"):
         sweep(BASE, {"throw.speed_mps": [18.0, 21.0]}, out=out)
+    assert len(list((tmp_path / "r.parquet.parts").glob("part-*"))) == 1  # its work is kept
+
+
+def test_a_different_study_replaces_a_finished_ones_store(tmp_path):
+    """The docs audit: the README's Monte Carlo, then docs/studies.md's on the same --out, was
+    refused ("holds a different study") though the first had finished. A finished study's store
+    is replaced, as its output file is; the new study computes every case and resumes none."""
+    import json
+
+    out = tmp_path / "r.parquet"
+    sweep(BASE, TWO, out=out)
+    other = {"throw.speed_mps": [18.0, 21.0, 24.0]}
+    replaced = sweep(BASE, other, out=out)
+    assert (replaced.resumed, replaced.computed) == (0, 3)
+    pd.testing.assert_frame_equal(replaced.table, sweep(BASE, other).table, check_exact=True)
+    assert len(list((tmp_path / "r.parquet.parts").glob("part-*"))) == 1  # the new study's
+    meta = json.loads((tmp_path / "r.parquet.parts" / "study.json").read_text())
+    assert meta["finished"] is True and meta["n_cases"] == 3
+    assert sweep(BASE, other, out=out).resumed == 3  # and it resumes as before
 
 
 def test_parts_flown_at_other_default_tolerances_are_not_resumed(tmp_path, monkeypatch):
@@ -53,11 +89,11 @@ def test_parts_flown_at_other_default_tolerances_are_not_resumed(tmp_path, monke
     from boomsim.config import Solver
 
     out = tmp_path / "r.parquet"
-    sweep(BASE, {"throw.speed_mps": [18.0, 20.0]}, out=out)
+    _unfinished(out, TWO)
     old = {**Solver.DEFAULT_TOLERANCES, "paper": (1e-8, 1e-10)}
     monkeypatch.setattr(Solver, "DEFAULT_TOLERANCES", old)
-    with pytest.raises(ValueError, match="different study"):
-        sweep(BASE, {"throw.speed_mps": [18.0, 20.0]}, out=out)
+    with pytest.raises(ValueError, match="different, unfinished study"):
+        sweep(BASE, TWO, out=out)
 
 
 def test_parts_stored_with_other_summary_keys_are_not_resumed(tmp_path, monkeypatch):
@@ -68,10 +104,17 @@ def test_parts_stored_with_other_summary_keys_are_not_resumed(tmp_path, monkeypa
     out = tmp_path / "r.parquet"
     older = [k for k in boomsim.SUMMARY_KEYS if k != "max_height_m"]
     monkeypatch.setattr(_store, "_columns", lambda: older)  # as the parts were stored
-    sweep(BASE, {"throw.speed_mps": [18.0, 20.0]}, out=out)
+    _unfinished(out, TWO)
     monkeypatch.undo()
-    with pytest.raises(ValueError, match="different study"):
-        sweep(BASE, {"throw.speed_mps": [18.0, 20.0]}, out=out)
+    with pytest.raises(ValueError, match="different, unfinished study"):
+        sweep(BASE, TWO, out=out)
+    sweep(BASE, TWO, out=tmp_path / "done.parquet")  # finished with the older keys ...
+    monkeypatch.setattr(_store, "_columns", lambda: older)
+    sweep(BASE, TWO, out=tmp_path / "old.parquet")
+    monkeypatch.undo()
+    again = sweep(BASE, TWO, out=tmp_path / "old.parquet")  # ... is flown again, not resumed
+    assert (again.resumed, again.computed) == (0, 2)
+    assert again.table["max_height_m"].notna().all()
 
 
 def test_csv_output_and_columns(tmp_path):

@@ -4,8 +4,10 @@ Next to the output ``results.parquet`` (or ``.csv``) a folder ``results.parquet.
 ``study.json`` (a fingerprint of the study: kind, base config, every case's changes) and one
 ``part-<first case>-<n>.parquet`` per finished chunk, each written to a temporary name and
 renamed, so a killed run never leaves half a part. A rerun with the same output and the same study
-reads the parts, skips their cases and computes only the rest; a different study on the same
-output is refused rather than mixed in.
+reads the parts, skips their cases and computes only the rest. A different study on the same
+output is refused rather than mixed in while the study there is unfinished (its parts are work
+a rerun would resume); once that study has written its table (``study.json``'s ``finished``), a
+different study replaces its store, as it replaces the output file.
 """
 
 from __future__ import annotations
@@ -85,16 +87,27 @@ class PartStore:
         if meta_path.exists():
             text = read_bounded_text(meta_path, limit=1_000_000, what="study metadata file")
             meta = json.loads(text)
-            if meta.get("fingerprint") != self.fingerprint:
+            if meta.get("fingerprint") == self.fingerprint:
+                return
+            if meta.get("finished") is not True:
                 raise ValueError(
-                    f"--out {self.out}: {self.folder} holds a different study "
-                    "(other config, keys, values or seed); remove it or choose another --out"
+                    f"--out {self.out}: {self.folder} holds the parts of a different, unfinished "
+                    "study (other config, keys, values or seed); rerun that study to finish it, "
+                    "remove the folder, or choose another --out"
                 )
-            return
+            for part in self.folder.glob("part-*.parquet*"):  # a finished study's store
+                part.unlink()
         self.folder.mkdir(parents=True, exist_ok=True)
-        meta = {"kind": self.kind, "fingerprint": self.fingerprint, "n_cases": self.n_cases}
-        meta["version"] = __version__
-        _atomic_write_text(meta_path, json.dumps(meta, indent=2))
+        _atomic_write_text(meta_path, json.dumps(self._meta(finished=False), indent=2))
+
+    def _meta(self, finished: bool) -> dict[str, Any]:
+        return {
+            "kind": self.kind,
+            "fingerprint": self.fingerprint,
+            "n_cases": self.n_cases,
+            "version": __version__,
+            "finished": finished,
+        }
 
     def parts(self) -> list[Path]:
         return sorted(self.folder.glob("part-*.parquet"))
@@ -126,6 +139,7 @@ class PartStore:
         else:
             table.to_csv(tmp, index=False)
         os.replace(tmp, self.out)
+        _atomic_write_text(self.folder / "study.json", json.dumps(self._meta(True), indent=2))
         return self.out
 
 
