@@ -542,7 +542,7 @@ def format_errors(exc: ValidationError, root: type[BaseModel], once: bool = Fals
     value (cut short) and the allowed range; parts are joined with ``"; "``, at most
     :data:`MAX_ERROR_PARTS` of them. ``once``: errors that differ only in their entry's index
     said once, "(the same for boomerang.arms[1] and boomerang.arms[2])" (:func:`_grouped`)."""
-    errors = exc.errors()
+    errors: list[Any] = list(exc.errors())
     # every proper prefix of an error's location: a "too short" list whose items have their own
     # errors is left out (one pass, not a comparison of every pair of errors); "at least 1 item
     # ... not 0" only echoes the bad items named on their own

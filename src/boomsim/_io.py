@@ -181,6 +181,7 @@ def _named(
     if exc.errno is None or not exc.strerror:
         return exc
     given = None if exc.filename is None else Path(os.fsdecode(exc.filename))
+    shown: Path | None
     if given is not None and given in names:
         shown = names[given]
     elif given is not None and staging is not None and out_dir is not None:

@@ -20,7 +20,7 @@ from boomsim._version import __version__
 __all__ = ["app", "main"]
 
 
-def _usage_errors() -> tuple[type, ...]:
+def _usage_errors() -> tuple[type[Exception], ...]:
     """The usage-error classes the command line raises: typer's own copy of click (typer 0.20
     and later vendor it as ``typer._click``), and click's."""
     import click
@@ -41,12 +41,13 @@ class _OneLineUsageError(_usage_errors()[-1]):  # type: ignore[misc]
         typer.echo(f"error: {self.format_message()}", file=file, err=True)
 
 
-def _one_line(exc: Exception) -> Exception:
+def _one_line(exc: Any) -> Exception:
     """``exc`` as a :class:`_OneLineUsageError` naming the command whose ``--help`` lists the
     options; a usage error with a ``show`` of its own (the help printed for a group without
     arguments) is left as it is."""
     classes = _usage_errors()
-    if type(exc).show is not next(c for c in type(exc).__mro__ if c in classes).show:
+    own: Any = next(c for c in type(exc).__mro__ if c in classes)
+    if type(exc).show is not own.show:
         return exc
     ctx = getattr(exc, "ctx", None)
     where = ctx.command_path if ctx is not None else "boomsim"

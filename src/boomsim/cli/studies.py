@@ -262,7 +262,7 @@ def sweep(
         png = save_axes(result.plot(plot), out_path.with_name(f"{out_path.stem}_{plot}.png"))
     page = _report(report, "sweep_report", result, metric=plot or "miss_distance_m")
     table = result.table
-    info = {
+    info: dict[str, Any] = {
         "out": str(result.out),
         "cases": len(table),
         "computed": result.computed,

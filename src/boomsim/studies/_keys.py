@@ -181,7 +181,8 @@ def key_spec(key: str, config: Config, *, numbers: bool = True) -> KeySpec:
     key = key.strip()
     match = _LIST_KEY.match(key)
     if match:
-        return _list_spec(key, config, *match.groups(), numbers=numbers)
+        entries, index, name = match.groups()
+        return _list_spec(key, config, entries, index, name, numbers=numbers)
     if "[" in key:
         head = key.split("[", 1)[0]
         if head not in {f"boomerang.{name}" for name in _LISTS}:
@@ -303,7 +304,7 @@ def value_of(config: Config, spec: KeySpec) -> float | None:
         entry = schema.model_validate(row)
         values.add(entry.value(spec.name) if isinstance(entry, Arm) else getattr(entry, spec.name))
     value = values.pop() if len(values) == 1 else None
-    return float(value) if is_real(value) else None
+    return float(value) if value is not None and is_real(value) else None
 
 
 def check_overlaps(specs: Mapping[str, KeySpec]) -> None:

@@ -307,8 +307,9 @@ def start_of(
         value = value_of(config, spec)
         low, high = box[key]
         if value is None:
-            which = f"its {ITEMS[spec.entries]}s' values differ or it is unset"
-            why = which if spec.entries else "it is unset"
+            why = "it is unset"
+            if spec.entries:
+                why = f"its {ITEMS[spec.entries]}s' values differ or it is unset"
             return None, f"{spec.shown} has no one value in the config ({why})"
         if not low <= value <= high:
             return None, f"{spec.shown} = {value:g} lies outside {low:g}:{high:g}"

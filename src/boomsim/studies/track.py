@@ -293,9 +293,11 @@ def _check_count(n: int, where: str) -> None:
 def _table_lines(text: str | bytes) -> Iterator[str | bytes]:
     """The lines of a CSV text that pandas reads here: neither blank nor a ``#`` comment, the
     header first (stripped)."""
-    hash_ = b"#" if isinstance(text, bytes) else "#"
+    if isinstance(text, bytes):
+        raw = (line.strip() for line in text.splitlines())
+        return (line for line in raw if line and not line.startswith(b"#"))
     lines = (line.strip() for line in text.splitlines())
-    return (line for line in lines if line and not line.startswith(hash_))
+    return (line for line in lines if line and not line.startswith("#"))
 
 
 def sample_lines(text: str | bytes) -> int:
@@ -308,8 +310,10 @@ def sample_lines(text: str | bytes) -> int:
 def check_fields(text: str | bytes, where: str) -> None:
     """Refuse a CSV text with a line of more than :data:`MAX_FIELDS` comma-separated fields,
     before it is parsed (a quoted comma counts too: an upper bound, which is what matters)."""
-    comma = b"," if isinstance(text, bytes) else ","
-    widest = max((line.count(comma) for line in text.splitlines()), default=0) + 1
+    if isinstance(text, bytes):
+        widest = max((line.count(b",") for line in text.splitlines()), default=0) + 1
+    else:
+        widest = max((line.count(",") for line in text.splitlines()), default=0) + 1
     if widest > MAX_FIELDS:
         raise TrackError(
             f"{where}: a line has {widest:,} fields, at most {MAX_FIELDS} (a track's columns are "

@@ -177,7 +177,7 @@ def _request(data: dict[str, Any], limits: OptimizeLimits) -> dict[str, Any]:
             "objective",
             f"objective = {short_repr(objective)}: allowed {', '.join(OBJECTIVES)}",
         )
-    options = {
+    options: dict[str, Any] = {
         "vary": _vary(data.get("vary"), limits),
         "objective": objective,
         "constraints": _constraints(data.get("constraints")),

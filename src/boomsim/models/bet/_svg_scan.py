@@ -154,6 +154,12 @@ _SEPARATOR = re.compile(r"\s*,?\s*")
 _CSS_TRANSFORM = re.compile(r"(?<![-\w])transform\s*:\s*([^;}]*)")
 
 
+def _end(pattern: re.Pattern[str], text: str, pos: int) -> int:
+    """Where ``pattern`` (one that may match nothing) ends its match at ``pos``."""
+    match = pattern.match(text, pos)
+    return pos if match is None else match.end()
+
+
 def _numbers_of(text: str, units: bool) -> int | None:
     """How many numbers ``text`` (a function's arguments) holds, separated by a comma and/or
     spaces or by nothing where the next one starts with a sign or a point (``100-20``,
@@ -161,13 +167,13 @@ def _numbers_of(text: str, units: bool) -> int | None:
     pos, count, text = 0, 0, text.strip()
     while pos < len(text):
         if count:
-            pos = _SEPARATOR.match(text, pos).end()
+            pos = _end(_SEPARATOR, text, pos)
         number = _SVG_NUMBER.match(text, pos)
         if number is None:
             return None
         pos = number.end()
         if units:
-            pos = _CSS_UNIT.match(text, pos).end()
+            pos = _end(_CSS_UNIT, text, pos)
         count += 1
     return count
 
@@ -190,9 +196,10 @@ def _check_transform(element: ElementTree.Element, error: type[Exception]) -> No
     ``style`` attribute or a ``<style>`` sheet: svgelements drops an unknown one without a word
     (``foo(1,2``: the outline read untransformed, a hostile-input trial), reads ``1_00`` as 1
     and fails on a wrong count of numbers with Python's own messages (``matrix(1 0 0 1 0)``)."""
-    found = []
-    if element.get("transform") is not None:
-        found.append(("transform", element.get("transform"), False))
+    found: list[tuple[str, str, bool]] = []
+    transform = element.get("transform")
+    if transform is not None:
+        found.append(("transform", transform, False))
     css = [element.get("style") or ""]
     if _local(element.tag) == "style":
         css.append(element.text or "")
@@ -203,7 +210,8 @@ def _check_transform(element: ElementTree.Element, error: type[Exception]) -> No
             continue
         if not _is_transform(text, units):
             tag = _local(element.tag) or "element"
-            name = f" id={element.get('id')[:40]!r}" if element.get("id") else ""
+            ident = element.get("id")
+            name = f" id={ident[:40]!r}" if ident else ""
             raise error(
                 f"SVG: <{tag}{name}> {where}={text[:60]!r} is not a transform this reader "
                 "takes (matrix(a,b,c,d,e,f), translate(x[,y]), scale(s[,t]), rotate(a[,x,y]), "
