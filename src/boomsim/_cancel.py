@@ -17,7 +17,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from contextvars import ContextVar
 
-__all__ = ["Cancelled", "cancellable", "check"]
+__all__ = ["Cancelled", "cancellable", "check", "interrupts_kept"]
 
 _EVENT: ContextVar[threading.Event | None] = ContextVar("boomsim_cancel", default=None)
 
@@ -46,3 +46,20 @@ def check() -> None:
     event = _EVENT.get()
     if event is not None and event.is_set():
         raise Cancelled("the work was cancelled: its caller stopped waiting for the answer")
+
+
+@contextmanager
+def interrupts_kept() -> Iterator[None]:
+    """Run a compiled call so that Ctrl-C during it is a ``KeyboardInterrupt``: numba returns a
+    ``SystemError`` ("returned a result with an exception set") chained to it, which a study
+    took for a failed case and went on (a studies trial: a serial Monte Carlo ran to its end,
+    its interrupted throw stored as failed; ``tune`` ignored Ctrl-C)."""
+    try:
+        yield
+    except SystemError as exc:
+        seen, cause = 0, exc.__cause__ or exc.__context__
+        while cause is not None and seen < 16:
+            if isinstance(cause, KeyboardInterrupt):
+                raise KeyboardInterrupt from None
+            seen, cause = seen + 1, cause.__cause__ or cause.__context__
+        raise

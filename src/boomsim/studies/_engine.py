@@ -25,6 +25,7 @@ import numpy as np
 import pandas as pd
 
 from boomsim._cancel import check as check_cancelled
+from boomsim._cancel import interrupts_kept
 from boomsim.config import Config, ConfigError, override
 from boomsim.flight import SUMMARY_KEYS, Flight, make_summary
 
@@ -208,12 +209,13 @@ def _fly(batch: _Batch, parallel: bool) -> None:
 
     if not batch.paper:
         return
-    if parallel and len(batch.paper) > 1:
-        import numba
+    with interrupts_kept():
+        if parallel and len(batch.paper) > 1:
+            import numba
 
-        kb.fly_batch_parallel(*batch.arrays, numba.get_num_threads())
-    else:
-        kb.fly_batch(*batch.arrays)
+            kb.fly_batch_parallel(*batch.arrays, numba.get_num_threads())
+        else:
+            kb.fly_batch(*batch.arrays)
 
 
 def _finish(batch: _Batch) -> list[dict[str, Any]]:

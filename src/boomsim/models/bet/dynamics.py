@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from boomsim._cancel import interrupts_kept
 from boomsim.models.bet import driver as _flight
 from boomsim.models.bet import kernel as _k
 from boomsim.models.bet.params import with_scratch
@@ -302,9 +303,11 @@ def integrate_bet(
         scale = np.ones(n)
         scale[_k.WOBBLE_COMPONENTS] = wobble  # the spin ω_z keeps rtol
         fly = _flight.fly_grouped_lag if lagged else _flight.fly_grouped
-        t, y, status, event, nfev = fly(*args, groups, scale)
+        with interrupts_kept():
+            t, y, status, event, nfev = fly(*args, groups, scale)
     else:
-        t, y, status, event, nfev = (_flight.fly_lag if lagged else _flight.fly)(*args)
+        with interrupts_kept():
+            t, y, status, event, nfev = (_flight.fly_lag if lagged else _flight.fly)(*args)
     return BetSolution(t=t, y=y, status=int(status), event_index=int(event), nfev=int(nfev))
 
 

@@ -20,6 +20,7 @@ import warnings
 
 import numpy as np
 
+from boomsim._cancel import interrupts_kept
 from boomsim.aero.averaged import coefficients_scalar
 from boomsim.config import Config, ConfigError
 from boomsim.flight import Flight
@@ -355,9 +356,10 @@ def simulate_paper(config: Config) -> Flight:
     p, y0, cl0 = params_and_state(config)
     solver = config.solver
     rtol, atol = solver.tolerances("paper")
-    t, y, status, event, returned, nfev = paper_flight.fly(
-        y0, p, solver.max_time_s, rtol, atol, solver.max_steps, solver.output_step_s
-    )
+    with interrupts_kept():
+        t, y, status, event, returned, nfev = paper_flight.fly(
+            y0, p, solver.max_time_s, rtol, atol, solver.max_steps, solver.output_step_s
+        )
     reason = common.end_reason(returned, status, EVENT_REASONS, event)
     # the misalignment of the right-handed twin: the same magnitude as the throw's own
     misalignment = np.degrees(common.wrap_angle(y[:, kp.S_BETA] - y[:, kp.S_PHI]))
