@@ -187,7 +187,10 @@ def test_a_study_refused_before_its_first_case_leaves_no_empty_progress_bar(tmp_
 
     monkeypatch.chdir(tmp_path)
     base = boomsim.default_config().to_dict()
-    PartStore("sweep.parquet", fingerprint("sweep", base, [{}]), "sweep", 1).open()  # unfinished
+    store = PartStore("sweep.parquet", fingerprint("sweep", base, [{}]), "sweep", 1)
+    store.open()
+    store.close()
+    (tmp_path / "sweep.parquet.parts" / "part-000000000-1.parquet").touch()  # unfinished work
     result = run("sweep", "--vary", "throw.spin_hz=9,10", *SHORT)
     assert result.exit_code == 2
     assert "holds the parts of a different, unfinished study" in result.stderr

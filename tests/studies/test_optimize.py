@@ -381,3 +381,18 @@ def test_a_missing_objective_does_not_hide_a_bad_vary(vary, words):
     result = CliRunner().invoke(app, ["optimize", "--vary", vary])
     assert result.exit_code == 2
     assert words in result.output and len(result.output.strip().splitlines()) == 1
+
+
+def test_a_second_optimisation_on_a_store_in_use_is_refused(tmp_path):
+    """A studies trial: two optimisations started at once into one --out mixed their designs
+    (a resume then answered the other design's time aloft). Oracle: the lock a running search
+    holds, taken here as a run takes it; released, the same run goes on."""
+    from boomsim.studies._lock import StoreLock
+
+    out = tmp_path / "run"
+    held = StoreLock(out, out)
+    held.acquire()
+    with pytest.raises(ValueError, match="another boomsim run is writing there now"):
+        optimize(BASE, {ANGLE: (65.0, 80.0)}, "accuracy", budget=10, out=out)
+    held.release()
+    assert optimize(BASE, {ANGLE: (65.0, 80.0)}, "accuracy", budget=10, out=out).computed > 0

@@ -140,3 +140,48 @@ def test_bad_inputs_are_value_errors():
         sweep(BASE, {"throw.speed_mps": []})
     with pytest.raises(ValueError, match=r"\.parquet or \.csv"):
         sweep(BASE, {"throw.speed_mps": [20.0]}, out="r.txt")
+
+
+def test_a_second_run_on_a_store_in_use_is_refused_at_once(tmp_path):
+    """A studies trial: two studies started at once into one --out mixed their parts. Oracle:
+    the lock a first run holds (taken here as a run takes it), refused for a second one, the
+    same study or another; free again once the first has closed."""
+    from boomsim.studies._store import PartStore
+
+    out = tmp_path / "r.parquet"
+    first = PartStore(out, "study-a", "sweep", 2)
+    first.open()
+    with pytest.raises(ValueError, match="another boomsim run is writing there now"):
+        sweep(BASE, TWO, out=out)
+    first.close()
+    assert sweep(BASE, TWO, out=out).computed == 2  # "study-a" left no part: replaced
+
+
+def test_an_out_that_is_a_folder_is_refused_before_any_flight(tmp_path):
+    out = tmp_path / "r.parquet"
+    out.mkdir()
+    flown = []
+    with pytest.raises(ValueError, match="is a folder; the study table is a file"):
+        sweep(BASE, TWO, out=out, progress=lambda d, t: flown.append(d))
+    assert flown == [] and not list(tmp_path.glob("*.tmp"))
+
+
+def test_a_damaged_study_json_is_named_with_the_way_out(tmp_path):
+    out = tmp_path / "r.parquet"
+    (tmp_path / "r.parquet.parts").mkdir()
+    (tmp_path / "r.parquet.parts" / "study.json").write_text("garbage")
+    with pytest.raises(ValueError, match=r"study.json is not a study's metadata .* remove"):
+        sweep(BASE, TWO, out=out)
+
+
+def test_parts_of_other_sources_are_not_resumed(tmp_path, monkeypatch):
+    """A studies trial: the fingerprint had only the version, which stays 0.1.0 while the
+    models change, so parts flown by other code resumed into a new table."""
+    from boomsim.numerics import jit
+
+    out = tmp_path / "r.parquet"
+    monkeypatch.setattr(jit, "sources_hash", lambda: "other sources")
+    _unfinished(out, TWO)
+    monkeypatch.undo()
+    with pytest.raises(ValueError, match="different, unfinished study"):
+        sweep(BASE, TWO, out=out)

@@ -19,6 +19,7 @@ code runs, and one warning says it was not kept (:func:`_kept_or_said`).
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import os
 import re
@@ -43,6 +44,14 @@ def _source_hash() -> str:
         digest.update(path.relative_to(_PACKAGE_ROOT).as_posix().encode())
         digest.update(path.read_bytes())
     return digest.hexdigest()[:16]
+
+
+@functools.cache
+def sources_hash() -> str:
+    """The hash of this installation's sources (every ``.py`` file of the package, read once):
+    what keys the compiled cache, and what a study's resume store records (the stored parts of
+    other sources are not resumed)."""
+    return _source_hash()
 
 
 def _bases() -> list[Path]:
@@ -116,7 +125,7 @@ def _configure_cache() -> None:
     global CACHE
     if os.environ.get("NUMBA_CACHE_DIR"):
         return
-    target = _first_usable(_bases(), _source_hash())
+    target = _first_usable(_bases(), sources_hash())
     if target is None:
         CACHE = False
         warnings.warn(

@@ -26,6 +26,7 @@ import pandas as pd
 from boomsim.config import Config, ConfigError, override
 from boomsim.studies._engine import SUMMARY_KEYS, execute
 from boomsim.studies._keys import KeySpec, changes_for
+from boomsim.studies._lock import StoreLock
 from boomsim.studies._objectives import PENALTY, Constraint, score
 from boomsim.studies.assess import CATCH_RADIUS_M, DISPERSION
 
@@ -59,6 +60,7 @@ class Store:
         #: fingerprint, so that a resumed run can search the same way (:meth:`stored`).
         self.settings = dict(settings or {})
         self.points = self.out / "points"
+        self.lock = StoreLock(self.out, self.out)
 
     def _meta(self) -> dict[str, Any] | None:
         """``study.json`` of the run stored in ``out``, or None when there is none."""
@@ -96,7 +98,20 @@ class Store:
 
     def open(self, resume: bool) -> pd.DataFrame | None:
         """The designs stored by an earlier run (None when new); ``study.json`` (re)written
-        with this run's settings, so that the next resume searches as this one did."""
+        with this run's settings, so that the next resume searches as this one did. The store's
+        lock is held until :meth:`close` (a second run on ``out`` is refused)."""
+        self.lock.acquire()
+        try:
+            return self._open(resume)
+        except BaseException:
+            self.lock.release()
+            raise
+
+    def close(self) -> None:
+        """Release the store's lock."""
+        self.lock.release()
+
+    def _open(self, resume: bool) -> pd.DataFrame | None:
         resumed = self.check(resume)
         self.points.mkdir(parents=True, exist_ok=True)
         record = {"fingerprint": self.fingerprint, **self.definition, "settings": self.settings}

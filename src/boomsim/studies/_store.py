@@ -6,8 +6,10 @@ Next to the output ``results.parquet`` (or ``.csv``) a folder ``results.parquet.
 renamed, so a killed run never leaves half a part. A rerun with the same output and the same study
 reads the parts, skips their cases and computes only the rest. A different study on the same
 output is refused rather than mixed in while the study there is unfinished (its parts are work
-a rerun would resume); once that study has written its table (``study.json``'s ``finished``), a
-different study replaces its store, as it replaces the output file.
+a rerun would resume); once that study has written its table (``study.json``'s ``finished``), or
+where it left no part, a different study replaces its store, as it replaces the output file.
+While a study runs it holds the store's lock (:mod:`boomsim.studies._lock`): a second run on
+the same output, the same study or another, is refused at once.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ import pandas as pd
 from boomsim._io import read_bounded_text
 from boomsim._version import __version__
 from boomsim.studies._engine import normalize
+from boomsim.studies._lock import StoreLock
 
 SUFFIXES = (".parquet", ".csv")
 
@@ -49,9 +52,11 @@ def fingerprint(kind: str, base_config: dict[str, Any], cases: Sequence[dict[str
     The config leaves ``solver.rtol/atol`` as ``None`` (the model's default), so the defaults
     themselves are part of the hash: parts flown at other default tolerances are not resumed.
     So are the summary's keys: parts stored before a key was added (``max_height_m``) would
-    resume with that column empty.
+    resume with that column empty; and the hash of boomsim's sources, since the version alone
+    stays the same while the models change between releases.
     """
     from boomsim.config import Solver
+    from boomsim.numerics.jit import sources_hash
 
     head = json.dumps(
         {
@@ -61,6 +66,7 @@ def fingerprint(kind: str, base_config: dict[str, Any], cases: Sequence[dict[str
             "n_cases": len(cases),
             "default_tolerances": Solver.DEFAULT_TOLERANCES,
             "columns": _columns(),
+            "sources": sources_hash(),
         },
         sort_keys=True,
         default=repr,
@@ -80,16 +86,40 @@ class PartStore:
         self.fingerprint = print_
         self.kind = kind
         self.n_cases = n_cases
+        self.lock = StoreLock(self.folder, self.out)
 
     def open(self) -> None:
-        """Create the folder, or check that the one there belongs to this same study."""
+        """Create the folder, or check that the one there belongs to this same study; hold its
+        lock until :meth:`close` (another run writing there is refused)."""
+        if self.out.is_dir():  # refused before any flight, not when the table is written
+            raise ValueError(f"--out {self.out}: is a folder; the study table is a file")
+        self.lock.acquire()
+        try:
+            self._check()
+        except BaseException:
+            self.lock.release()
+            raise
+
+    def close(self) -> None:
+        """Release the store's lock (the study is over, finished or not)."""
+        self.lock.release()
+
+    def _check(self) -> None:
         meta_path = self.folder / "study.json"
         if meta_path.exists():
             text = read_bounded_text(meta_path, limit=1_000_000, what="study metadata file")
-            meta = json.loads(text)
+            try:
+                meta = json.loads(text)
+            except json.JSONDecodeError:
+                meta = None
+            if not isinstance(meta, dict):
+                raise ValueError(
+                    f"--out {self.out}: {meta_path} is not a study's metadata (damaged?); "
+                    f"remove {self.folder} to start the study afresh"
+                )
             if meta.get("fingerprint") == self.fingerprint:
                 return
-            if meta.get("finished") is not True:
+            if meta.get("finished") is not True and self.parts():
                 raise ValueError(
                     f"--out {self.out}: {self.folder} holds the parts of a different, unfinished "
                     "study (other config, keys, values or seed); rerun that study to finish it, "

@@ -208,40 +208,44 @@ def run_study(
         extra = fingerprint_extra or {}
         store = PartStore(out, fingerprint(kind, {**base.to_dict(), **extra}, cases), kind, total)
         store.open()
-        previous = store.read_done(keys)
+    try:
+        previous = None if store is None else store.read_done(keys)
         if previous is not None:
             previous = previous[previous["case"] < total]
             frames.append(previous)
             done = set(previous["case"].tolist())
-    todo = np.array([i for i in range(total) if i not in done], dtype=np.int64)
-    pending = _Pending(cases, todo)
-    count = [len(done)]
-    if progress is not None:
-        progress(count[0], total)
-
-    def on_chunk(frame: pd.DataFrame) -> None:
-        if store is not None:
-            store.write(frame)
-        frames.append(frame)
-        count[0] += len(frame)
+        todo = np.array([i for i in range(total) if i not in done], dtype=np.int64)
+        pending = _Pending(cases, todo)
+        count = [len(done)]
         if progress is not None:
             progress(count[0], total)
 
-    if len(pending):
-        execute(
-            base,
-            pending,
-            keys,
-            backend=backend,
-            chunk_size=size,
-            workers=workers,
-            scheduler=scheduler,
-            on_chunk=on_chunk,
-        )
-    table = normalize(pd.concat(frames, ignore_index=True), keys, whole=True)
-    if values_of is not None:
-        cases_done = table["case"].to_numpy()
-        for key in keys:
-            table[key] = [values_of[int(i)][key] for i in cases_done]
-    written = store.write_table(table) if store is not None else None
-    return table, len(pending), len(done), written
+        def on_chunk(frame: pd.DataFrame) -> None:
+            if store is not None:
+                store.write(frame)
+            frames.append(frame)
+            count[0] += len(frame)
+            if progress is not None:
+                progress(count[0], total)
+
+        if len(pending):
+            execute(
+                base,
+                pending,
+                keys,
+                backend=backend,
+                chunk_size=size,
+                workers=workers,
+                scheduler=scheduler,
+                on_chunk=on_chunk,
+            )
+        table = normalize(pd.concat(frames, ignore_index=True), keys, whole=True)
+        if values_of is not None:
+            cases_done = table["case"].to_numpy()
+            for key in keys:
+                table[key] = [values_of[int(i)][key] for i in cases_done]
+        written = store.write_table(table) if store is not None else None
+        return table, len(pending), len(done), written
+    finally:
+        if store is not None:
+            store.close()

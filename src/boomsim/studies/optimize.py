@@ -462,21 +462,45 @@ def optimize(
     ConfigError
         A bad key, range, objective, constraint or budget, naming it and what is allowed.
     """
-    from scipy.optimize import differential_evolution
-
     plan = check_inputs(
         config, vary, objective, constraints, budget=budget, popsize=popsize, seed=seed,
         n_throws=n_throws, out=out, resume=resume, catch_radius_m=catch_radius_m,
     )  # fmt: skip
-    specs, box, goal = plan.specs, plan.box, plan.goal
-    store, cache = None, {}
+    specs = plan.specs
+    store, cache, previous = None, {}, None
     if out is not None:
         store = plan.store(out)
         previous = store.open(resume)
-        if previous is not None:
-            for record in previous.to_dict("records"):
-                point = tuple(float(record[k]) for k in specs)
-                cache[point] = {k: py(v) for k, v in record.items()}
+    try:
+        for record in [] if previous is None else previous.to_dict("records"):
+            point = tuple(float(record[k]) for k in specs)
+            cache[point] = {k: py(v) for k, v in record.items()}
+        return _searched(
+            config,
+            plan,
+            store,
+            cache,
+            budget,
+            seed,
+            backend,
+            workers,
+            scheduler,
+            chunk_size,
+            progress,
+            out,
+        )
+    finally:
+        if store is not None:
+            store.close()
+
+
+def _searched(
+    config, plan, store, cache, budget, seed, backend, workers, scheduler, chunk_size, progress, out
+):
+    """:func:`optimize`'s search once its store is open (closed by the caller)."""
+    specs, box, goal = plan.specs, plan.box, plan.goal
+    from scipy.optimize import differential_evolution
+
     kind = resolve_backend(backend, workers, scheduler)
     size = default_chunk_size(config, kind) if chunk_size is None else int(chunk_size)
     client, owned = None, None
