@@ -18,7 +18,7 @@ import math
 import re
 import typing
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import annotated_types
@@ -127,7 +127,10 @@ def is_real(value: Any) -> bool:
 
 
 def _numeric(annotation: Any) -> str | None:
-    """``"float"``, ``"int"`` or None (not a number) for a field's annotation."""
+    """``"float"``, ``"int"`` or None (not a number: a text, a switch, a vector such as
+    ``air.wind_mps``) for a field's annotation."""
+    if typing.get_origin(annotation) in (tuple, list, dict, set):
+        return None
     kinds = {annotation, *typing.get_args(annotation)}
     if bool in kinds:
         return None
@@ -200,6 +203,14 @@ def key_spec(key: str, config: Config, *, numbers: bool = True) -> KeySpec:
             f"boomerang.{name}[*].KEY"
         )
     return _spec(key, table, name, fields[name])  # a plain text key goes through override
+
+
+def flown_spec(spec: KeySpec, config: Config) -> KeySpec:
+    """``spec`` with the range ``config``'s model flies: the paper's level flight needs a launch
+    angle below 90° (``models.paper``, Eq. 21), inside the schema's (0, 180)."""
+    if config.model.name == "paper" and spec.key == "throw.launch_angle_deg":
+        return replace(spec, high=min(spec.high, 90.0), high_open=True)
+    return spec
 
 
 def check_derived(key: str, config: Config) -> None:

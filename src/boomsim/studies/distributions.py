@@ -67,6 +67,11 @@ class Uniform(Distribution):
         _finite("uniform", low=self.low, high=self.high)
         if self.low > self.high:
             raise ValueError(f"uniform({self.low:g}, {self.high:g}): needs low ≤ high")
+        if not math.isfinite(self.high - self.low):
+            raise ValueError(
+                f"uniform({self.low:g}, {self.high:g}): its width high − low must be a finite "
+                "number (at most about 1.8e308)"
+            )
 
     def sample(self, rng: np.random.Generator, n: int) -> np.ndarray:
         return rng.uniform(self.low, self.high, n)
@@ -85,6 +90,11 @@ class Triangular(Distribution):
 
     def __post_init__(self) -> None:
         _finite("triangular", low=self.low, mode=self.mode, high=self.high)
+        if not math.isfinite(self.high - self.low):
+            raise ValueError(
+                f"triangular({self.low:g}, {self.mode:g}, {self.high:g}): its width high − low "
+                "must be a finite number (at most about 1.8e308)"
+            )
         if not self.low <= self.mode <= self.high or self.low == self.high:
             raise ValueError(
                 f"triangular({self.low:g}, {self.mode:g}, {self.high:g}): "

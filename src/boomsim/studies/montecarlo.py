@@ -270,11 +270,11 @@ def check_dispersions(config: Config, dispersions: Mapping[str, Distribution]) -
     list of str
         The warnings.
     """
-    from boomsim.studies._keys import key_spec
+    from boomsim.studies._keys import flown_spec, key_spec
 
     warnings_out = []
     for key, dist in dispersions.items():
-        spec = key_spec(key, config)  # a number of this config, or a ConfigError naming it
+        spec = flown_spec(key_spec(key, config), config)  # a number, or a ConfigError naming it
         if spec.integer:
             raise ConfigError(
                 f"{spec.shown}: a whole number, which a distribution's draws are not; disperse "

@@ -20,6 +20,7 @@ from boomsim.studies._keys import (
     check_any_key,
     check_derived,
     check_overlaps,
+    flown_spec,
     is_real,
     key_spec,
     set_keys,
@@ -191,7 +192,7 @@ def _check_numbers(config: Config, key: str, numbers: list[Any]) -> None:
     except ConfigError as exc:
         raise ConfigError(f"{exc} (the sweep was not started: every case would fail)") from None
     try:
-        spec = key_spec(key, config)
+        spec = flown_spec(key_spec(key, config), config)
     except ConfigError:  # not a number to vary (checked case by case)
         return
     for value in numbers:
@@ -203,6 +204,11 @@ def _check_numbers(config: Config, key: str, numbers: list[Any]) -> None:
             raise ConfigError(
                 f"{spec.shown} = {v:g}: allowed range {spec.allowed()} (the sweep was not "
                 "started: every case with this value would fail)"
+            )
+        if spec.integer and not float(v).is_integer():
+            raise ConfigError(
+                f"{spec.shown} = {v:g}: a whole number (the sweep was not started: every case "
+                "with this value would fail)"
             )
 
 

@@ -141,6 +141,8 @@ def tune_bounds(
             )
     out = {}
     for key in free:
+        if key in out:
+            raise ConfigError(f"tune: {key} is given twice in the keys to tune; give it once")
         if "[" in key:
             raise ConfigError(
                 f"tune: {key} is an entry key; tune varies table.key keys (an arm's keys are for "
@@ -148,6 +150,10 @@ def tune_bounds(
             )
         check_key(key)
         spec = key_spec(key, config)  # a number of this config, or a ConfigError naming it
+        if spec.integer:
+            raise ConfigError(
+                f"tune: {key} is a whole number; tune searches real-valued keys (sweep it)"
+            )
         if key in given:
             lo, hi = _pair(key, given[key])
         elif key in TABLE1_BOUNDS:
