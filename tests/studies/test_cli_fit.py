@@ -66,6 +66,11 @@ def test_table_output_names_every_free_value(tmp_path):
     assert "frame.heading_deg" not in result.stdout  # fixed by --frame
     assert "converged" in result.stdout  # the verdict is a result (README: stdout)
     assert f"wrote: {tmp_path / 'fitted.toml'}" in result.stderr  # as every command names files
+    assert "fly it: boomsim fly" in result.stderr
+    held = [a if a != "throw.spin_hz=11.5" else "throw.spin_hz=10" for a in args]
+    no_fit = runner.invoke(app, [*held, "--no-plots", "--out", str(tmp_path / "no")])
+    assert no_fit.exit_code == 1 and "no fit" in no_fit.stdout
+    assert "fly it" not in no_fit.stderr  # no throw to fly (a thrower's trial)
 
 
 @pytest.mark.parametrize(
@@ -123,3 +128,44 @@ def test_a_failure_while_writing_leaves_no_file(tmp_path, monkeypatch):
     assert result.exit_code != 0
     assert "no space left on device" in result.output and "Traceback" not in result.output
     assert not out.exists() or list(out.iterdir()) == []
+
+
+def test_an_option_given_twice_and_a_free_key_given_twice_are_refused(tmp_path):
+    """A thrower's trial: ``--free x --free y`` fitted y alone, ``--free x,x`` fitted x once
+    (the web API refused it), ``fly --preset a --preset b`` flew b; all said nothing."""
+    track = "examples/tracks/paper_ground.csv"
+    twice = runner.invoke(
+        app, ["fit", track, "--free", "throw.speed_mps", "--free", "throw.spin_hz"]
+    )
+    assert twice.exit_code == 2
+    assert "error: --free is given twice; give it once" in twice.stderr
+    dup = runner.invoke(
+        app,
+        [
+            "fit",
+            track,
+            "--free",
+            "throw.speed_mps,throw.speed_mps",
+            "--no-plots",
+            "--out",
+            str(tmp_path),
+        ],
+    )
+    assert dup.exit_code == 2
+    assert "'throw.speed_mps' is given twice in the free keys" in dup.stderr
+    fly = runner.invoke(app, ["fly", "--preset", "paper-v120", "--preset=azuma-120", "--no-plots"])
+    assert fly.exit_code == 2 and "--preset is given twice" in fly.stderr
+    kept = runner.invoke(
+        app,
+        [
+            "fly",
+            "--set",
+            "throw.speed_mps=21",
+            "--set",
+            "throw.spin_hz=9",
+            "--no-plots",
+            "--out",
+            str(tmp_path / "f"),
+        ],
+    )
+    assert kept.exit_code == 0, kept.output  # the options that collect take each one

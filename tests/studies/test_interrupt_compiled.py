@@ -41,8 +41,6 @@ def test_a_6dof_study_interrupted_in_a_flight_stops_instead_of_storing_a_failed_
     base = boomsim.override(boomsim.default_config(), {"model.name": "bet"})
     out = tmp_path / "mc.parquet"
     with pytest.raises(KeyboardInterrupt):
-        montecarlo(
-            base, {"throw.speed_mps": "normal(20, 1)"}, n=4, backend="serial", out=out
-        )
+        montecarlo(base, {"throw.speed_mps": "normal(20, 1)"}, n=4, backend="serial", out=out)
     assert not out.exists()
     assert not list((tmp_path / "mc.parquet.parts").glob("part-*"))  # no failed case stored

@@ -28,10 +28,13 @@ def test_the_paper_models_launch_angle_bound_is_checked_before_a_study():
         check_dispersions(BASE, {"throw.launch_angle_deg": Uniform(91.0, 100.0)})
     said = check_dispersions(BASE, {"throw.launch_angle_deg": Uniform(80.0, 100.0)})
     assert len(said) == 1 and "lie outside the key's allowed range (0, 90)" in said[0]
-    assert check_dispersions(  # the 6-DOF model flies it
-        boomsim.override(BASE, {"model.name": "bet"}),
-        {"throw.launch_angle_deg": Uniform(80.0, 100.0)},
-    ) == []
+    assert (
+        check_dispersions(  # the 6-DOF model flies it
+            boomsim.override(BASE, {"model.name": "bet"}),
+            {"throw.launch_angle_deg": Uniform(80.0, 100.0)},
+        )
+        == []
+    )
     with pytest.raises(ConfigError, match=r"throw\.launch_angle_deg = 95: allowed range \(0, 90\)"):
         check_values(BASE, {"throw.launch_angle_deg": [70.0, 95.0]})
 

@@ -105,3 +105,19 @@ def test_a_track_file_with_a_line_of_too_many_fields_is_refused(tmp_path):
     path.write_text("t_s,x_m,y_m\n" + ",".join(["0"] * (MAX_FIELDS + 1)) + "\n", encoding="utf-8")
     with pytest.raises(TrackError, match=rf"wide.csv: a line has {MAX_FIELDS + 1} fields, at most"):
         load_track(path)
+
+
+def test_a_track_that_does_not_move_is_refused():
+    """A thrower's trial: a tracker stuck on one point gave a "converged" fit at the speed's
+    bound (0.1 m/s) and the spin's (60 rev/s). Oracle: the samples' largest distance from the
+    first, against MIN_MOVE_M (1 m)."""
+    table = _table()
+    table["x_m"], table["y_m"], table["z_m"] = 1.0, 1.0, 1.5 + 0.001 * table["t_s"]
+    with pytest.raises(
+        TrackError,
+        match=r"the track does not move: every sample lies within "
+        r"0\.002 m of the first .* at least 1 m",
+    ):
+        track_from_frame(table)
+    table["x_m"] += np.where(table["t_s"] > 1.0, 1.0, 0.0)  # one metre: a track
+    assert track_from_frame(table).n_points == len(table)

@@ -103,12 +103,46 @@ def _name_values(group: Any) -> None:
     for command in group.commands.values():
         if hasattr(command, "commands"):
             _name_values(command)
+        else:
+            _refuse_repeats(command)
         for param in command.params:
             if param.param_type_name != "option" or param.metavar is not None or param.is_flag:
                 continue
             names = [f"{command.name} {o}" for o in param.opts] + list(param.opts)
             named = next((_METAVARS[o] for o in names if o in _METAVARS), None)
             param.metavar = named or _TYPE_METAVARS.get(_kind(param), "VALUE")
+
+
+def _refuse_repeats(command: Any) -> None:
+    """Make ``command`` refuse an option of one value given twice (a thrower's trial: ``fly
+    --preset a --preset b`` flew b without a word, ``fit --free x --free y`` fitted y alone);
+    the options that collect (``--set``, ``--vary``, …) are taken as often as given."""
+    single = {
+        opt: param.opts[0]
+        for param in command.params
+        if param.param_type_name == "option" and not param.multiple and not param.is_flag
+        for opt in param.opts
+    }
+    parse = command.parse_args
+
+    def parse_args(ctx: Any, args: list[str]) -> Any:
+        seen: dict[str, str] = {}
+        for token in args:
+            if token == "--":
+                break
+            name = token.split("=", 1)[0] if token.startswith("--") else token
+            if name not in single:
+                continue
+            first = single[name]
+            if first in seen:
+                import click
+
+                also = "" if seen[first] == name else f" (also as {seen[first]})"
+                raise click.UsageError(f"{name} is given twice{also}; give it once", ctx)
+            seen[first] = name
+        return parse(ctx, args)
+
+    command.parse_args = parse_args
 
 
 def _kind(param: Any) -> str:

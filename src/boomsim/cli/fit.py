@@ -184,7 +184,8 @@ def fit_command(
         for message in dict.fromkeys(shown):
             warn(message)
         wrote(written)
-        note(f"fly it: boomsim fly {out_dir / 'fitted.toml'}")
+        if result.success:  # a "no fit" is no throw to fly (a thrower's trial)
+            note(f"fly it: boomsim fly {out_dir / 'fitted.toml'}")
     if not result.success:  # no fit: not converged, or residuals far above the noise
         raise typer.Exit(code=1)
 

@@ -54,6 +54,8 @@ MAX_TRACK_BYTES = 64_000_000
 #: Largest extent of a track along any axis [m]: the longest boomerang throws reach ~240 m, so a
 #: span of kilometres means positions in millimetres or centimetres.
 MAX_SPAN_M = 500.0
+#: The least a track must move from its first sample [m]: a stuck tracker's points are no flight.
+MIN_MOVE_M = 1.0
 #: Smallest uncertainty of a coordinate [m], a micrometre: a fit weights by 1/σ², which a σ of
 #: 1e-300 overflows (found by a hostile-input trial: an HTTP 500).
 MIN_SIGMA_M = 1e-6
@@ -159,6 +161,13 @@ def _check_times(t: np.ndarray, where: str) -> None:
 
 
 def _check_span(positions: np.ndarray, where: str) -> None:
+    moved = float(np.max(np.linalg.norm(positions - positions[0], axis=1)))
+    if not moved >= MIN_MOVE_M:  # a fit "converged" on a stuck tracker (a thrower's trial)
+        raise TrackError(
+            f"{where}: the track does not move: every sample lies within {moved:.2g} m of the "
+            f"first (a boomerang's track moves metres; at least {MIN_MOVE_M:g} m): a tracker "
+            "held on one point, or positions not in metres?"
+        )
     for i in range(positions.shape[1]):
         span = float(np.ptp(positions[:, i]))
         if span > MAX_SPAN_M:
