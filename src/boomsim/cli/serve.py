@@ -40,8 +40,9 @@ def serve(
         raise ValueError(
             f"boomsim serve needs the web extra (pip install 'boomsim[web]'): {exc}"
         ) from None
-    app = create_app(Limits(max_concurrent=max_concurrent), warm_up=True)
     shown = f"[{host}]" if ":" in host else host
+    _check_free(host, port, shown)  # before the address is printed as this server's
+    app = create_app(Limits(max_concurrent=max_concurrent), warm_up=True)
     out.print(f"boomsim web app: http://{shown}:{port}/", highlight=False, soft_wrap=True)
     if not _is_loopback(host):
         warn(
@@ -51,6 +52,28 @@ def serve(
     from boomsim.web._http import server_options  # a request uvicorn cannot read: JSON 400
 
     uvicorn.run(app, host=host, port=port, **server_options())
+
+
+def _check_free(host: str, port: int, shown: str) -> None:
+    """A ValueError (one ``error:`` line) when ``host:port`` cannot be listened on: a thrower's
+    trial had the address printed as this server's, then uvicorn's own error and exit 3."""
+    import socket
+
+    try:
+        family, kind, proto, _, address = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM)[0]
+    except socket.gaierror as exc:
+        raise ValueError(
+            f"--host {host}: not an address of this machine ({exc.strerror})"
+        ) from None
+    with socket.socket(family, kind, proto) as probe:
+        probe.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)  # as uvicorn binds
+        try:
+            probe.bind(address)
+        except OSError as exc:
+            raise ValueError(
+                f"--port {port}: cannot listen on {shown}:{port} ({exc.strerror}); another "
+                "server may be using it: choose another --port"
+            ) from None
 
 
 def register(app: typer.Typer) -> None:
