@@ -252,3 +252,27 @@ def test_hits_ground_ranks_flights_that_end_first_by_their_time_aloft():
     assert words == "it still ends first (the disc turned upside down), 2.5 s sooner"
     assert goal.words(base, later) == "it still hits the ground, 1.4 s later"
     assert "upside_down" not in words
+
+
+def test_the_paper_model_is_not_offered_a_pitch_it_cannot_see():
+    """A thrower's trial: ``advise`` (paper model) ranked "pitch the blades 1° more: no real
+    change", and ``fly --set boomerang.pitch_deg=10`` said nothing. Oracle: the paper flight
+    itself, the same with any pitch (its Cl0 is [section]'s)."""
+    import warnings
+
+    from boomsim.models.paper.model import IgnoredInputWarning
+    from boomsim.studies._advise_adjust import adjustments
+
+    base = boomsim.default_config()
+    misses = set()
+    for pitch in (0.0, 10.0):
+        with warnings.catch_warnings(record=True) as said:
+            warnings.simplefilter("always")
+            flight = boomsim.simulate(override(base, {"boomerang.pitch_deg": pitch}))
+        misses.add(flight.summary()["miss_distance_m"])
+        ignored = [w for w in said if issubclass(w.category, IgnoredInputWarning)]
+        assert any("boomerang.pitch_deg" in str(w.message) for w in ignored)
+    assert len(misses) == 1
+    assert "pitch" not in {a.kind for a in adjustments(base, "paper", KINDS, None)}
+    bet = override(base, {"model.name": "bet"})
+    assert "pitch" in {a.kind for a in adjustments(bet, "bet", KINDS, None)}

@@ -261,8 +261,8 @@ def adjustments(
     """The adjustments to try on ``config`` flown by ``model`` (``"paper"`` or ``"bet"``).
 
     With a planform: each arm's coning and twist (6-DOF only: the paper model ignores both) and a
-    tip weight; radial blades: the blades' pitch and a tip weight. Then the throw: layover, the
-    elevation (6-DOF), the aim off the wind (6-DOF, only with wind), spin and speed.
+    tip weight; radial blades: the blades' pitch (6-DOF only) and a tip weight. Then the throw:
+    layover, the elevation (6-DOF), the aim off the wind (6-DOF, only with wind), spin and speed.
     """
     size = {**STEPS, **dict(steps or {})}
     wanted = set(kinds)
@@ -270,5 +270,7 @@ def adjustments(
         arm_kinds = wanted - ({"coning", "twist"} if model == "paper" else set())
         out = _arm_adjustments(config, size, arm_kinds)
     else:
-        out = _blade_adjustments(config, size, wanted)
+        # the paper model flies [section]'s coefficients whatever the pitch (a thrower's trial:
+        # "pitch the blades 1° more: no real change" answered what the model cannot see)
+        out = _blade_adjustments(config, size, wanted - ({"pitch"} if model == "paper" else set()))
     return out + _throw_adjustments(config, model, size, wanted)

@@ -406,7 +406,8 @@ def advise(
         raise ValueError(
             f"adjustments {', '.join(kinds)}: none applies to this boomerang with the {name} "
             "model (coning and twist need [[boomerang.arms]] or a preset and the 6-DOF model, "
-            "pitch radial blades, elevation the 6-DOF model, aim the 6-DOF model and a wind)"
+            "pitch radial blades and the 6-DOF model, elevation the 6-DOF model, aim the 6-DOF "
+            "model and a wind)"
         )
     built = [_built(a, base_config) for a in todo]
     configs = [base_config, *(b if isinstance(b, Config) else None for b in built)]

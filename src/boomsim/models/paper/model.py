@@ -112,6 +112,9 @@ def _ignored_inputs(config: Config) -> list[str]:
         ignored.append("throw.disc_aoa_deg")
     if config.model.dynamic_stall != "none":
         ignored.append("model.dynamic_stall")
+    b = config.boomerang
+    if b.arms is None and b.preset is None and common.changed(b, "pitch_deg"):
+        ignored.append("boomerang.pitch_deg")  # its Cl0 is [section]'s (a thrower's trial)
     # the paper model flies [section]'s constants, never a named section's polars: a name, even
     # a misspelled one, changed nothing and said nothing (the new-user trial of 2026-12-25)
     if config.section.mode != "constants":  # (with constants: common.unflown_section)
