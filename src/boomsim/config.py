@@ -149,7 +149,10 @@ class Air(_Node):
     def _three_components(cls, value: Any) -> Any:
         if not isinstance(value, list | tuple) or len(value) != 3:
             got = f"{len(value)} component(s)" if isinstance(value, list | tuple) else "not a list"
-            raise ValueError(f"needs 3 components [x, y, z] in m/s, got {got}")
+            raise ValueError(
+                f"needs 3 components [x, y, z] in m/s, got {got} (write it as [3, 0, 0]: "
+                "--set 'air.wind_mps=[3,0,0]', in TOML wind_mps = [3.0, 0.0, 0.0])"
+            )
         return value
 
     @model_validator(mode="after")

@@ -67,7 +67,9 @@ def test_booleans_are_only_switches(key, value):
 
 @pytest.mark.parametrize("wind", [[1, 2], [1, 2, 3, 4], "east", 5.0])
 def test_wind_needs_three_components(wind):
-    with pytest.raises(ConfigError, match=r"air.wind_mps = .*needs 3 components"):
+    with pytest.raises(
+        ConfigError, match=r"air.wind_mps = .*needs 3 components.*write it as \[3, 0, 0\]"
+    ):
         config_from_dict({"air": {"wind_mps": wind}})
 
 

@@ -121,3 +121,21 @@ def test_a_track_that_does_not_move_is_refused():
         track_from_frame(table)
     table["x_m"] += np.where(table["t_s"] > 1.0, 1.0, 0.0)  # one metre: a track
     assert track_from_frame(table).n_points == len(table)
+
+
+@pytest.mark.parametrize(
+    ("raw", "match"),
+    [
+        ("t_s;x_m;y_m\n0;0;0\n".encode("utf-16"), "UTF-16 text; save the track as CSV in UTF-8"),
+        ("t_s,x_m,y_m\n0,0,0\n".encode() + b"\xe9\n", r"not UTF-8 text \(byte 18\)"),
+        (b"t_s;x_m;y_m\n0;0;0\n0.1;1;0\n", "separated by semicolons; a track's columns are"),
+        (b"# note\nt_s\tx_m\ty_m\n0\t0\t0\n", "separated by tabs"),
+    ],
+)
+def test_a_spreadsheets_other_csv_is_named(tmp_path, raw, match):
+    """A thrower's trial: UTF-16 read as Python's codec error, a semicolon-separated file as
+    "missing column t_s, x_m, y_m … found t_s;x_m;y_m"."""
+    path = tmp_path / "track.csv"
+    path.write_bytes(raw)
+    with pytest.raises(TrackError, match=match):
+        load_track(path)

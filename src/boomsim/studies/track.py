@@ -348,6 +348,36 @@ def _check_header(text: str | bytes, where: str) -> None:
         seen.add(name)
 
 
+def _check_text(raw: bytes, where: str) -> None:
+    """A CSV track file is UTF-8 (or ASCII) text: said so where a spreadsheet saved it
+    otherwise (a thrower's trial: UTF-16 read as "'utf-8' codec can't decode byte 0xff")."""
+    if raw[:2] in (b"\xff\xfe", b"\xfe\xff") or b"\x00" in raw[:4096]:
+        raise TrackError(f"{where}: UTF-16 text; save the track as CSV in UTF-8")
+    try:
+        raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise TrackError(
+            f"{where}: not UTF-8 text (byte {exc.start:,}); save the track as CSV in UTF-8"
+        ) from None
+    check_separator(raw, where)
+
+
+def check_separator(text: str | bytes, where: str) -> None:
+    """A TrackError where a CSV track's header is separated by semicolons or tabs (a European
+    spreadsheet's CSV) instead of commas: it had read as one missing column."""
+    header = next(_table_lines(text), "")
+    if isinstance(header, bytes):
+        header = header.decode("utf-8", "replace")
+    if "," in header:
+        return
+    for sep, said in ((";", "semicolons"), ("\t", "tabs")):
+        if sep in header:
+            raise TrackError(
+                f"{where}: its header {header[:80]!r} is separated by {said}; a track's columns "
+                "are separated by commas (save it as CSV with a comma as the separator)"
+            )
+
+
 def load_track(path: str | Path) -> Track:
     """Read a track from a CSV (``.csv``, ``.txt``) or Parquet (``.parquet``) file.
 
@@ -372,6 +402,7 @@ def load_track(path: str | Path) -> Track:
         if suffix == ".parquet":
             table = _read_parquet(data, name)
         else:
+            _check_text(data.getvalue(), f"track {name}")
             check_fields(data.getvalue(), f"track {name}")
             _check_count(sample_lines(data.getvalue()), f"track {name}")  # before pandas
             # whole, not in chunks: a column of text in one chunk and numbers in another would be

@@ -67,7 +67,13 @@ async def _request_data(request: Request, limits: FitLimits) -> dict[str, Any]:
 def _track(data: dict[str, Any], limits: FitLimits):
     import pandas as pd
 
-    from boomsim.studies.track import TrackError, check_fields, sample_lines, track_from_frame
+    from boomsim.studies.track import (
+        TrackError,
+        check_fields,
+        check_separator,
+        sample_lines,
+        track_from_frame,
+    )
 
     text = data.get("track_csv")
     if not isinstance(text, str) or not text.strip():
@@ -75,6 +81,7 @@ def _track(data: dict[str, Any], limits: FitLimits):
     _check_samples(sample_lines(text), limits)  # before parsing: bounded work
     try:
         check_fields(text, "track")
+        check_separator(text, "track")
         table = pd.read_csv(io.StringIO(text), comment="#", skipinitialspace=True, low_memory=False)
         _check_samples(len(table), limits)  # as parsed (a quoted field may span lines)
         return track_from_frame(table, source="upload")
