@@ -74,8 +74,8 @@ def test_the_title_says_how_the_flight_ended_in_words(tmp_path):
     new-user trial: ``boomsim fly: time_limit``); the "how it ended" row keeps the code. Oracle:
     each model's end reasons, every one of which has its words."""
     from boomsim.cli._common import ending
-    from boomsim.models.common import END_WORDS
     from boomsim.models.bet.model import MESSAGES as BET
+    from boomsim.models.common import END_WORDS
     from boomsim.models.paper.model import MESSAGES as PAPER
 
     assert set(BET) | set(PAPER) <= set(END_WORDS)  # no end is left as its code

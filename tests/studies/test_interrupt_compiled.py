@@ -12,9 +12,9 @@ from __future__ import annotations
 import pytest
 
 import boomsim
-from boomsim.studies import montecarlo
 from boomsim._cancel import interrupts_kept
 from boomsim.models.bet import dynamics
+from boomsim.studies import montecarlo
 
 
 def _numba_interrupted(*args, **kwargs):

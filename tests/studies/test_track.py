@@ -127,7 +127,7 @@ def test_a_track_that_does_not_move_is_refused():
     ("raw", "match"),
     [
         ("t_s;x_m;y_m\n0;0;0\n".encode("utf-16"), "UTF-16 text; save the track as CSV in UTF-8"),
-        ("t_s,x_m,y_m\n0,0,0\n".encode() + b"\xe9\n", r"not UTF-8 text \(byte 18\)"),
+        (b"t_s,x_m,y_m\n0,0,0\n" + b"\xe9\n", r"not UTF-8 text \(byte 18\)"),
         (b"t_s;x_m;y_m\n0;0;0\n0.1;1;0\n", "separated by semicolons; a track's columns are"),
         (b"# note\nt_s\tx_m\ty_m\n0\t0\t0\n", "separated by tabs"),
     ],
