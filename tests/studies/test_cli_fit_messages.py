@@ -26,7 +26,8 @@ def test_a_bad_free_key_is_the_only_line(tmp_path):
 
 def test_warnings_are_plain_warning_lines(tmp_path):
     track = tmp_path / "[b]flat.csv"
-    track.write_text("t_s,x_m,y_m\n" + "".join(f"{i / 10},0,0\n" for i in range(6)))
+    # a straight line (a track that does not move at all is refused before the fit)
+    track.write_text("t_s,x_m,y_m\n" + "".join(f"{i / 10},{i},0\n" for i in range(6)))
     args = ["fit", str(track), "--no-plots", "--out", str(tmp_path / "o")]
     result = CliRunner().invoke(app, args)
     assert "[yellow]" not in result.stderr and "\\[" not in result.stderr, result.stderr

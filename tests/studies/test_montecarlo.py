@@ -53,6 +53,8 @@ def test_percentiles_ellipse_and_json():
     assert 0.85 <= inside.mean() <= 1.0
     data = result.to_dict()
     assert data["seed"] == 5 and data["percentiles"]["miss_distance_m"]["p50"] > 0
+    count = data["percentiles"]["miss_distance_m"]["n"]  # a count, not 200.0 (a studies trial)
+    assert isinstance(count, int) and count == result.percentiles.loc["miss_distance_m", "n"]
 
 
 def test_draws_outside_the_allowed_range_are_recorded():

@@ -205,8 +205,14 @@ class MonteCarloResult(StudyTable):
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready numbers: counts, seed, percentiles (NaN → None) and the ellipse."""
+
+        def number(column: str, v: float) -> float | int | None:
+            if not math.isfinite(v):
+                return None
+            return int(v) if column == "n" else v  # a count is a whole number (a studies trial)
+
         pct = {
-            key: {c: (None if not math.isfinite(v) else v) for c, v in row.items()}
+            key: {c: number(c, v) for c, v in row.items()}
             for key, row in self.percentiles.to_dict(orient="index").items()
         }
         return {
