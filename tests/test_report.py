@@ -103,6 +103,10 @@ def test_fly_report_holds_the_runs_summary_config_and_version(tmp_path):
     assert text.count('class="plotly-graph-div"') == 3  # 3D path, top view, layover
     assert "Layover 90" in text  # the layover figure (plotly writes ° as \\u00b0)
     assert str(page) in result.output
+    # the summary table's layover beside each θ, as the terminal's (a thrower's trial)
+    launch = number(90.0 - saved["summary"]["theta_launch_deg"])
+    assert re.search(rf"layover at launch, 90° − θ \[°\]</td><td[^>]*>{re.escape(launch)}<", text)
+    assert "layover at the end, 90° − θ [°]" in text
 
 
 def test_report_escapes_user_text(tmp_path):

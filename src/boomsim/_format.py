@@ -111,6 +111,14 @@ def number(value: Any, digits: int = 4, *, scale: float | None = None) -> str:
     return "0" if text.lstrip("-").strip("0.") == "" else text
 
 
+#: Summary keys of an angle θ, each followed in a table or a report by the layover a thrower
+#: speaks of (docs/conventions.md).
+THETA_LAYOVERS = {
+    "theta_launch_deg": "layover at launch",
+    "theta_return_deg": "layover at the end",
+}
+
+
 def layover_deg(launch_angle_deg):
     """The layover a thrower speaks of: the disc's tilt from vertical, ``90° − θ`` [deg].
 

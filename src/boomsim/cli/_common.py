@@ -369,10 +369,6 @@ def write_report(report, path: Path) -> Path:
     return report.write(path)
 
 
-#: Summary keys of an angle θ, each followed in a table by the layover a thrower speaks of.
-_THETA_KEYS = {"theta_launch_deg": "layover at launch", "theta_return_deg": "layover at the end"}
-
-
 #: A flight's end in the words of a title (the table's "how it ended" row keeps the code, as
 #: the JSON and the study tables have it).
 def ending(summary: dict, height_m: float | None = None) -> str:
@@ -405,7 +401,7 @@ def summary_table(summary: dict, title: str, *others: dict, columns: tuple[str, 
     (``boomsim compare`` of the two models)."""
     from rich.table import Table
 
-    from boomsim._format import key_label, layover_deg, number
+    from boomsim._format import THETA_LAYOVERS, key_label, layover_deg, number
     from boomsim.flight import SUMMARY_LABELS
 
     rows = [summary, *others]
@@ -433,12 +429,12 @@ def summary_table(summary: dict, title: str, *others: dict, columns: tuple[str, 
 
     for key in summary:
         table.add_row(SUMMARY_LABELS.get(key, key_label(key)), *cells(lambda r, k=key: r[k]))
-        if key in _THETA_KEYS and isinstance(summary[key], float):
+        if key in THETA_LAYOVERS and isinstance(summary[key], float):
 
             def layover(row, k=key):
                 return layover_deg(row[k]) if isinstance(row[k], float) else row[k]
 
-            table.add_row(f"{_THETA_KEYS[key]}, 90° − θ [°]", *cells(layover))
+            table.add_row(f"{THETA_LAYOVERS[key]}, 90° − θ [°]", *cells(layover))
     return table
 
 

@@ -25,6 +25,7 @@ import plotly.graph_objects as go
 import plotly.io as pio
 from plotly.offline import get_plotlyjs
 
+from boomsim._format import THETA_LAYOVERS, layover_deg
 from boomsim._html import HTML_SUFFIXES, html_table
 from boomsim._io import atomic_file
 from boomsim._version import __version__
@@ -125,10 +126,13 @@ class Report:
             self.figure(fig)
         labels = list(summaries)
         keys = next(iter(summaries.values())).keys() if summaries else ()
-        rows = [
-            (key, SUMMARY_LABELS.get(key, key), *(summaries[label][key] for label in labels))
-            for key in keys
-        ]
+        rows = []
+        for key in keys:
+            values = [summaries[label][key] for label in labels]
+            rows.append((key, SUMMARY_LABELS.get(key, key), *values))
+            if key in THETA_LAYOVERS:  # beside each θ, as the terminal's table (a thrower's trial)
+                layovers = [layover_deg(v) if isinstance(v, float) else v for v in values]
+                rows.append(("", f"{THETA_LAYOVERS[key]}, 90° − θ [°]", *layovers))
         header = ("key", "quantity", *labels)
         self.heading("Summary").table(rows, header, table_id="boomsim-summary")
         for label, flight in flights.items():
