@@ -271,3 +271,19 @@ def test_an_embedded_caller_still_gets_a_usage_error():
     assert caught.value.exit_code == 2
     assert "No such option: --bogus" in caught.value.format_message()
     assert "(boomsim fly --help lists the options)" in caught.value.format_message()
+
+
+def test_tune_says_a_tuned_throw_beyond_a_throwers_hand():
+    """A thrower's trial: tune answered 21.2 rev/s without the note fly gives such a throw.
+    Oracle: assess's envelope (spin 5–15 rev/s), which the bounds here lie beyond."""
+    result = run(
+        "tune",
+        "--free",
+        "throw.spin_hz",
+        "--bounds",
+        "throw.spin_hz=16:25",
+        "--json",
+        "--no-progress",
+    )
+    assert "outside a human thrower's envelope" in result.stderr
+    assert "(a thrower's 5–15 rev/s)" in result.stderr

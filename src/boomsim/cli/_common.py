@@ -386,6 +386,27 @@ def ending(summary: dict, height_m: float | None = None) -> str:
     return f"turned back, {said_miss(miss)} from the thrower"
 
 
+def note_beyond_thrower(config) -> None:
+    """Say so when the throw's speed or spin lies outside a human thrower's (``assess``'s
+    envelope): the model flies it, but no hand throws it (``fly``, and ``tune``'s answer)."""
+    from boomsim.studies.assess import beyond_thrower
+
+    beyond = []
+    for key, name, unit in (
+        ("throw.speed_mps", "speed", "m/s"),
+        ("throw.spin_hz", "spin", "rev/s"),
+    ):
+        value = getattr(config.throw, key.split(".")[1])
+        range_ = beyond_thrower(key, value, digits=6)
+        if range_:
+            beyond.append(f"{name} {value:g} {unit} (a thrower's {range_})")
+    if beyond:
+        note(
+            f"outside a human thrower's envelope (boomsim assess's): {'; '.join(beyond)}. The "
+            "model flies it; no hand throws it"
+        )
+
+
 def return_height(flight) -> float | None:
     """The height of a flight's return [m] (None when it did not come back)."""
     i = flight.returned_index

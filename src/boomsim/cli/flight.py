@@ -24,6 +24,7 @@ from boomsim.cli._common import (
     fail,
     make_out_dir,
     note,
+    note_beyond_thrower,
     out,
     parse_int_list,
     print_json,
@@ -106,7 +107,7 @@ def fly(
     make_out_dir(out_dir)  # before the flight, not before a bad config (a review)
     if not json_out:
         note(f"flying ({config.model.name} model) …")
-    _note_beyond_thrower(config)  # on stderr, so with --json too (README: warnings to stderr)
+    note_beyond_thrower(config)  # on stderr, so with --json too (README: warnings to stderr)
     flight = simulate(config)
     summary = flight.summary()
     outside: list[Path] = []
@@ -167,27 +168,6 @@ def _write_animation(
 
 #: A flight that ends sooner than this without returning gets a hint beside its summary [s].
 SHORT_FLIGHT_S = 1.0
-
-
-def _note_beyond_thrower(config) -> None:
-    """Say so when the throw's speed or spin lies outside a human thrower's (``assess``'s
-    envelope): the model flies it, but no hand throws it."""
-    from boomsim.studies.assess import beyond_thrower
-
-    beyond = []
-    for key, name, unit in (
-        ("throw.speed_mps", "speed", "m/s"),
-        ("throw.spin_hz", "spin", "rev/s"),
-    ):
-        value = getattr(config.throw, key.split(".")[1])
-        range_ = beyond_thrower(key, value, digits=6)
-        if range_:
-            beyond.append(f"{name} {value:g} {unit} (a thrower's {range_})")
-    if beyond:
-        note(
-            f"outside a human thrower's envelope (boomsim assess's): {'; '.join(beyond)}. The "
-            "model flies it; no hand throws it"
-        )
 
 
 def _hint_short_flight(flight, preset: str | None, known_throw: bool) -> None:

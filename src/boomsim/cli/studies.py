@@ -33,6 +33,7 @@ from boomsim.cli._common import (
     err,
     fail,
     note,
+    note_beyond_thrower,
     out,
     print_json,
     return_height,
@@ -494,10 +495,10 @@ def tune(
     else:
         out.print(_tuned_table(result))
         summary = result.flight.summary()
-        out.print(
-            summary_table(summary, f"boomsim tune: {ending(summary, return_height(result.flight))}")
-        )
+        title = f"boomsim tune: {ending(summary, return_height(result.flight))}"
+        out.print(summary_table(summary, title))
         out.print(result.message, soft_wrap=True)  # a result: stdout (README)
+    note_beyond_thrower(result.flight.config)  # a tuned 21 rev/s had gone unsaid (a trial)
     if not result.success:
         raise typer.Exit(code=EXIT_FAILED)
 
