@@ -306,3 +306,22 @@ def test_a_6dof_fit_recovers_the_shipped_example_track():
         # measured: every value within 1.8 σ (spin 1.7, frame.y0 1.5, disc incidence 1.2)
         assert abs(result.fitted[key] - value) < 3.0 * result.stderr[key], key
     assert result.rms_m == pytest.approx(math.sqrt(3.0) * 0.03, rel=0.15)  # measured 0.0505 m
+
+
+def test_a_track_whose_clock_starts_late_is_told_to_give_t0(tmp_path):
+    """A thrower's trial: a track timed from 12.5 s got "no fit … ends before 101 of the
+    samples" and no word of the clock. Oracle: the track's own first time, which the message
+    hands back as the value to give."""
+    import pandas as pd
+
+    flight = boomsim.simulate(boomsim.default_config())
+    s = flight.series
+    table = pd.DataFrame({"t_s": s["t_s"] + 12.5, "x_m": s["x_m"], "y_m": s["y_m"]}).iloc[::6]
+    result = boomsim.fit(
+        table,
+        boomsim.default_config(),
+        free=["throw.speed_mps"],
+        frame={"heading_deg": 0.0, "x0_m": 0.0, "y0_m": 0.0},
+    )
+    first = f"{table['t_s'].iloc[0]:.2f}"
+    assert any(f"--frame t0_s={first}" in w for w in result.warnings), result.warnings

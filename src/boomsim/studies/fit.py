@@ -401,6 +401,14 @@ def _path_warnings(problem: fm.Problem, path: fm.Path, frame: dict, flight: Flig
             f"{after} of the samples (up to {tau.max():.2f} s): they are compared with a "
             "straight-line extrapolation"
         )
+        first = float(problem.track.t_s[0])
+        if "frame.t0_s" not in problem.frame_keys and first - frame["frame.t0_s"] > path.t_end:
+            # every sample after the flight: a tracker's clock that does not start at the release
+            out.append(
+                f"every sample comes after the fitted flight ends (the first at t_s = {first:.2f} "
+                "s): if the tracker's clock does not start at the release, give its time there, "
+                f"--frame t0_s={first:.2f} (or free it: --free ...,frame.t0_s)"
+            )
     before = int(np.sum(tau < 0.0))
     if before:
         out.append(
