@@ -287,3 +287,24 @@ def test_tune_says_a_tuned_throw_beyond_a_throwers_hand():
     )
     assert "outside a human thrower's envelope" in result.stderr
     assert "(a thrower's 5–15 rev/s)" in result.stderr
+
+
+def test_assess_of_a_preset_names_the_options_of_its_known_return(capsys):
+    """A thrower's trial: ``fly --known-throw`` of sport-twoblader came back, ``assess`` said
+    it does not, with no word that the known return flies Vassberg's section. Oracle: the
+    preset's own KNOWN_RETURN_MODEL, said as --set takes it, and nothing once it is set."""
+    import boomsim
+    from boomsim.cli import assess as cli_assess
+    from boomsim.presets import KNOWN_RETURN_MODEL
+
+    said = []
+    for name, options in KNOWN_RETURN_MODEL.items():
+        base = boomsim.override(
+            boomsim.default_config(), {"boomerang.preset": name, "model.name": "bet"}
+        )
+        cli_assess._hint_known_return(base)
+        said.append(capsys.readouterr().err)
+        cli_assess._hint_known_return(boomsim.override(base, options))
+        assert capsys.readouterr().err == ""
+    assert "assess it with --set section.name=vassberg-2012" in said[-1]
+    assert "--set model.finite_span=false" in said[0]

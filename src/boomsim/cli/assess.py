@@ -22,6 +22,7 @@ from boomsim.cli._common import (
     check_output_file,
     check_report,
     err,
+    note,
     out,
     print_json,
     write_report,
@@ -88,7 +89,29 @@ def assess_command(
         if written:
             wrote(written)
     if not result.returned:  # README: exit 1 when the command ran but found no return
+        _hint_known_return(config)
         raise typer.Exit(code=EXIT_FAILED)
+
+
+def _hint_known_return(config) -> None:
+    """A preset whose known return flies with other model options or section than these: say
+    which (a thrower's trial: ``fly --known-throw`` came back, ``assess`` said it does not)."""
+    from boomsim.presets import KNOWN_RETURN_MODEL
+
+    preset = config.boomerang.preset
+    if preset not in KNOWN_RETURN_MODEL or config.model.name != "bet":
+        return
+    differ = []
+    for key, value in KNOWN_RETURN_MODEL[preset].items():
+        table, name = key.split(".")
+        if getattr(getattr(config, table), name) != value:  # a flat key of a table
+            said = str(value).lower() if isinstance(value, bool) else value  # as --set takes it
+            differ.append(f"--set {key}={said}")
+    if differ:
+        note(
+            f"{preset}'s known return (fly --known-throw) flies with other options than these: "
+            f"assess it with {' '.join(differ)}"
+        )
 
 
 def _write_found(result, path: Path) -> Path:
