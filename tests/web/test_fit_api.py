@@ -65,7 +65,7 @@ def _csv(rows):
             "free",
             "'throw.speed_mps' is given twice",
         ),
-        ({"track_csv": EXAMPLE.read_text(), "loss": "l9"}, "loss", "loss = 'l9'"),
+        ({"track_csv": EXAMPLE.read_text(), "loss": "l9"}, "body.loss", "loss = 'l9'"),
         ({"track_csv": EXAMPLE.read_text(), "frame": {"heading_deg": "x"}}, "body.frame", "frame"),
         (
             {"track_csv": EXAMPLE.read_text(), "config": {"throw": {"speed_mps": -1}}},

@@ -149,9 +149,11 @@ def _fit_job(track, config: Config, options: dict[str, Any], limits: FitLimits):
     except ConfigError as exc:
         text = str(exc)
         if text.startswith(("fit:", "frame", "loss", "start", "sigma_m", "bounds")):
-            # the request's field the message starts with (frame.x0_m, loss, sigma_m, ...)
-            loc = re.match(r"[\w.\[\]]+", text).group().rstrip(".")  # type: ignore[union-attr]
-            raise ApiError.one(422, loc, text) from None
+            # the request's field the message starts with, as the type checks name it
+            # (body.frame.x0_m, body.loss, ...: a thrower's trial found both "frame" and
+            # "body.frame"); a message of the whole fit is the request's ("body")
+            field = re.match(r"[\w.\[\]]+", text).group().rstrip(".")  # type: ignore[union-attr]
+            raise ApiError.one(422, "body" if field == "fit" else f"body.{field}", text) from None
         raise ApiError(422, config_error_details(text)) from None
 
 
