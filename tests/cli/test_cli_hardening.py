@@ -308,3 +308,23 @@ def test_assess_of_a_preset_names_the_options_of_its_known_return(capsys):
         assert capsys.readouterr().err == ""
     assert "assess it with --set section.name=vassberg-2012" in said[-1]
     assert "--set model.finite_span=false" in said[0]
+
+
+def test_montecarlo_json_names_its_files_as_sweep_json_does(tmp_path):
+    """A studies trial: ``montecarlo --json`` wrote its table and plot without the "wrote:"
+    line ``sweep --json`` gives (stderr; the JSON on stdout stays parseable)."""
+    out = tmp_path / "mc.parquet"
+    result = run(
+        "montecarlo",
+        "--disperse",
+        "throw.speed_mps=normal(20,1)",
+        "--n",
+        "4",
+        "--json",
+        "--no-progress",
+        "--out",
+        str(out),
+    )
+    assert result.exit_code == 0, result.output
+    assert json.loads(result.stdout)["n"] == 4
+    assert f"wrote: {out}" in result.stderr

@@ -391,6 +391,7 @@ def montecarlo(
     data["plot"] = str(png)
     if json_out:
         print_json(data)
+        wrote([p for p in (result.out, png, page) if p is not None])  # stderr, as sweep's
         _report_failures("montecarlo", result)  # the exit status, as without --json (1: all)
         return
     from rich.console import Console
