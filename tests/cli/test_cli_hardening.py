@@ -326,5 +326,7 @@ def test_montecarlo_json_names_its_files_as_sweep_json_does(tmp_path):
         str(out),
     )
     assert result.exit_code == 0, result.output
+    import json
+
     assert json.loads(result.stdout)["n"] == 4
     assert f"wrote: {out}" in result.stderr
