@@ -120,9 +120,10 @@ def test_frame_values_and_uncertainties_out_of_range_are_a_422(quiet_client, bod
     response = quiet_client.post("/api/fit", json=request)
     assert response.status_code == 422, response.text[:300]
     assert words in response.text, response.text[:400]
-    # the field it is about, as web.md lists them, not "fit" (the new-user trial, 2026-12-25)
+    # the request's field it is about, as web.md lists them (body.KEY, as the type checks and
+    # the unknown keys name it: a thrower's trial found both forms), not "fit"
     (detail,) = response.json()["detail"]
-    assert detail["loc"] == ("track" if "row" in words else words.split()[0])
+    assert detail["loc"] == ("track" if "row" in words else f"body.{words.split()[0]}")
 
 
 @pytest.mark.parametrize(
