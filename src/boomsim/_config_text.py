@@ -29,6 +29,7 @@ __all__ = [
     "MAX_NUMBER_DIGITS",
     "ConfigError",
     "check_depth",
+    "first_repeated",
     "format_errors",
     "kind_of",
     "loads_json",
@@ -120,6 +121,17 @@ def split_list(text: str) -> list[str]:
     """The items of a comma-separated list (``"a, b,"`` → ``["a", "b"]``): stripped, empty ones
     dropped, as ``--free``, ``--only`` and the API's text arguments take them."""
     return [item.strip() for item in text.split(",") if item.strip()]
+
+
+def first_repeated(items: Any) -> Any:
+    """The first item of ``items`` given a second time (hashable items), or None: the keys a
+    study, a fit or a web request takes once each."""
+    seen: set[Any] = set()
+    for item in items:
+        if item in seen:
+            return item
+        seen.add(item)
+    return None
 
 
 def short_repr(value: Any, limit: int = 60) -> str:

@@ -9,7 +9,11 @@ one. Where ``fcntl`` is missing (Windows) nothing is locked, as before.
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
+from typing import TypeVar
+
+T = TypeVar("T")
 
 try:
     import fcntl
@@ -39,6 +43,16 @@ class StoreLock:
                 "finish, or choose another --out"
             ) from None
         self._fd = fd
+
+    def holding(self, opening: Callable[[], T]) -> T:
+        """Take the lock, then ``opening()`` (a store's checks): the lock is kept when it
+        returns, released when it raises (a refused study holds nothing)."""
+        self.acquire()
+        try:
+            return opening()
+        except BaseException:
+            self.release()
+            raise
 
     def release(self) -> None:
         if self._fd is not None:

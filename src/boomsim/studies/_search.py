@@ -100,12 +100,7 @@ class Store:
         """The designs stored by an earlier run (None when new); ``study.json`` (re)written
         with this run's settings, so that the next resume searches as this one did. The store's
         lock is held until :meth:`close` (a second run on ``out`` is refused)."""
-        self.lock.acquire()
-        try:
-            return self._open(resume)
-        except BaseException:
-            self.lock.release()
-            raise
+        return self.lock.holding(lambda: self._open(resume))
 
     def close(self) -> None:
         """Release the store's lock."""

@@ -93,12 +93,7 @@ class PartStore:
         lock until :meth:`close` (another run writing there is refused)."""
         if self.out.is_dir():  # refused before any flight, not when the table is written
             raise ValueError(f"--out {self.out}: is a folder; the study table is a file")
-        self.lock.acquire()
-        try:
-            self._check()
-        except BaseException:
-            self.lock.release()
-            raise
+        self.lock.holding(self._check)
 
     def close(self) -> None:
         """Release the store's lock (the study is over, finished or not)."""

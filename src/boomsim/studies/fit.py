@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from boomsim._config_text import short_repr, split_list
+from boomsim._config_text import first_repeated, short_repr, split_list
 from boomsim.config import Config, ConfigError, default_config, override
 from boomsim.flight import Flight
 from boomsim.studies import _fit_model as fm
@@ -62,7 +62,7 @@ def _free_keys(config: Config, free: str | Sequence[str]) -> list[str]:
     if isinstance(free, str):
         free = split_list(free)
     free = list(free)
-    twice = next((k for i, k in enumerate(free) if k in free[:i]), None)
+    twice = first_repeated(free)
     if twice is not None:  # the web API refused it, the CLI merged it (a thrower's trial)
         raise ConfigError(f"fit: {short_repr(twice)} is given twice in the free keys; give it once")
     if not free:

@@ -20,7 +20,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from boomsim._config_text import short_repr, split_list
+from boomsim._config_text import first_repeated, short_repr, split_list
 from boomsim._format import counted
 from boomsim.config import Config, ConfigError, override
 from boomsim.flight import Flight
@@ -139,10 +139,11 @@ def tune_bounds(
             raise ConfigError(
                 f"tune: bounds given for {key}, which is not tuned (free: {', '.join(free)})"
             )
+    twice = first_repeated(free)
+    if twice is not None:
+        raise ConfigError(f"tune: {twice} is given twice in the keys to tune; give it once")
     out = {}
     for key in free:
-        if key in out:
-            raise ConfigError(f"tune: {key} is given twice in the keys to tune; give it once")
         if "[" in key:
             raise ConfigError(
                 f"tune: {key} is an entry key; tune varies table.key keys (an arm's keys are for "

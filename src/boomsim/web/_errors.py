@@ -63,13 +63,11 @@ class ApiError(Exception):
 def refuse_twice(keys: list[str], loc: str) -> None:
     """A 422 on ``loc`` naming the first key given twice in ``keys`` (``/api/fit`` had merged
     them without a word where ``/api/tune`` refused them: a hostile-input trial)."""
-    from boomsim._config_text import short_repr
+    from boomsim._config_text import first_repeated, short_repr
 
-    seen: set[str] = set()
-    for key in keys:
-        if key in seen:
-            raise ApiError.one(422, loc, f"{loc}: {short_repr(key)} is given twice")
-        seen.add(key)
+    twice = first_repeated(keys)
+    if twice is not None:
+        raise ApiError.one(422, loc, f"{loc}: {short_repr(twice)} is given twice")
 
 
 def config_error_details(message: str) -> list[dict[str, str]]:
