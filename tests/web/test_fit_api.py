@@ -66,6 +66,8 @@ def _csv(rows):
             "'throw.speed_mps' is given twice",
         ),
         ({"track_csv": EXAMPLE.read_text(), "loss": "l9"}, "body.loss", "loss = 'l9'"),
+        # a European spreadsheet's CSV (a thrower's trial): said as such, as the CLI says it
+        ({"track_csv": "t_s;x_m;y_m\n0;0;0\n0.1;1;0\n"}, "track", "separated by semicolons"),
         ({"track_csv": EXAMPLE.read_text(), "frame": {"heading_deg": "x"}}, "body.frame", "frame"),
         (
             {"track_csv": EXAMPLE.read_text(), "config": {"throw": {"speed_mps": -1}}},

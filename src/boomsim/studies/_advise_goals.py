@@ -171,9 +171,10 @@ def _ground_words(a: Outcome, b: Outcome) -> str:
     if b.returned:
         instead = " instead of hitting the ground" if not a.returned else ""
         return f"it comes back {b.end_z_m:.1f} m above the ground{instead}"
-    how = "it still hits the ground" if b.end_reason == "ground" else "it still ends first"
-    if b.end_reason != "ground":
-        how += f" ({END_WORDS.get(b.end_reason, b.end_reason)})"
+    if b.end_reason == "ground":
+        how = "it still hits the ground"
+    else:
+        how = f"it still ends first ({END_WORDS.get(b.end_reason, b.end_reason)})"
     d = b.time_s - a.time_s
     if abs(d) < RESOLUTION:
         return f"{how}, no real change in when"

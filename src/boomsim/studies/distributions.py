@@ -37,6 +37,14 @@ def _finite(name: str, **values: float) -> None:
             raise ValueError(f"{name}: {key} = {value!r} must be finite")
 
 
+def _finite_width(dist: Distribution, low: float, high: float) -> None:
+    """A ValueError where ``high − low`` overflows: numpy's draws fail or are all infinite."""
+    if not math.isfinite(high - low):
+        raise ValueError(
+            f"{dist.text()}: its width high − low must be a finite number (at most about 1.8e308)"
+        )
+
+
 @dataclass(frozen=True)
 class Normal(Distribution):
     """Gaussian with ``mean`` and standard deviation ``sd`` (≥ 0), in the key's unit."""
@@ -67,11 +75,7 @@ class Uniform(Distribution):
         _finite("uniform", low=self.low, high=self.high)
         if self.low > self.high:
             raise ValueError(f"uniform({self.low:g}, {self.high:g}): needs low ≤ high")
-        if not math.isfinite(self.high - self.low):
-            raise ValueError(
-                f"uniform({self.low:g}, {self.high:g}): its width high − low must be a finite "
-                "number (at most about 1.8e308)"
-            )
+        _finite_width(self, self.low, self.high)
 
     def sample(self, rng: np.random.Generator, n: int) -> np.ndarray:
         return rng.uniform(self.low, self.high, n)
@@ -90,11 +94,7 @@ class Triangular(Distribution):
 
     def __post_init__(self) -> None:
         _finite("triangular", low=self.low, mode=self.mode, high=self.high)
-        if not math.isfinite(self.high - self.low):
-            raise ValueError(
-                f"triangular({self.low:g}, {self.mode:g}, {self.high:g}): its width high − low "
-                "must be a finite number (at most about 1.8e308)"
-            )
+        _finite_width(self, self.low, self.high)
         if not self.low <= self.mode <= self.high or self.low == self.high:
             raise ValueError(
                 f"triangular({self.low:g}, {self.mode:g}, {self.high:g}): "

@@ -462,61 +462,36 @@ def optimize(
     ConfigError
         A bad key, range, objective, constraint or budget, naming it and what is allowed.
     """
+    from scipy.optimize import differential_evolution
+
     plan = check_inputs(
         config, vary, objective, constraints, budget=budget, popsize=popsize, seed=seed,
         n_throws=n_throws, out=out, resume=resume, catch_radius_m=catch_radius_m,
     )  # fmt: skip
-    specs = plan.specs
+    specs, box, goal = plan.specs, plan.box, plan.goal
     store, cache, previous = None, {}, None
     if out is not None:
         store = plan.store(out)
-        previous = store.open(resume)
+        previous = store.open(resume)  # its lock held until the search ends (finally below)
+    client, owned = None, None
     try:
         for record in [] if previous is None else previous.to_dict("records"):
             point = tuple(float(record[k]) for k in specs)
             cache[point] = {k: py(v) for k, v in record.items()}
-        return _searched(
-            config,
-            plan,
-            store,
-            cache,
-            budget,
-            seed,
-            backend,
-            workers,
-            scheduler,
-            chunk_size,
-            progress,
-            out,
-        )
-    finally:
-        if store is not None:
-            store.close()
+        kind = resolve_backend(backend, workers, scheduler)
+        size = default_chunk_size(config, kind) if chunk_size is None else int(chunk_size)
+        if kind == "dask":
+            from boomsim.studies._engine import _dask_client
 
-
-def _searched(
-    config, plan, store, cache, budget, seed, backend, workers, scheduler, chunk_size, progress, out
-):
-    """:func:`optimize`'s search once its store is open (closed by the caller)."""
-    specs, box, goal = plan.specs, plan.box, plan.goal
-    from scipy.optimize import differential_evolution
-
-    kind = resolve_backend(backend, workers, scheduler)
-    size = default_chunk_size(config, kind) if chunk_size is None else int(chunk_size)
-    client, owned = None, None
-    if kind == "dask":
-        from boomsim.studies._engine import _dask_client
-
-        client, owned = _dask_client(workers, scheduler)
-    runner = Runner(config, kind, size, client)
-    evaluator = Evaluator(
-        config, specs, goal, plan.rules, plan.throws, plan.throw_keys, runner, store, cache,
-        progress, budget, catch_radius_m=plan.catch_radius_m,
-    )  # fmt: skip
-    evaluator.stored = frozenset(cache)
-    if progress is not None:
-        progress(0, budget)
-    try:
+            client, owned = _dask_client(workers, scheduler)
+        runner = Runner(config, kind, size, client)
+        evaluator = Evaluator(
+            config, specs, goal, plan.rules, plan.throws, plan.throw_keys, runner, store, cache,
+            progress, budget, catch_radius_m=plan.catch_radius_m,
+        )  # fmt: skip
+        evaluator.stored = frozenset(cache)
+        if progress is not None:
+            progress(0, budget)
         solution = differential_evolution(
             evaluator.one,
             list(box.values()),
@@ -537,6 +512,8 @@ def _searched(
             client.close()
             if owned != "client":
                 owned.close()
+        if store is not None:
+            store.close()
     return _result(config, specs, box, goal, evaluator, solution.nit, out, plan)
 
 

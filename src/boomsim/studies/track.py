@@ -302,11 +302,9 @@ def _check_count(n: int, where: str) -> None:
 def _table_lines(text: str | bytes) -> Iterator[str | bytes]:
     """The lines of a CSV text that pandas reads here: neither blank nor a ``#`` comment, the
     header first (stripped)."""
-    if isinstance(text, bytes):
-        raw = (line.strip() for line in text.splitlines())
-        return (line for line in raw if line and not line.startswith(b"#"))
+    hash_: Any = b"#" if isinstance(text, bytes) else "#"  # the text's own type
     lines = (line.strip() for line in text.splitlines())
-    return (line for line in lines if line and not line.startswith("#"))
+    return (line for line in lines if line and not line.startswith(hash_))
 
 
 def sample_lines(text: str | bytes) -> int:
@@ -319,10 +317,8 @@ def sample_lines(text: str | bytes) -> int:
 def check_fields(text: str | bytes, where: str) -> None:
     """Refuse a CSV text with a line of more than :data:`MAX_FIELDS` comma-separated fields,
     before it is parsed (a quoted comma counts too: an upper bound, which is what matters)."""
-    if isinstance(text, bytes):
-        widest = max((line.count(b",") for line in text.splitlines()), default=0) + 1
-    else:
-        widest = max((line.count(",") for line in text.splitlines()), default=0) + 1
+    comma: Any = b"," if isinstance(text, bytes) else ","  # the text's own type
+    widest = max((line.count(comma) for line in text.splitlines()), default=0) + 1
     if widest > MAX_FIELDS:
         raise TrackError(
             f"{where}: a line has {widest:,} fields, at most {MAX_FIELDS} (a track's columns are "
@@ -333,13 +329,23 @@ def check_fields(text: str | bytes, where: str) -> None:
 
 def _check_header(text: str | bytes, where: str) -> None:
     """Refuse a header that names a column twice: pandas renames the second ``x_m`` to
-    ``x_m.1``, and the track was read from the first without a word (a hostile-input trial)."""
+    ``x_m.1``, and the track was read from the first without a word (a hostile-input trial);
+    and one separated by semicolons or tabs (a European spreadsheet's CSV), which had read as
+    one missing column (a thrower's trial)."""
     # its first lines, not the whole text again (check_fields split it once already)
     header = next(_table_lines(text[: 1 << 16]), None)
     if header is None:  # 64 kB of comments before it
         header = next(_table_lines(text), "")
     if isinstance(header, bytes):  # only the header decoded
         header = header.decode("utf-8", "replace")
+    if "," not in header:
+        for sep, said in ((";", "semicolons"), ("\t", "tabs")):
+            if sep in header:
+                raise TrackError(
+                    f"{where}: its header {header[:80]!r} is separated by {said}; a track's "
+                    "columns are separated by commas (save it as CSV with a comma as the "
+                    "separator)"
+                )
     names = [name.strip().strip('"').strip() for name in header.lstrip("\ufeff").split(",")]
     seen: set[str] = set()
     for name in names:
@@ -359,23 +365,6 @@ def _check_text(raw: bytes, where: str) -> None:
         raise TrackError(
             f"{where}: not UTF-8 text (byte {exc.start:,}); save the track as CSV in UTF-8"
         ) from None
-    check_separator(raw, where)
-
-
-def check_separator(text: str | bytes, where: str) -> None:
-    """A TrackError where a CSV track's header is separated by semicolons or tabs (a European
-    spreadsheet's CSV) instead of commas: it had read as one missing column."""
-    header = next(_table_lines(text), "")
-    if isinstance(header, bytes):
-        header = header.decode("utf-8", "replace")
-    if "," in header:
-        return
-    for sep, said in ((";", "semicolons"), ("\t", "tabs")):
-        if sep in header:
-            raise TrackError(
-                f"{where}: its header {header[:80]!r} is separated by {said}; a track's columns "
-                "are separated by commas (save it as CSV with a comma as the separator)"
-            )
 
 
 def load_track(path: str | Path) -> Track:

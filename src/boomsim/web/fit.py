@@ -67,21 +67,14 @@ async def _request_data(request: Request, limits: FitLimits) -> dict[str, Any]:
 def _track(data: dict[str, Any], limits: FitLimits):
     import pandas as pd
 
-    from boomsim.studies.track import (
-        TrackError,
-        check_fields,
-        check_separator,
-        sample_lines,
-        track_from_frame,
-    )
+    from boomsim.studies.track import TrackError, check_fields, sample_lines, track_from_frame
 
     text = data.get("track_csv")
     if not isinstance(text, str) or not text.strip():
         raise ApiError.one(422, "track", "track_csv: give the track's CSV text (t_s,x_m,y_m[,z_m])")
     _check_samples(sample_lines(text), limits)  # before parsing: bounded work
     try:
-        check_fields(text, "track")
-        check_separator(text, "track")
+        check_fields(text, "track")  # its header too: a column twice, semicolons or tabs
         table = pd.read_csv(io.StringIO(text), comment="#", skipinitialspace=True, low_memory=False)
         _check_samples(len(table), limits)  # as parsed (a quoted field may span lines)
         return track_from_frame(table, source="upload")
